@@ -1,0 +1,45 @@
+// Particle storage shared by the DEM and both gas models.
+//
+// Layout: one array per quantity (vectors stored as Vec3 = 3 contiguous doubles).
+// Local particles live in [0, n_local); indices [n_local, size()) are reserved for ghost
+// copies of a neighbouring subdomain's particles (MPI domain decomposition later: a halo
+// exchange appends ghosts, kernels loop over local i and all j, forces on ghosts are sent
+// back). Today n_local == size() always.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "common/vec3.h"
+
+namespace bedlab {
+
+struct Particles {
+  std::vector<Vec3> pos;      // m, particle centre
+  std::vector<Vec3> vel;      // m/s
+  std::vector<Vec3> omega;    // rad/s, angular velocity
+  std::vector<Vec3> force;    // N, accumulated each step by the effects
+  std::vector<Vec3> torque;   // N m
+  std::vector<double> radius;       // m
+  std::vector<double> mass;         // kg
+  std::vector<double> inv_mass;     // 1/kg (0 for a frozen particle)
+  std::vector<double> inv_inertia;  // 1/(kg m^2), I = m d^2 / 10 (0 for frozen)
+  std::vector<std::int64_t> id;     // global id, stable across runs/restarts
+  std::size_t n_local = 0;
+
+  std::size_t size() const { return pos.size(); }
+  void resize(std::size_t n) {
+    pos.resize(n); vel.resize(n); omega.resize(n); force.resize(n); torque.resize(n);
+    radius.resize(n); mass.resize(n); inv_mass.resize(n); inv_inertia.resize(n); id.resize(n);
+    n_local = n;
+  }
+  // Set radius, mass and inertia of particle i from diameter d and density rho.
+  void set_sphere(std::size_t i, double d, double rho) {
+    constexpr double kPi = 3.14159265358979323846;
+    radius[i] = 0.5 * d;
+    mass[i] = rho * kPi * d * d * d / 6.0;
+    inv_mass[i] = 1.0 / mass[i];
+    inv_inertia[i] = 1.0 / (0.1 * mass[i] * d * d);
+  }
+};
+
+}  // namespace bedlab

@@ -1,0 +1,51 @@
+// An effect is one piece of physics a scene can ask for (gravity, particle contacts, wall
+// contacts, a gas model, a drag law...). Like a LAMMPS style it is a small class picked by
+// name: core/engine/effect_list.cpp holds one registration line per effect.
+//
+// Each DEM step the engine does (velocity Verlet):
+//   kick half + drift            (dem/integrator)
+//   zero forces
+//   for each effect: add_forces(world)     <- effects accumulate into particles.force/torque
+//   kick half                    (dem/integrator)
+//   for each effect: end_step(world)
+// A gas model advances its fluid inside add_forces every `coupling interval` DEM steps and
+// re-applies its held particle forces on the steps in between (DEM sub-cycling).
+#pragma once
+#include <map>
+#include <string>
+
+#include "dem/particles.h"
+#include "engine/frame.h"
+
+namespace bedlab {
+
+struct Scene;
+
+// What an effect may read and write during a step.
+struct World {
+  const Scene& scene;
+  Particles& particles;
+  double time_s = 0;                 // time at the start of the step
+  long long step = 0;
+  double dt_s = 0;                   // DEM step
+  double inlet_velocity_m_per_s = 0; // U now (schedule or live override)
+  std::map<std::string, double> diagnostics;  // filled by effects: "pressure_drop_Pa", ...
+};
+
+class Effect {
+ public:
+  virtual ~Effect() = default;
+  virtual std::string name() const = 0;
+  // Called once after all effects are built and particles exist.
+  virtual void setup(World&) {}
+  virtual void add_forces(World& w) = 0;
+  virtual void end_step(World&) {}
+  // Gas models add their slice/field and diagnostics to outgoing frames.
+  virtual void fill_frame(Frame&) const {}
+  // Largest dt this effect tolerates (s); the engine refuses a scene whose dt exceeds it.
+  virtual double max_stable_dt_s() const { return 1e300; }
+  // Accumulated wall time spent in this effect (filled by the engine).
+  double wall_seconds = 0;
+};
+
+}  // namespace bedlab

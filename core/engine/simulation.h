@@ -1,0 +1,56 @@
+// The engine: owns the particles and the built effects and advances them step by step.
+// Not thread-aware itself; ui/ runs it in a solver thread and publishes its frames.
+#pragma once
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "dem/particles.h"
+#include "engine/effect.h"
+#include "engine/effect_registry.h"
+#include "engine/frame.h"
+#include "scene/scene.h"
+
+namespace bedlab {
+
+class Simulation {
+ public:
+  // Builds particles (initial packing) and the effects the scene calls for.
+  // Throws InputError for an invalid scene or a dt above an effect's stable limit.
+  explicit Simulation(Scene scene);
+  ~Simulation();
+
+  void step();                       // one DEM step
+  void advance_to(double t_s);       // steps until time() >= t_s
+  Frame make_frame() const;
+
+  double time_s() const { return time_; }
+  long long step_count() const { return step_; }
+  double dt_s() const { return dt_; }
+  // Live override of U (GUI slider); nullopt returns to the scene's schedule.
+  void set_inlet_velocity(std::optional<double> u_m_per_s);
+  double inlet_velocity_m_per_s() const;
+
+  const Scene& scene() const { return scene_; }
+  Particles& particles() { return particles_; }
+  const Particles& particles() const { return particles_; }
+  const EffectPlanList& plan() const { return plan_; }
+  const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
+  const std::map<std::string, double>& diagnostics() const { return diagnostics_; }
+  // Restore state from a saved snapshot (checkpoint / resume).
+  void restore(const Particles& p, double time_s, long long step);
+
+ private:
+  void check_finite() const;  // NaN/Inf watchdog: throws NumericalError naming field, particle, time
+  Scene scene_;
+  Particles particles_;
+  EffectPlanList plan_;
+  std::vector<std::unique_ptr<Effect>> effects_;
+  std::map<std::string, double> diagnostics_;
+  std::optional<double> u_override_;
+  double time_ = 0, dt_ = 0;
+  long long step_ = 0;
+  bool rotation_ = true;
+};
+
+}  // namespace bedlab
