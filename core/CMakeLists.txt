@@ -1,8 +1,34 @@
-# bedlab_core: scene, DEM, gas models, engine, I/O. No Qt, no VTK.
-file(GLOB_RECURSE BEDLAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(bedlab_core STATIC ${BEDLAB_CORE_SOURCES})
-target_include_directories(bedlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(bedlab_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(bedlab_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
-target_compile_definitions(bedlab_core PUBLIC BEDLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_compile_options(bedlab_core PRIVATE -Wall -Wextra)
+# The core: scene, DEM, gas models, engine, I/O. No Qt, no VTK.
+# One static library per folder (so a broken file in one area does not stop another area's
+# build); bedlab_core links them all. A new .cpp in a folder needs no edit here.
+function(bedlab_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  set(target bedlab_${name})
+  if(srcs)
+    add_library(${target} STATIC ${srcs})
+    target_compile_options(${target} PRIVATE -Wall -Wextra)
+    target_link_libraries(${target} PUBLIC bedlab_base ${M_DEPS})
+  else()
+    add_library(${target} INTERFACE)
+    target_link_libraries(${target} INTERFACE bedlab_base ${M_DEPS})
+  endif()
+endfunction()
+
+add_library(bedlab_base INTERFACE)
+target_include_directories(bedlab_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bedlab_base INTERFACE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+target_compile_definitions(bedlab_base INTERFACE BEDLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+bedlab_module(scene)                          # scene file, validation, inlet schedule (includes common/)
+bedlab_module(dem DEPS bedlab_scene)          # soft-sphere DEM and its effects
+bedlab_module(io DEPS bedlab_scene)           # HDF5 / XDMF / summary writers and readers
+target_include_directories(bedlab_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(bedlab_io PUBLIC ${HDF5_C_LIBRARIES})
+bedlab_module(cfd DEPS bedlab_scene Eigen3::Eigen)  # CFD-DEM gas model
+bedlab_module(lbm DEPS bedlab_scene)          # LBM-DEM gas model
+bedlab_module(engine DEPS bedlab_dem bedlab_cfd bedlab_lbm bedlab_io)  # effect registry + Simulation
+bedlab_module(runner DEPS bedlab_engine)      # solver thread, frame handoff, command queue
+
+add_library(bedlab_core INTERFACE)
+target_link_libraries(bedlab_core INTERFACE bedlab_engine bedlab_runner)
