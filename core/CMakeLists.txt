@@ -22,9 +22,10 @@ target_compile_definitions(bedlab_base INTERFACE BEDLAB_SOURCE_DIR="${PROJECT_SO
 
 bedlab_module(scene)                          # scene file, validation, inlet schedule (includes common/)
 bedlab_module(dem DEPS bedlab_scene)          # soft-sphere DEM and its effects
-bedlab_module(io DEPS bedlab_scene)           # HDF5 / XDMF / summary writers and readers
-target_include_directories(bedlab_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(bedlab_io PUBLIC ${HDF5_C_LIBRARIES})
+add_library(bedlab_hdf5 INTERFACE)            # the serial HDF5 (not the MPI one libvtk9-dev pulls in)
+target_include_directories(bedlab_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(bedlab_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
+bedlab_module(io DEPS bedlab_scene bedlab_hdf5)  # HDF5 / XDMF / summary writers and readers
 bedlab_module(cfd DEPS bedlab_scene Eigen3::Eigen)  # CFD-DEM gas model
 bedlab_module(lbm DEPS bedlab_scene)          # LBM-DEM gas model
 bedlab_module(engine DEPS bedlab_dem bedlab_cfd bedlab_lbm bedlab_io)  # effect registry + Simulation

@@ -36,7 +36,7 @@ class Simulation {
   const Particles& particles() const { return particles_; }
   const EffectPlanList& plan() const { return plan_; }
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
-  const std::map<std::string, double>& diagnostics() const { return diagnostics_; }
+  const std::map<std::string, double>& diagnostics() const;
   // Restore state from a saved snapshot (checkpoint / resume).
   void restore(const Particles& p, double time_s, long long step);
 
@@ -46,6 +46,7 @@ class Simulation {
   Particles particles_;
   EffectPlanList plan_;
   std::vector<std::unique_ptr<Effect>> effects_;
+  std::unique_ptr<World> world_;  // handed to the effects every step; holds their diagnostics
   std::map<std::string, double> diagnostics_;
   std::optional<double> u_override_;
   double time_ = 0, dt_ = 0;

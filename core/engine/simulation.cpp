@@ -1,0 +1,133 @@
+#include "engine/simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "common/errors.h"
+#include "dem/integrator.h"
+#include "engine/initial_state.h"
+
+namespace bedlab {
+
+Simulation::Simulation(Scene scene) : scene_(std::move(scene)) {
+  dt_ = time_step_s(scene_);
+  load_initial_particles(scene_, particles_);
+  if (!scene_.effects.dem)  // fixed bed: particles keep their place, forces are still computed
+    for (std::size_t i = 0; i < particles_.size(); ++i) particles_.inv_mass[i] = particles_.inv_inertia[i] = 0;
+  plan_ = plan_effects(scene_);
+  effects_ = build_effects(scene_, plan_);
+  rotation_ = plan_has(plan_, "rotation");
+  for (const auto& e : effects_) {
+    double limit = e->max_stable_dt_s();
+    if (dt_ > limit) {
+      std::ostringstream m;
+      m << "= " << dt_ << " s is above the stable limit " << limit << " s of effect \"" << e->name()
+        << "\"; use run.dt_s <= " << limit << " (or a smaller run.dt_fraction_of_collision_time)";
+      throw InputError("run.dt_s", m.str());
+    }
+  }
+  world_ = std::make_unique<World>(World{scene_, particles_});
+  world_->dt_s = dt_;
+  world_->inlet_velocity_m_per_s = inlet_velocity_m_per_s();
+  for (auto& e : effects_) e->setup(*world_);
+}
+
+Simulation::~Simulation() = default;
+
+const std::map<std::string, double>& Simulation::diagnostics() const { return world_->diagnostics; }
+
+void Simulation::set_inlet_velocity(std::optional<double> u) {
+  if (u && (!std::isfinite(*u) || *u < 0 || *u > 20))
+    throw InputError("inlet_velocity_m_per_s", "must be in [0, 20] m/s");
+  u_override_ = u;
+}
+
+double Simulation::inlet_velocity_m_per_s() const {
+  return u_override_ ? *u_override_ : scene_.gas.inlet.at(time_);
+}
+
+void Simulation::step() {
+  using clock = std::chrono::steady_clock;
+  World& w = *world_;
+  w.time_s = time_;
+  w.step = step_;
+  w.dt_s = dt_;
+  w.inlet_velocity_m_per_s = inlet_velocity_m_per_s();
+  dem::kick_drift(particles_, dt_, rotation_);
+  dem::zero_forces(particles_);
+  for (auto& e : effects_) {
+    auto t0 = clock::now();
+    e->add_forces(w);
+    e->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+  }
+  dem::kick(particles_, dt_, rotation_);
+  for (auto& e : effects_) e->end_step(w);
+  ++step_;
+  time_ = step_ * dt_;  // no accumulated round-off: time is exactly step * dt
+  check_finite();
+}
+
+void Simulation::advance_to(double t_s) {
+  while (time_ < t_s - 0.5 * dt_) step();
+}
+
+void Simulation::check_finite() const {
+  const auto& p = particles_;
+  double sum = 0;
+  for (std::size_t i = 0; i < p.n_local; ++i)
+    sum += p.pos[i].x + p.pos[i].y + p.pos[i].z + p.vel[i].x + p.vel[i].y + p.vel[i].z;
+  if (std::isfinite(sum)) return;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    const char* field = nullptr;
+    const Vec3 *x = &p.pos[i], *v = &p.vel[i];
+    if (!std::isfinite(x->x + x->y + x->z)) field = "particle position";
+    else if (!std::isfinite(v->x + v->y + v->z)) field = "particle velocity";
+    if (field) {
+      std::ostringstream m;
+      m << "non-finite " << field << " of particle id " << p.id[i] << " at t = " << time_ << " s (step " << step_
+        << "); last position (" << x->x << ", " << x->y << ", " << x->z << ") m";
+      throw NumericalError(m.str());
+    }
+  }
+  // The sum overflowed although every value is finite: huge but finite values are a blow-up too.
+  throw NumericalError("particle state overflowed (|x| or |v| ~ 1e308) at t = " + std::to_string(time_) + " s");
+}
+
+void Simulation::restore(const Particles& p, double time_s, long long step) {
+  particles_ = p;
+  time_ = time_s;
+  step_ = step;
+  for (auto& e : effects_) e->setup(*world_);
+}
+
+Frame Simulation::make_frame() const {
+  Frame f;
+  f.time_s = time_;
+  f.step = step_;
+  f.inlet_velocity_m_per_s = inlet_velocity_m_per_s();
+  f.method = scene_.gas.model == "cfd" ? "cfd-dem" : scene_.gas.model == "lbm" ? "lbm-dem" : "dem";
+  f.box = scene_.box_m;
+  const auto& p = particles_;
+  std::size_t n = p.n_local;
+  f.pos.resize(3 * n);
+  f.vel.resize(3 * n);
+  f.omega.resize(3 * n);
+  f.diameter.resize(n);
+  f.id.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      f.pos[3 * i + c] = static_cast<float>(p.pos[i][c]);
+      f.vel[3 * i + c] = static_cast<float>(p.vel[i][c]);
+      f.omega[3 * i + c] = static_cast<float>(p.omega[i][c]);
+    }
+    f.diameter[i] = static_cast<float>(2 * p.radius[i]);
+    f.id[i] = p.id[i];
+  }
+  f.diagnostics = world_->diagnostics;
+  for (const auto& [k, v] : particle_diagnostics(scene_, particles_)) f.diagnostics[k] = v;
+  for (const auto& e : effects_) e->fill_frame(f);
+  return f;
+}
+
+}  // namespace bedlab

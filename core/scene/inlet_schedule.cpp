@@ -1,0 +1,83 @@
+#include "scene/inlet_schedule.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene/fields.h"
+
+namespace bedlab {
+
+namespace {
+// Sweep levels 0, s, 2s, ..., max, ..., s, 0 (the seed's Figure 1: 0 -> 0.45 -> 0 in 0.03 steps).
+std::vector<double> sweep_levels(double max, double step) {
+  std::vector<double> up;
+  int n = static_cast<int>(std::floor(max / step + 1e-9));
+  for (int k = 0; k <= n; ++k) up.push_back(k * step);
+  std::vector<double> all = up;
+  for (int k = n - 1; k >= 0; --k) all.push_back(up[k]);
+  return all;
+}
+}  // namespace
+
+double InletSchedule::at(double t) const {
+  if (kind == "constant") return velocity_m_per_s;
+  if (kind == "steps") {
+    double u = velocities_m_per_s.front();
+    for (std::size_t k = 0; k < times_s.size(); ++k)
+      if (t >= times_s[k]) u = velocities_m_per_s[k];
+    return u;
+  }
+  auto lv = sweep_levels(sweep_max_m_per_s, sweep_step_m_per_s);
+  std::size_t k = static_cast<std::size_t>(std::max(0.0, std::floor(t / sweep_hold_s)));
+  return lv[std::min(k, lv.size() - 1)];
+}
+
+double InletSchedule::end_time_s() const {
+  if (kind == "constant") return 0;
+  if (kind == "steps") return times_s.back();
+  return sweep_levels(sweep_max_m_per_s, sweep_step_m_per_s).size() * sweep_hold_s;
+}
+
+std::vector<InletSchedule::Plateau> InletSchedule::plateaus(double run_end_s) const {
+  std::vector<Plateau> out;
+  if (kind == "constant") {
+    out.push_back({0, run_end_s, velocity_m_per_s});
+  } else if (kind == "steps") {
+    for (std::size_t k = 0; k < times_s.size(); ++k) {
+      double end = k + 1 < times_s.size() ? times_s[k + 1] : run_end_s;
+      if (times_s[k] < run_end_s) out.push_back({times_s[k], std::min(end, run_end_s), velocities_m_per_s[k]});
+    }
+  } else {
+    auto lv = sweep_levels(sweep_max_m_per_s, sweep_step_m_per_s);
+    for (std::size_t k = 0; k < lv.size(); ++k) {
+      double s = k * sweep_hold_s, e = (k + 1) * sweep_hold_s;
+      if (s < run_end_s) out.push_back({s, std::min(e, run_end_s), lv[k]});
+    }
+  }
+  return out;
+}
+
+InletSchedule parse_inlet_schedule(Fields& f) {
+  InletSchedule s;
+  s.kind = f.choice("kind", {"constant", "steps", "sweep"}, std::string("constant"));
+  constexpr double kMaxU = 20.0;  // m/s: far above any bed of this kind; LBM/CFD check their own limits
+  if (s.kind == "constant") {
+    s.velocity_m_per_s = f.number("velocity_m_per_s", 0, kMaxU, 0.0);
+  } else if (s.kind == "steps") {
+    s.times_s = f.numbers("times_s", 0, 1e6, 1);
+    s.velocities_m_per_s = f.numbers("velocities_m_per_s", 0, kMaxU, 1);
+    if (s.times_s.size() != s.velocities_m_per_s.size())
+      f.fail("velocities_m_per_s", "must have as many entries as times_s (" + std::to_string(s.times_s.size()) + ")");
+    if (s.times_s.front() != 0) f.fail("times_s", "must start at 0");
+    for (std::size_t k = 1; k < s.times_s.size(); ++k)
+      if (s.times_s[k] <= s.times_s[k - 1]) f.fail("times_s", "must be strictly increasing");
+  } else {
+    s.sweep_max_m_per_s = f.number("max_velocity_m_per_s", 0, kMaxU, 0.45, true);
+    s.sweep_step_m_per_s = f.number("step_m_per_s", 0, s.sweep_max_m_per_s, 0.03, true);
+    s.sweep_hold_s = f.number("hold_s", 0, 1e4, 0.1, true);
+  }
+  f.finish();
+  return s;
+}
+
+}  // namespace bedlab
