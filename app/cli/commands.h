@@ -1,0 +1,14 @@
+// The subcommands of bedlab-cli. Each returns the process exit status (see common/errors.h).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace bedlab::cli {
+
+using ArgList = std::vector<std::string>;
+int cmd_run(const ArgList& args);
+int cmd_scene(const ArgList& args);
+int cmd_bench(const ArgList& args);
+int cmd_render(const ArgList& args);
+
+}  // namespace bedlab::cli

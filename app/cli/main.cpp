@@ -1,0 +1,48 @@
+// bedlab-cli: headless front end. Subcommands: run, scene check|explain, bench dem, render.
+// Exit status: 0 success, 2 bad input (message on stderr names the field), 3 numerical failure.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "commands.h"
+#include "common/errors.h"
+
+namespace {
+const char* kUsage =
+    "usage: bedlab-cli <command> [options]\n"
+    "commands:\n"
+    "  run SCENE [--set path.to.key=value ...] [--out DIR] [--threads N] [--png-every DT]\n"
+    "            run a scene headless; writes HDF5 snapshots, timeseries.csv, PNGs, summary.json\n"
+    "  scene check SCENE      validate a scene file\n"
+    "  scene explain SCENE    list the effects built for the scene, why, and their cost per step\n"
+    "  bench dem [--threads N] [--steps N]   DEM particle-steps/s on the Table 1 bed\n"
+    "  render FILE.h5 [--time T] [--out PNG] render a saved snapshot headless\n"
+    "Each command takes --help.\n";
+}
+
+int main(int argc, char** argv) {
+  using namespace bedlab;
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? kExitBadInput : kExitOk;
+  }
+  std::string cmd = argv[1];
+  cli::ArgList rest(argv + 2, argv + argc);
+  try {
+    if (cmd == "run") return cli::cmd_run(rest);
+    if (cmd == "scene") return cli::cmd_scene(rest);
+    if (cmd == "bench") return cli::cmd_bench(rest);
+    if (cmd == "render") return cli::cmd_render(rest);
+    std::fprintf(stderr, "bedlab-cli: unknown command \"%s\"\n%s", cmd.c_str(), kUsage);
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "bedlab-cli %s: error: %s\n", cmd.c_str(), e.what());
+    return kExitBadInput;
+  } catch (const NumericalError& e) {
+    std::fprintf(stderr, "bedlab-cli %s: numerical failure: %s\n", cmd.c_str(), e.what());
+    return kExitNumerical;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bedlab-cli %s: error: %s\n", cmd.c_str(), e.what());
+    return 1;
+  }
+}

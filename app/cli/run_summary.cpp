@@ -1,0 +1,44 @@
+#include "run_summary.h"
+
+#include <omp.h>
+
+namespace bedlab::cli {
+
+Json run_summary(const Simulation& sim, const RunRecorder& rec, double wall_s, const std::string& failure) {
+  Json j;
+  j["status"] = failure.empty() ? "ok" : "numerical_failure";
+  if (!failure.empty()) j["failure"] = failure;
+  j["scene"] = sim.scene().source;
+  Json effects = Json::array();
+  for (const auto& p : sim.plan()) effects.push_back({{"name", p.name}, {"built", p.built}, {"why", p.why}});
+  j["effects"] = effects;
+  long long steps = sim.step_count();
+  Json cost = Json::object();
+  double accounted = 0;
+  for (const auto& e : sim.effects()) {
+    cost[e->name()] = {{"wall_s", e->wall_seconds}, {"ms_per_step", steps ? 1e3 * e->wall_seconds / steps : 0.0}};
+    accounted += e->wall_seconds;
+  }
+  cost["integration_and_output"] = {{"wall_s", wall_s - accounted}};
+  j["cost_per_effect"] = cost;
+  j["sim_time_s"] = sim.time_s();
+  j["wall_time_s"] = wall_s;
+  j["steps"] = steps;
+  j["dt_s"] = sim.dt_s();
+  j["threads"] = omp_get_max_threads();
+  j["sim_s_per_wall_s"] = wall_s > 0 ? sim.time_s() / wall_s : 0.0;
+  j["particle_steps_per_s"] = wall_s > 0 ? steps * double(sim.particles().n_local) / wall_s : 0.0;
+  Json fig = rec.summary();
+  // Final-state figures (bed height and void fraction at the end of the run).
+  if (!rec.samples().empty())
+    for (const char* k : {"bed_height_m", "bed_void_fraction", "kinetic_energy_J"})
+      if (rec.samples().back().values.count(k)) fig[std::string("final_") + k] = rec.samples().back().values.at(k);
+  for (auto it = fig.begin(); it != fig.end(); ++it) j[it.key()] = it.value();
+  if (!rec.samples().empty()) {
+    for (const char* k : {"bed_height_m", "bed_void_fraction"})
+      if (rec.samples().back().values.count(k)) j[k] = rec.samples().back().values.at(k);
+  }
+  return j;
+}
+
+}  // namespace bedlab::cli

@@ -1,0 +1,12 @@
+// summary.json of a run: resolved scene, effects built (and why), times, cost per effect, figures.
+#pragma once
+#include <string>
+
+#include "engine/run_recorder.h"
+#include "engine/simulation.h"
+
+namespace bedlab::cli {
+
+Json run_summary(const Simulation& sim, const RunRecorder& rec, double wall_s, const std::string& failure);
+
+}  // namespace bedlab::cli
