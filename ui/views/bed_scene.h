@@ -1,0 +1,65 @@
+// The scene both hosts draw: a 3-D particle view (splats, box outline, optional gas plane,
+// overlay text) and a 2-D gas-slice view (the gas plane with the particles it cuts), each in
+// its own vtkRenderer. The host owns the render window and calls attach() + update().
+#pragma once
+#include <string>
+
+#include <vtkNew.h>
+
+#include "engine/frame.h"
+#include "views/particle_layer.h"
+#include "views/slice_layer.h"
+#include "views/view_options.h"
+
+class vtkActor;
+class vtkCamera;
+class vtkOutlineSource;
+class vtkRenderWindow;
+class vtkRenderer;
+class vtkTextActor;
+
+namespace bedlab::views {
+
+class BedScene {
+ public:
+  BedScene();
+  ~BedScene();
+  BedScene(const BedScene&) = delete;
+  BedScene& operator=(const BedScene&) = delete;
+
+  // Adds the renderers that `layout` shows to `win` (side by side: 3-D left, slice right).
+  void attach(vtkRenderWindow* win, Layout layout);
+  vtkRenderer* particle_renderer() { return ren3d_; }
+  vtkRenderer* slice_renderer() { return ren2d_; }
+
+  // Refresh every layer from `f`. The 3-D camera is reset to o.camera when the preset or the
+  // box changes (so the mouse camera survives ordinary frame updates).
+  void update(const Frame& f, const ViewOptions& o);
+  void apply_camera(CameraPreset p);
+  // One more overlay line in the 3-D view (e.g. the GUI's "replay" marker); empty: none.
+  void set_extra_text(const std::string& s) { extra_text_ = s; }
+  const std::string& overlay_text() const { return overlay_; }
+  std::size_t particles_drawn() const { return p3d_.drawn(); }
+  bool slice_visible() const { return s2d_.visible(); }
+
+ private:
+  void update_overlays(const Frame& f, const GasSlice* s, const ViewOptions& o);
+  void update_slice_camera(const Frame& f, const GasSlice* s);
+
+  vtkNew<vtkRenderer> ren3d_, ren2d_;
+  ParticleLayer p3d_, p2d_;
+  SliceLayer s3d_, s2d_;
+  vtkNew<vtkOutlineSource> outline_;
+  vtkNew<vtkActor> outline3d_, outline2d_;
+  vtkNew<vtkTextActor> text3d_, text2d_, empty2d_;
+  Vec3 box_{-1, -1, -1};
+  CameraPreset camera_ = CameraPreset::Iso;
+  bool camera_set_ = false;
+  int slice_axis_ = -1;
+  std::string extra_text_, overlay_;
+};
+
+// Camera pose of a preset around the box (0..box), vertical = y: returns position, focal point.
+void camera_pose(const Vec3& box, CameraPreset p, Vec3& position, Vec3& focal);
+
+}  // namespace bedlab::views

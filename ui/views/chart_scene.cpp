@@ -1,0 +1,77 @@
+#include "views/chart_scene.h"
+
+#include <vtkAxis.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotPoints.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include "views/style.h"
+
+namespace bedlab::views {
+
+std::array<unsigned char, 3> series_colour(int i) {
+  static const std::array<std::array<unsigned char, 3>, 6> k{
+      {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40}, {148, 103, 189}, {140, 86, 75}}};
+  return k[std::size_t(i) % k.size()];
+}
+
+ChartScene::ChartScene() {
+  renderer_->SetBackground(1, 1, 1);
+  actor_->GetScene()->AddItem(chart_);
+  renderer_->AddActor(actor_);
+  use_project_font(chart_->GetTitleProperties(), 16, true);
+  for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+    vtkAxis* axis = chart_->GetAxis(a);
+    use_project_font(axis->GetTitleProperties(), 14);
+    use_project_font(axis->GetLabelProperties(), 12);
+    axis->GetTitleProperties()->SetBold(false);
+  }
+  use_project_font(chart_->GetLegend()->GetLabelProperties(), 12);
+  chart_->SetShowLegend(true);
+}
+
+ChartScene::~ChartScene() = default;
+
+int ChartScene::plot_count() const { return int(chart_->GetNumberOfPlots()); }
+
+void ChartScene::set(const std::vector<Series>& series, const ChartLabels& labels) {
+  chart_->ClearPlots();
+  chart_->SetTitle(labels.title);
+  chart_->GetAxis(vtkAxis::BOTTOM)->SetTitle(labels.x);
+  chart_->GetAxis(vtkAxis::LEFT)->SetTitle(labels.y);
+  for (const Series& s : series) {
+    const std::size_t n = std::min(s.x.size(), s.y.size());
+    if (n < 1) continue;
+    vtkNew<vtkTable> table;
+    vtkNew<vtkDoubleArray> x, y;
+    x->SetName("x");
+    y->SetName(s.name.empty() ? "y" : s.name.c_str());
+    x->SetNumberOfTuples(vtkIdType(n));
+    y->SetNumberOfTuples(vtkIdType(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      x->SetValue(vtkIdType(i), s.x[i]);
+      y->SetValue(vtkIdType(i), s.y[i]);
+    }
+    table->AddColumn(x);
+    table->AddColumn(y);
+    vtkPlot* plot = chart_->AddPlot(s.points ? vtkChart::POINTS : vtkChart::LINE);
+    plot->SetInputData(table, 0, 1);
+    plot->SetColor(s.rgb[0], s.rgb[1], s.rgb[2], 255);
+    plot->SetWidth(s.points ? 1.0f : 2.0f);
+    if (s.points) static_cast<vtkPlotPoints*>(plot)->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+  }
+  chart_->SetShowLegend(series.size() > 1);
+  chart_->RecalculateBounds();
+  for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) chart_->GetAxis(a)->SetBehavior(vtkAxis::AUTO);
+  chart_->Update();
+}
+
+}  // namespace bedlab::views

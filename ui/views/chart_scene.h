@@ -1,0 +1,45 @@
+// An x-y line/point chart (vtkChartXY in a vtkContextActor) for pressure drop vs time or vs U,
+// and Ergun-curve comparisons. Lives in a vtkRenderer the host provides.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include <vtkNew.h>
+
+class vtkChartXY;
+class vtkContextActor;
+class vtkRenderer;
+
+namespace bedlab::views {
+
+struct Series {
+  std::string name;
+  std::vector<double> x, y;
+  std::array<unsigned char, 3> rgb{31, 119, 180};
+  bool points = false;  // markers instead of a line (measurements against a curve)
+};
+
+struct ChartLabels {
+  std::string title, x, y;
+};
+
+class ChartScene {
+ public:
+  ChartScene();
+  ~ChartScene();
+  vtkRenderer* renderer() { return renderer_; }
+  // Replace all plots. Series with fewer than 1 point are skipped; axes rescale to the data.
+  void set(const std::vector<Series>& series, const ChartLabels& labels);
+  int plot_count() const;
+
+ private:
+  vtkNew<vtkRenderer> renderer_;
+  vtkNew<vtkContextActor> actor_;
+  vtkNew<vtkChartXY> chart_;
+};
+
+// A palette of distinct series colours (matplotlib tab10).
+std::array<unsigned char, 3> series_colour(int i);
+
+}  // namespace bedlab::views

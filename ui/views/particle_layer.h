@@ -1,0 +1,50 @@
+// Particles as sphere splats (vtkPointGaussianMapper + a sphere splat shader, radius array =
+// true radius), coloured by a chosen quantity, with a scalar bar.
+#pragma once
+#include <vtkNew.h>
+
+#include "engine/frame.h"
+#include "views/view_options.h"
+
+class vtkActor;
+class vtkDoubleArray;
+class vtkFloatArray;
+class vtkLookupTable;
+class vtkPointGaussianMapper;
+class vtkPoints;
+class vtkPolyData;
+class vtkRenderer;
+class vtkScalarBarActor;
+
+namespace bedlab::views {
+
+class ParticleLayer {
+ public:
+  ParticleLayer();
+  ~ParticleLayer();
+  void add_to(vtkRenderer* r, bool with_scalar_bar);
+  // Draw the particles of `f` listed in `which` (see visible_particles).
+  void update(const Frame& f, const std::vector<std::size_t>& which, const ViewOptions& o);
+  // Draw every splat in one colour (rgb in 0..1) instead of by value; negative r: by value.
+  void set_solid_colour(double r, double g, double b);
+  vtkScalarBarActor* scalar_bar() { return bar_; }
+  vtkActor* actor() { return actor_; }
+  std::size_t drawn() const { return drawn_; }
+
+ private:
+  vtkNew<vtkPoints> points_;
+  vtkNew<vtkFloatArray> radius_;
+  vtkNew<vtkFloatArray> value_;
+  vtkNew<vtkPolyData> poly_;
+  vtkNew<vtkPointGaussianMapper> mapper_;
+  vtkNew<vtkActor> actor_;
+  vtkNew<vtkLookupTable> lut_;
+  vtkNew<vtkScalarBarActor> bar_;
+  vtkNew<vtkDoubleArray> stripe_labels_;
+  std::size_t drawn_ = 0;
+};
+
+// The fragment code for a shaded sphere inside each splat (discards outside radius 1).
+const char* sphere_splat_shader();
+
+}  // namespace bedlab::views

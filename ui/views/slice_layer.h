@@ -1,0 +1,41 @@
+// A gas slice (Frame::slice or one resampled from Frame::field) drawn as an image placed on
+// its plane in world coordinates, coloured by a gas quantity, with its own scalar bar.
+#pragma once
+#include <vtkNew.h>
+
+#include "engine/frame.h"
+#include "views/view_options.h"
+
+class vtkFloatArray;
+class vtkImageActor;
+class vtkImageData;
+class vtkLookupTable;
+class vtkMatrix4x4;
+class vtkRenderer;
+class vtkScalarBarActor;
+
+namespace bedlab::views {
+
+class SliceLayer {
+ public:
+  SliceLayer();
+  ~SliceLayer();
+  void add_to(vtkRenderer* r, bool with_scalar_bar);
+  // Shows `s` (hides the layer when null or when the field is missing). The plane is drawn
+  // `depth_offset_m` behind its position along the normal (the 2-D view puts it behind the
+  // particles that the plane cuts).
+  void update(const GasSlice* s, const ViewOptions& o, double depth_offset_m = 0);
+  bool visible() const { return visible_; }
+  vtkScalarBarActor* scalar_bar() { return bar_; }
+
+ private:
+  vtkNew<vtkImageData> image_;
+  vtkNew<vtkFloatArray> values_;
+  vtkNew<vtkImageActor> actor_;
+  vtkNew<vtkMatrix4x4> placement_;
+  vtkNew<vtkLookupTable> lut_;
+  vtkNew<vtkScalarBarActor> bar_;
+  bool visible_ = false;
+};
+
+}  // namespace bedlab::views
