@@ -1,0 +1,213 @@
+#include "cfd/cfd_gas_effect.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "common/errors.h"
+#include "scene/scene.h"
+
+namespace bedlab::cfd {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double schedule_max(const InletSchedule& in) {
+  double u = std::abs(in.velocity_m_per_s);
+  if (in.kind == "steps")
+    for (double v : in.velocities_m_per_s) u = std::max(u, std::abs(v));
+  if (in.kind == "sweep") u = std::max(u, in.sweep_max_m_per_s);
+  return u;
+}
+}  // namespace
+
+Grid make_grid(const Scene& scene, const CfdParams& params) {
+  Grid g;
+  const double d = scene.particles.diameter_m;
+  const double dmax = d * (scene.particles.sizes.kind == "mono" ? 1.0 : scene.particles.sizes.max_factor);
+  const char* field = params.cells[0] > 0 ? "gas.cfd.cells" : "gas.cfd.cell_size_diameters";
+  for (int a = 0; a < 3; ++a) {
+    const double L = scene.box_m[a];
+    g.n[a] = params.cells[a] > 0 ? params.cells[a]
+                                 : std::max(1, static_cast<int>(std::floor(L / (params.cell_size_diameters * d) + 1e-9)));
+    g.h[a] = L / g.n[a];
+    if (g.h[a] < dmax) {
+      std::ostringstream m;
+      m << "gives cells of " << g.h[a] << " m along axis " << a << ", smaller than the largest particle (" << dmax
+        << " m); CFD-DEM cells must hold whole particles (use at most " << static_cast<int>(L / dmax) << " cells)";
+      throw InputError(field, m.str());
+    }
+  }
+  if (g.n[1] < 2)
+    throw InputError(field, "gives " + std::to_string(g.n[1]) + " cell in y; at least 2 are needed");
+  return g;
+}
+
+CfdGasEffect::CfdGasEffect(const Scene& scene, CfdParams params, std::unique_ptr<DragLaw> drag)
+    : params_(std::move(params)),
+      box_(scene.box_m),
+      u_schedule_max_(schedule_max(scene.gas.inlet)),
+      drag_(std::move(drag)),
+      mapping_(mapping_from_name(params_.mapping)),
+      grid_(make_grid(scene, params_)),
+      solver_(grid_, scene.gas.density_kg_per_m3, scene.gas.viscosity_Pa_s, params_.simple),
+      coupling_(scene.gas.density_kg_per_m3, scene.gas.viscosity_Pa_s, scene.gravity_m_per_s2, scene.effects.gravity) {
+  rho_ = scene.gas.density_kg_per_m3;
+  mu_ = scene.gas.viscosity_Pa_s;
+  state_.resize(grid_);
+}
+
+double CfdGasEffect::max_stable_dt_s() const { return params_.fluid_dt_s > 0 ? params_.fluid_dt_s : 1e300; }
+
+void CfdGasEffect::resolve_time_step(const World& w) {
+  const double dt = w.dt_s;
+  if (!(dt > 0)) throw InputError("run.dt_s", "gas:cfd needs a positive DEM time step");
+  if (params_.fluid_dt_s > 0)
+    substeps_ = std::max(1LL, std::llround(params_.fluid_dt_s / dt));
+  else if (params_.dem_substeps > 0)
+    substeps_ = params_.dem_substeps;
+  else
+    substeps_ = std::max(1, static_cast<int>(std::floor(kDefaultFluidDt_s / dt + 1e-9)));
+  fluid_dt_ = substeps_ * dt;
+}
+
+// Two limits of the explicit, held-force coupling with the implicit gas:
+//  - Courant number (U_max / eps_min) dt_f / h_min <= 1: the gas and the void fraction field
+//    move less than a cell per fluid step (the implicit gas is stable beyond, but the lagged
+//    void fraction and drag are not accurate).
+//  - dt_f <= 0.1 tau_p, tau_p = m / beta_p at eps_min and Re = 0 for the smallest free particle:
+//    forces held over dt_f are explicit in the particle velocity (stable below 2 tau_p).
+// The default dt_f (<= 1e-4 s) gives 0.06 and ~1e-3 of these limits for Table 1.
+void CfdGasEffect::check_stability(const World& w) const {
+  const char* field = params_.dem_substeps > 0 ? "gas.cfd.dem_substeps" : "gas.cfd.fluid_dt_s";
+  const double u_max = std::max(u_schedule_max_, std::abs(w.inlet_velocity_m_per_s));
+  const double h_min = *std::min_element(grid_.h.begin(), grid_.h.end());
+  const double courant = u_max / params_.min_void_fraction * fluid_dt_ / h_min;
+  if (courant > 1.0) {
+    std::ostringstream m;
+    m << "gives a fluid step of " << fluid_dt_ << " s with Courant number " << courant << " > 1 at U = " << u_max
+      << " m/s; use a fluid step <= " << h_min * params_.min_void_fraction / std::max(u_max, 1e-12) << " s";
+    throw InputError(field, m.str());
+  }
+  const Particles& p = w.particles;
+  double tau_min = 1e300;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    if (p.inv_mass[i] <= 0) continue;
+    DragInput in;
+    in.eps = params_.min_void_fraction;
+    in.d = 2 * p.radius[i];
+    in.rho = rho_;
+    in.mu = mu_;
+    in.d_mean = in.d;
+    tau_min = std::min(tau_min, p.mass[i] / drag_->coefficient(in));
+  }
+  if (fluid_dt_ > 0.1 * tau_min) {
+    std::ostringstream m;
+    m << "gives a fluid step of " << fluid_dt_ << " s, above 0.1 of the particle drag relaxation time " << tau_min
+      << " s; use a fluid step <= " << 0.1 * tau_min << " s";
+    throw InputError(field, m.str());
+  }
+}
+
+void CfdGasEffect::setup(World& w) {
+  resolve_time_step(w);
+  const Particles& p = w.particles;
+  double d2 = 0, d3 = 0, dmax = 0;
+  for (std::size_t i = 0; i < p.n_local; ++i) {
+    const double d = 2 * p.radius[i];
+    d2 += d * d;
+    d3 += d * d * d;
+    dmax = std::max(dmax, d);
+  }
+  for (int a = 0; a < 3; ++a)
+    if (grid_.h[a] < dmax)
+      throw InputError(params_.cells[0] > 0 ? "gas.cfd.cells" : "gas.cfd.cell_size_diameters",
+                       "gives cells smaller than the largest particle (" + format_number(dmax) + " m)");
+  coupling_.set_mean_diameter(d2 > 0 ? d3 / d2 : 0.0);
+  check_stability(w);
+  state_.resize(grid_);
+  clamped_ = coupling_.map(mapping_, params_.min_void_fraction, p, state_);
+  state_.eps_old = state_.eps;
+  // Start from plug flow eps v = U (the first fluid step finds the pressure).
+  const double U = w.inlet_velocity_m_per_s;
+  for (int f = 0; f < grid_.faces(1); ++f) state_.vel[1][f] = U / state_.face_eps(1, f);
+  state_.inlet_superficial_m_per_s = U;
+  forces_.assign(p.n_local, Vec3{});
+  calls_ = 0;
+}
+
+void CfdGasEffect::fluid_step(World& w) {
+  const Particles& p = w.particles;
+  auto t0 = Clock::now();
+  std::swap(state_.eps_old, state_.eps);
+  clamped_ = coupling_.map(mapping_, params_.min_void_fraction, p, state_);
+  coupling_.drag_sources(*drag_, p, state_);
+  coupling_wall_s_ += seconds_since(t0);
+  t0 = Clock::now();
+  state_.inlet_superficial_m_per_s = w.inlet_velocity_m_per_s;
+  report_ = solver_.step(state_, fluid_dt_);
+  gas_wall_s_ += seconds_since(t0);
+  t0 = Clock::now();
+  sums_ = coupling_.particle_forces(*drag_, p, state_, forces_);
+  const Vec3 tot = sums_.drag + sums_.pressure;
+  if (!std::isfinite(tot.x + tot.y + tot.z)) {
+    std::ostringstream m;
+    m << "gas:cfd: non-finite fluid force on the particles at t = " << w.time_s << " s (step " << w.step << ")";
+    throw NumericalError(m.str());
+  }
+  coupling_wall_s_ += seconds_since(t0);
+}
+
+void CfdGasEffect::add_forces(World& w) {
+  Particles& p = w.particles;
+  if (calls_ % substeps_ == 0 || forces_.size() != p.n_local) fluid_step(w);
+  for (std::size_t i = 0; i < p.n_local; ++i) p.force[i] += forces_[i];
+  write_diagnostics(w);
+  ++calls_;
+}
+
+double CfdGasEffect::pressure_drop_Pa() const {
+  const Grid& g = grid_;
+  double sum = 0;
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int i = 0; i < g.n[0]; ++i) {
+      const double p0 = state_.p[g.cell(i, 0, k)], p1 = state_.p[g.cell(i, 1, k)];
+      sum += p0 + 0.5 * (p0 - p1);  // linear extrapolation to y = 0
+    }
+  return sum / (g.n[0] * g.n[2]) - 0.0;  // outlet pressure is 0
+}
+
+std::vector<double> CfdGasEffect::mass_imbalance_kg_per_s() const {
+  std::vector<double> r;
+  solver_.mass_imbalance(state_, fluid_dt_, r);
+  return r;
+}
+
+void CfdGasEffect::write_diagnostics(World& w) const {
+  auto& d = w.diagnostics;
+  d["pressure_drop_Pa"] = pressure_drop_Pa();
+  d["fluid_force_per_area_Pa"] = (sums_.drag.y + sums_.pressure.y) / (box_.x * box_.z);
+  double e = 0;
+  int n = 0;
+  for (double x : state_.eps)
+    if (x < 1.0 - 1e-12) {
+      e += x;
+      ++n;
+    }
+  d["mean_void_fraction"] = n ? e / n : 1.0;
+  d["gas_simple_iterations"] = report_.iterations;
+  d["gas_simple_converged"] = report_.converged ? 1 : 0;
+  d["gas_mass_residual"] = report_.residual_corrected;
+  d["gas_clamped_cells"] = clamped_;
+  double umax = 0;
+  for (int a = 0; a < 3; ++a)
+    for (double u : state_.vel[a]) umax = std::max(umax, std::abs(u) / grid_.h[a]);
+  d["gas_courant"] = umax * fluid_dt_;
+  d["gas_fluid_dt_s"] = fluid_dt_;
+  d["gas_solver_wall_s"] = gas_wall_s_;
+  d["gas_coupling_wall_s"] = coupling_wall_s_;
+}
+
+}  // namespace bedlab::cfd

@@ -1,0 +1,88 @@
+// The "gas:cfd" effect: the CFD-DEM gas of the seed paper (Tsuji et al. 1993 with the
+// Anderson & Jackson model A equations, SIMPLE on a staggered grid, Beetstra drag by default).
+//
+// Coupling (add_forces, every DEM step): on every k-th call (k = dem_substeps) it maps the
+// particles to the cell void fraction, linearises their drag, advances the gas one implicit
+// fluid step dt_f = k * dt_DEM (SIMPLE to tolerance; continuity includes d(eps)/dt) and
+// computes the fluid force on each particle; those forces are held and added on all k DEM
+// steps of the fluid step. Frozen particles (inv_mass 0) get forces too, so a fixed bed's
+// pressure drop is measurable.
+//
+// Diagnostics (world.diagnostics):
+//   pressure_drop_Pa         p(y = 0) - p(top): cross-section mean of the bottom-row pressure
+//                            extrapolated linearly to the inlet plane, minus the outlet pressure
+//                            (0); dynamic pressure (gas hydrostatic head removed).
+//   fluid_force_per_area_Pa  sum over particles of the vertical drag + pressure-gradient force
+//                            (hydrostatic buoyancy excluded) / (box width * thickness); equals
+//                            (bed weight - buoyancy) / area in a fluidised bed.
+//   mean_void_fraction       mean void fraction of the cells that hold particle volume.
+//   gas_simple_iterations, gas_simple_converged (0/1), gas_mass_residual (max relative cell
+//   imbalance after the last correction), gas_clamped_cells, gas_courant, gas_fluid_dt_s,
+//   gas_solver_wall_s, gas_coupling_wall_s (accumulated wall time of the gas and the coupling).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "cfd/cfd_params.h"
+#include "cfd/coupling.h"
+#include "cfd/drag_law.h"
+#include "cfd/gas_state.h"
+#include "cfd/simple_solver.h"
+#include "engine/effect.h"
+
+namespace bedlab::cfd {
+
+// Cells per axis from gas.cfd (explicit cells, or floor(L / (cell_size_diameters d))); checks
+// that cells hold at least one largest particle and that ny >= 2. Throws InputError.
+Grid make_grid(const Scene& scene, const CfdParams& params);
+
+class CfdGasEffect : public Effect {
+ public:
+  CfdGasEffect(const Scene& scene, CfdParams params, std::unique_ptr<DragLaw> drag);
+  std::string name() const override { return "gas:cfd"; }
+  void setup(World& w) override;
+  void add_forces(World& w) override;
+  void fill_frame(Frame& f) const override;
+  // With gas.cfd.fluid_dt_s set, the DEM step must not exceed it.
+  double max_stable_dt_s() const override;
+
+  const GasState& state() const { return state_; }
+  const CfdParams& params() const { return params_; }
+  const DragLaw& drag() const { return *drag_; }
+  int dem_substeps() const { return substeps_; }
+  double fluid_dt_s() const { return fluid_dt_; }
+  const SimpleReport& last_report() const { return report_; }
+  const CouplingSums& last_sums() const { return sums_; }
+  const std::vector<Vec3>& held_forces() const { return forces_; }
+  double pressure_drop_Pa() const;
+  // Per-cell continuity residual of the last fluid step, kg/s, and its reference flow.
+  std::vector<double> mass_imbalance_kg_per_s() const;
+  double reference_mass_flow_kg_per_s() const { return solver_.flux_scale(state_); }
+
+ private:
+  void resolve_time_step(const World& w);
+  void check_stability(const World& w) const;
+  void fluid_step(World& w);
+  void write_diagnostics(World& w) const;
+
+  CfdParams params_;
+  Vec3 box_;
+  double u_schedule_max_;  // largest U the inlet schedule asks for, m/s
+  double rho_ = 0, mu_ = 0;
+  std::unique_ptr<DragLaw> drag_;
+  Mapping mapping_;
+  Grid grid_;
+  GasState state_;
+  SimpleSolver solver_;
+  Coupling coupling_;
+  std::vector<Vec3> forces_;
+  SimpleReport report_;
+  CouplingSums sums_;
+  int clamped_ = 0;
+  int substeps_ = 1;
+  double fluid_dt_ = 0;
+  long long calls_ = 0;
+  double gas_wall_s_ = 0, coupling_wall_s_ = 0;
+};
+
+}  // namespace bedlab::cfd

@@ -1,0 +1,78 @@
+#include "cfd/coupling.h"
+
+#include "cfd/face_interp.h"
+
+namespace bedlab::cfd {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+int Coupling::map(Mapping mapping, double eps_min, const Particles& p, GasState& s) {
+  map_particles(s.grid, mapping, p, shares_);
+  solid_volume(s.grid, p, shares_, vs_);
+  return void_fraction(s.grid, vs_, eps_min, s.eps);
+}
+
+double Coupling::particle_eps(std::size_t i, const GasState& s) const {
+  const CellShare& sh = shares_[i];
+  double e = 0;
+  for (int k = 0; k < sh.n; ++k) e += sh.w[k] * s.eps[sh.cell[k]];
+  return e;
+}
+
+double Coupling::beta(const DragLaw& law, const Particles& p, std::size_t i, const GasState& s, const Vec3& u) const {
+  DragInput in;
+  in.eps = particle_eps(i, s);
+  in.d = 2 * p.radius[i];
+  in.slip = norm(u - p.vel[i]);
+  in.rho = rho_;
+  in.mu = mu_;
+  in.d_mean = d_mean_;
+  return law.coefficient(in);
+}
+
+void Coupling::drag_sources(const DragLaw& law, const Particles& p, GasState& s) {
+  const Grid& g = s.grid;
+  const double inv_v = 1.0 / g.volume();
+  s.drag_coef.assign(g.cells(), 0.0);
+  for (int a = 0; a < 3; ++a) s.drag_src[a].assign(g.cells(), 0.0);
+  for (std::size_t i = 0; i < shares_.size(); ++i) {
+    const CellShare& sh = shares_[i];
+    if (sh.n == 0) continue;
+    const Vec3 u = interpolate_faces(g, s.vel, p.pos[i]);
+    const double b = beta(law, p, i, s, u);
+    for (int k = 0; k < sh.n; ++k) {
+      const double wb = sh.w[k] * b * inv_v;
+      s.drag_coef[sh.cell[k]] += wb;
+      for (int a = 0; a < 3; ++a) s.drag_src[a][sh.cell[k]] += wb * p.vel[i][a];
+    }
+  }
+}
+
+CouplingSums Coupling::particle_forces(const DragLaw& law, const Particles& p, const GasState& s,
+                                       std::vector<Vec3>& force) {
+  CouplingSums sums;
+  const Grid& g = s.grid;
+  std::array<std::vector<double>, 3> grad;
+  pressure_gradient(s, grad);
+  force.assign(p.n_local, Vec3{});
+  for (std::size_t i = 0; i < shares_.size(); ++i) {
+    if (shares_[i].n == 0) continue;
+    const double r = p.radius[i];
+    const double vp = 4.0 / 3.0 * kPi * r * r * r;
+    const Vec3 u = interpolate_faces(g, s.vel, p.pos[i]);
+    const Vec3 fd = beta(law, p, i, s, u) * (u - p.vel[i]);
+    const Vec3 fp = -vp * interpolate_faces(g, grad, p.pos[i]);
+    const Vec3 fb = buoyancy_ ? -rho_ * vp * g_ : Vec3{};
+    force[i] = fd + fp + fb;
+    sums.drag += fd;
+    sums.pressure += fp;
+    sums.buoyancy += fb;
+    sums.solid_volume += vp;
+    ++sums.coupled;
+  }
+  return sums;
+}
+
+}  // namespace bedlab::cfd

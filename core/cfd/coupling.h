@@ -1,0 +1,56 @@
+// Particle <-> gas exchange of CFD-DEM (model A, see drag_law.h and simple_solver.h).
+//
+// Gas side: each particle's drag coefficient beta_p is spread over the cells with the same
+// shares as its volume (void_fraction.h), giving the implicit cell source -(B u - S),
+// B = sum w beta_p / V_cell, S = sum w beta_p v_p / V_cell; faces take the mean of their two cells.
+// Particle side: with u and grad p interpolated trilinearly from the staggered faces to the
+// particle centre (face_interp.h) and eps_p = sum w eps_cell,
+//   F = beta_p (u - v)  -  V_p grad p  -  rho_g V_p g
+//       drag (model A)    pressure grad.  hydrostatic buoyancy (p excludes the gas head)
+#pragma once
+#include <vector>
+
+#include "cfd/drag_law.h"
+#include "cfd/gas_state.h"
+#include "cfd/void_fraction.h"
+#include "common/vec3.h"
+#include "dem/particles.h"
+
+namespace bedlab::cfd {
+
+struct CouplingSums {
+  Vec3 drag;       // sum of F_d, N
+  Vec3 pressure;   // sum of -V_p grad p, N
+  Vec3 buoyancy;   // sum of -rho_g V_p g, N
+  double solid_volume = 0;  // of the coupled particles, m^3
+  int coupled = 0;          // particles inside the box
+};
+
+class Coupling {
+ public:
+  Coupling(double rho, double mu, Vec3 gravity, bool buoyancy)
+      : rho_(rho), mu_(mu), g_(gravity), buoyancy_(buoyancy) {}
+  // Sauter mean diameter sum d^3 / sum d^2 (for the polydisperse drag correction).
+  void set_mean_diameter(double d) { d_mean_ = d; }
+
+  // Particle shares and the clamped cell void fraction into s.eps; returns the clamped cell count.
+  int map(Mapping mapping, double eps_min, const Particles& p, GasState& s);
+  // beta_p from the present gas velocity and the cell sources B, S into s.
+  void drag_sources(const DragLaw& law, const Particles& p, GasState& s);
+  // Fluid force on every particle from the gas state (0 for particles outside the box).
+  CouplingSums particle_forces(const DragLaw& law, const Particles& p, const GasState& s, std::vector<Vec3>& force);
+
+  const std::vector<CellShare>& shares() const { return shares_; }
+  double particle_eps(std::size_t i, const GasState& s) const;
+
+ private:
+  double beta(const DragLaw& law, const Particles& p, std::size_t i, const GasState& s, const Vec3& u) const;
+  double rho_, mu_;
+  Vec3 g_;
+  bool buoyancy_;
+  double d_mean_ = 0;
+  std::vector<CellShare> shares_;
+  std::vector<double> vs_;
+};
+
+}  // namespace bedlab::cfd

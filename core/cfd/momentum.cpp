@@ -1,0 +1,128 @@
+// Momentum equations of the SIMPLE solver: assembly of one velocity component on its
+// staggered control volumes and Gauss-Seidel sweeps. See simple_solver.h for the equations.
+#include <algorithm>
+
+#include "cfd/simple_solver.h"
+
+namespace bedlab::cfd {
+
+namespace {
+enum class Nb { none, fixed, same, solved };  // how a neighbour value enters the equation
+}
+
+void SimpleSolver::assemble_momentum(int a, const GasState& s, double dt) {
+  const Grid& g = g_;
+  const double V = g.volume(), Aa = g.area(a), ha = g.h[a];
+  const int na = g.n[a];
+  auto& rows = rows_[a];
+  for (int f = 0; f < g.faces(a); ++f) {
+    if (!solved_[a][f]) continue;
+    const auto q = g.face_coords(a, f);
+    const int m = q[a];
+    const bool outlet = (a == 1 && m == na);
+    auto qL = q;
+    qL[a] = m - 1;
+    const auto qR = outlet ? qL : q;  // the ghost above the outlet mirrors the top cell
+    const int cL = g.cell(qL), cR = g.cell(qR);
+    const double epsL = s.eps[cL], epsR = s.eps[cR];
+    const double eps_f = outlet ? epsL : 0.5 * (epsL + epsR);
+    const double eps_f_old = outlet ? s.eps_old[cL] : 0.5 * (s.eps_old[cL] + s.eps_old[cR]);
+    Row r;
+    double sum_a = 0;
+    for (int d = 0; d < 6; ++d) {
+      const int b = d / 2, sg = (d % 2) ? 1 : -1;
+      double F = 0, D = 0, value = 0;  // mass flux in +b through this CV face; conductance
+      int nbf = -1;
+      Nb kind = Nb::none;
+      if (b == a) {
+        // CV face at the centre of cell L (sg < 0) or R (sg > 0): flux from the mean of its two faces.
+        if (sg < 0) {
+          auto qn = q;
+          qn[a] = m - 1;
+          nbf = g.face(a, qn);
+          F = rho_ * epsL * 0.5 * (s.vel[a][nbf] + s.vel[a][f]) * Aa;
+          D = mu_ * epsL * Aa / ha;
+        } else if (outlet) {
+          F = rho_ * epsL * s.vel[a][f] * Aa;  // zero-gradient outflow, no diffusion
+          kind = Nb::same;
+        } else {
+          auto qn = q;
+          qn[a] = m + 1;
+          nbf = g.face(a, qn);
+          F = rho_ * epsR * 0.5 * (s.vel[a][f] + s.vel[a][nbf]) * Aa;
+          D = mu_ * epsR * Aa / ha;
+        }
+        if (nbf >= 0) kind = solved_[a][nbf] ? Nb::solved : Nb::fixed;
+        if (kind == Nb::fixed) value = s.vel[a][nbf];
+      } else {
+        // CV face normal to b at the edge between rows q[b] and q[b] + sg: the mean of the mass
+        // fluxes of cells L and R through their b-faces on that side (so the CV conserves mass).
+        const double Ab = g.area(b), hb = g.h[b];
+        const int qb = q[b] + sg;
+        auto fL = qL, fR = qR;
+        fL[b] = fR[b] = q[b] + (sg > 0 ? 1 : 0);
+        const double flL = face_flux(s, b, g.face(b, fL)), flR = face_flux(s, b, g.face(b, fR));
+        F = rho_ * Ab * (outlet ? flL : 0.5 * (flL + flR));
+        if (qb < 0 || qb >= g.n[b]) {
+          if (b == 1 && qb < 0) {  // inlet: tangential gas velocity 0 half a cell away
+            D = mu_ * eps_f * Ab / (0.5 * hb);
+            kind = Nb::fixed;
+          } else if (b == 1) {  // outlet: zero gradient
+            kind = Nb::same;
+          } else {  // full slip wall: no flux, no shear
+            F = D = 0;
+          }
+        } else {
+          auto qn = q;
+          qn[b] = qb;
+          nbf = g.face(a, qn);
+          auto qLn = qL, qRn = qR;
+          qLn[b] = qRn[b] = qb;
+          const double e4 = 0.25 * (epsL + epsR + s.eps[g.cell(qLn)] + s.eps[g.cell(qRn)]);
+          D = mu_ * e4 * Ab / hb;
+          kind = solved_[a][nbf] ? Nb::solved : Nb::fixed;
+          if (kind == Nb::fixed) value = s.vel[a][nbf];
+        }
+      }
+      const double Fout = sg * F;
+      const double coef = std::max({-Fout, D - 0.5 * Fout, 0.0});  // hybrid scheme
+      r.nb[d] = -1;
+      r.a[d] = 0;
+      if (kind == Nb::fixed) {
+        sum_a += coef;
+        r.b += coef * value;
+      } else if (kind == Nb::solved) {
+        r.nb[d] = nbf;
+        r.a[d] = coef;
+        sum_a += coef;
+      }  // Nb::same: a_nb (phi_nb - phi_P) = 0, dropped from both sides; Nb::none: no link
+    }
+    const double ap0 = rho_ * eps_f_old * V / dt;
+    const double B = outlet ? s.drag_coef[cL] : 0.5 * (s.drag_coef[cL] + s.drag_coef[cR]);
+    const double S = outlet ? s.drag_src[a][cL] : 0.5 * (s.drag_src[a][cL] + s.drag_src[a][cR]);
+    const double pL = s.p[cL], pR = outlet ? -pL : s.p[cR];  // outlet ghost: p = 0 on the face
+    const double ap = sum_a + ap0 + B * V;
+    r.b += ap0 * s.vel_old[a][f] + eps_f * (pL - pR) * Aa + S * V;
+    const double alpha = set_.velocity_relaxation;  // Patankar eq. 4.61
+    r.ap = ap / alpha;
+    r.b += (1 - alpha) * r.ap * s.vel[a][f];
+    d_[a][f] = eps_f * Aa / r.ap;
+    rows[f] = r;
+  }
+}
+
+void SimpleSolver::sweep_momentum(int a, GasState& s) const {
+  auto& u = s.vel[a];
+  const auto& rows = rows_[a];
+  for (int it = 0; it < set_.momentum_sweeps; ++it)
+    for (int f = 0; f < g_.faces(a); ++f) {
+      if (!solved_[a][f]) continue;
+      const Row& r = rows[f];
+      double sum = r.b;
+      for (int d = 0; d < 6; ++d)
+        if (r.nb[d] >= 0) sum += r.a[d] * u[r.nb[d]];
+      u[f] = sum / r.ap;
+    }
+}
+
+}  // namespace bedlab::cfd
