@@ -1,0 +1,137 @@
+#include "runner/solver_runner.h"
+
+#include <exception>
+
+#include "common/errors.h"
+
+namespace bedlab::runner {
+
+SolverRunner::SolverRunner(StepperFactory factory, RunnerOptions options)
+    : factory_(std::move(factory)), opt_(options), stepper_(factory_()), history_(options.history_capacity) {
+  running_ = opt_.start_running;
+  publish();  // latest() is never null
+  thread_ = std::thread([this] { loop(); });
+}
+
+SolverRunner::~SolverRunner() {
+  queue_.push(Command::stop());
+  if (thread_.joinable()) thread_.join();
+}
+
+std::uint64_t SolverRunner::post(Command c) { return queue_.push(std::move(c)); }
+
+bool SolverRunner::wait_applied(std::uint64_t seq, std::chrono::milliseconds timeout) const {
+  const auto deadline = Clock::now() + timeout;
+  while (true) {
+    std::uint64_t serial = 0;
+    auto p = slot_.get(&serial);
+    if (p->stats.commands_applied >= seq) return true;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    if (left.count() <= 0) return false;
+    slot_.wait_newer(serial, left);
+  }
+}
+
+void SolverRunner::loop() {
+  speed_wall_ = throttle_wall_ = Clock::now();
+  speed_sim_ = throttle_sim_ = stepper_->time_s();
+  while (true) {
+    for (const Command& c : queue_.drain()) {
+      apply(c);
+      stats_.commands_applied = c.seq;
+      dirty_ = true;
+    }
+    if (stop_) break;
+    if (!running_ && pending_steps_ == 0) {
+      if (dirty_) publish();
+      queue_.wait(std::chrono::milliseconds(50));
+      continue;
+    }
+    do_step();
+    const bool burst_done = !running_ && pending_steps_ == 0;
+    const double since = std::chrono::duration<double>(Clock::now() - last_publish_).count();
+    if (burst_done || dirty_ || since >= opt_.publish_interval_s) publish();
+    if (running_) throttle();
+  }
+}
+
+void SolverRunner::apply(const Command& c) {
+  try {
+    switch (c.kind) {
+      case Command::Kind::Pause: running_ = false; pending_steps_ = 0; break;
+      case Command::Kind::Resume:
+        running_ = true;
+        stats_.error.clear();
+        throttle_wall_ = speed_wall_ = Clock::now();
+        throttle_sim_ = speed_sim_ = stepper_->time_s();
+        break;
+      case Command::Kind::Step: running_ = false; pending_steps_ += c.steps < 1 ? 1 : c.steps; break;
+      case Command::Kind::Reset: {
+        stepper_ = factory_();  // back to the scene's own inlet schedule
+        ++stats_.generation;
+        pending_steps_ = 0;
+        stats_.error.clear();
+        speed_sim_ = throttle_sim_ = stepper_->time_s();
+        break;
+      }
+      case Command::Kind::SetInletVelocity: stepper_->set_inlet_velocity(c.value); break;
+      case Command::Kind::ClearInletVelocity: stepper_->set_inlet_velocity(std::nullopt); break;
+      case Command::Kind::SetParameter: stepper_->set_parameter(c.path, c.text); break;
+      case Command::Kind::Stop: stop_ = true; break;
+    }
+  } catch (const std::exception& e) {
+    stats_.error = e.what();  // a refused command leaves the run as it was
+  }
+}
+
+void SolverRunner::do_step() {
+  const auto t0 = Clock::now();
+  try {
+    stepper_->step();
+  } catch (const std::exception& e) {
+    stats_.error = e.what();
+    running_ = false;
+    pending_steps_ = 0;
+    dirty_ = true;
+    return;
+  }
+  if (pending_steps_ > 0) --pending_steps_;
+  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  stats_.step_cost_ms = stats_.step_cost_ms == 0 ? ms : 0.95 * stats_.step_cost_ms + 0.05 * ms;
+  steps_now_.store(stepper_->step_count(), std::memory_order_relaxed);
+}
+
+void SolverRunner::throttle() {
+  if (opt_.max_sim_speed <= 0) return;
+  const double sim = stepper_->time_s() - throttle_sim_;
+  const double wall = std::chrono::duration<double>(Clock::now() - throttle_wall_).count();
+  const double ahead = sim / opt_.max_sim_speed - wall;
+  if (ahead > 0) queue_.wait(std::chrono::milliseconds(static_cast<long long>(1e3 * ahead) + 1));
+}
+
+void SolverRunner::publish() {
+  const auto now = Clock::now();
+  auto frame = std::make_shared<const Frame>(stepper_->make_frame());
+  stats_.running = running_ || pending_steps_ > 0;
+  stats_.steps = stepper_->step_count();
+  stats_.time_s = stepper_->time_s();
+  stats_.dt_s = stepper_->dt_s();
+  stats_.inlet_velocity_m_per_s = stepper_->inlet_velocity_m_per_s();
+  const double wall = std::chrono::duration<double>(now - speed_wall_).count();
+  if (!running_) {
+    stats_.sim_speed = 0;
+  } else if (wall >= 0.25) {  // sim seconds per wall second over windows of >= 0.25 s
+    stats_.sim_speed = (stats_.time_s - speed_sim_) / wall;
+    speed_wall_ = now;
+    speed_sim_ = stats_.time_s;
+  }
+  history_.append({stats_.generation, frame->time_s, stats_.inlet_velocity_m_per_s, frame->diagnostics});
+  auto p = std::make_shared<Published>();
+  p->frame = std::move(frame);
+  p->stats = stats_;
+  slot_.publish(std::move(p));
+  last_publish_ = now;
+  dirty_ = false;
+}
+
+}  // namespace bedlab::runner
