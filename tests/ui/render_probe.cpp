@@ -8,7 +8,7 @@
 using namespace bedlab;
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : ".";
-  const Frame f = testing::synthetic_frame();
+  const Frame f = synth::synthetic_frame();
   headless::HeadlessRenderer r(1280, 720);
   views::ViewOptions o;
   r.render_png(f, o, dir + "/probe_both_iso.png");

@@ -8,7 +8,7 @@
 
 #include "engine/frame.h"
 
-namespace bedlab::testing {
+namespace bedlab::synth {
 
 inline double hash01(std::uint64_t i, std::uint64_t salt) {
   std::uint64_t x = i * 0x9E3779B97F4A7C15ull + salt * 0xBF58476D1CE4E5B9ull;
@@ -63,4 +63,4 @@ inline Frame synthetic_frame(std::size_t n = 6144, double t = 0.25, double u_inl
   return f;
 }
 
-}  // namespace bedlab::testing
+}  // namespace bedlab::synth
