@@ -37,7 +37,9 @@ Handle open_file(const std::string& path, const std::vector<unsigned char>& imag
   Handle fapl(h5::check(H5Pcreate(H5P_FILE_ACCESS), "file access properties"));
   h5::check(H5Pset_fapl_core(fapl, 1 << 20, false), "in-memory driver");
   h5::check(H5Pset_file_image(fapl, const_cast<unsigned char*>(image.data()), image.size()), "file image");
-  return Handle(h5::check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl), "cannot open the salvaged file"));
+  // The core driver refuses an image under the name of a file that exists on disk.
+  const std::string name = "in-memory salvage copy of " + path;
+  return Handle(h5::check(H5Fopen(name.c_str(), H5F_ACC_RDONLY, fapl), "cannot open the salvaged file"));
 }
 
 // End-of-file address recorded in the superblock (0 if it cannot be read).
