@@ -1,0 +1,247 @@
+// Lattice: construction, boundary resolution, Zou-He, fused stream-collide sweep, probes.
+#include "lbm/lattice.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace bedlab::lbm {
+
+template <class T>
+Lattice<T>::Lattice(const LatticeSpec& s) : spec_(s) {
+  if (s.nx < 3 || s.ny < 3 || s.nz < 3) throw std::invalid_argument("lattice needs at least 3 nodes per axis");
+  for (int a = 0; a < 3; ++a) {
+    bool pmin = s.bc[2 * a] == Bc::Periodic, pmax = s.bc[2 * a + 1] == Bc::Periodic;
+    if (pmin != pmax) throw std::invalid_argument("a periodic face needs a periodic opposite face");
+  }
+  for (int f = 0; f < 6; ++f) {
+    if (s.bc[f] == Bc::VelocityInlet && f != 2) throw std::invalid_argument("velocity inlet only on y_min");
+    if (s.bc[f] == Bc::PressureOutlet && f != 3) throw std::invalid_argument("pressure outlet only on y_max");
+  }
+  if (!(s.tau > 0.5)) throw std::invalid_argument("tau must exceed 1/2, got " + std::to_string(s.tau));
+  rates_.omega_plus = 1.0 / s.tau;
+  rates_.omega_minus = s.collision == Collision::TRT ? 1.0 / (0.5 + s.trt_magic / (s.tau - 0.5)) : rates_.omega_plus;
+  ncell_ = std::size_t(s.nx) * s.ny * s.nz;
+  a_.assign(std::size_t(Q) * ncell_, T(0));
+  b_.assign(std::size_t(Q) * ncell_, T(0));
+  cur_ = a_.data();
+  nxt_ = b_.data();
+}
+
+template <class T>
+void Lattice<T>::fill_equilibrium(double drho, const Vec3& u) {
+  for (int i = 0; i < Q; ++i) {
+    T v = equilibrium<T>(i, T(drho), T(u.x), T(u.y), T(u.z));
+    T* p = cur_ + std::size_t(i) * ncell_;
+    T* q = nxt_ + std::size_t(i) * ncell_;
+#pragma omp parallel for schedule(static) if (ncell_ >= kParallelCells)
+    for (std::size_t c = 0; c < ncell_; ++c) p[c] = q[c] = v;
+  }
+}
+
+template <class T>
+int Lattice<T>::resolve(int x, int y, int z, int i, std::size_t& src_cell, bool& open) const {
+  const int n[3] = {spec_.nx, spec_.ny, spec_.nz};
+  const int p[3] = {x, y, z};
+  int d[3] = {EX[i], EY[i], EZ[i]};
+  int s[3] = {x - d[0], y - d[1], z - d[2]};
+  bool noslip = false;
+  open = false;
+  for (int a = 0; a < 3; ++a) {
+    if (s[a] >= 0 && s[a] < n[a]) continue;
+    switch (spec_.bc[2 * a + (s[a] >= n[a] ? 1 : 0)]) {
+      case Bc::Periodic: s[a] = s[a] < 0 ? s[a] + n[a] : s[a] - n[a]; break;
+      case Bc::NoSlip: noslip = true; break;
+      case Bc::FreeSlip: s[a] = p[a]; d[a] = -d[a]; break;
+      default: open = true; break;
+    }
+  }
+  if (noslip || open) {
+    if (noslip) open = false;
+    src_cell = cell(x, y, z);
+    return opp(i);
+  }
+  src_cell = cell(s[0], s[1], s[2]);
+  return direction_index(d[0], d[1], d[2]);
+}
+
+template <class T>
+void Lattice<T>::zou_he(T* g, unsigned unknown, bool at_min) const {
+  double u[3] = {0, 0, 0};
+  if (at_min) {
+    u[0] = u_in_.x; u[1] = u_in_.y; u[2] = u_in_.z;
+  } else {
+    double s0 = 0, sk = 0;  // rho0 u_y = sum_{e_y=0} g + 2 sum_{e_y=+1} g - drho_out (Zou & He 1997)
+    for (int i = 0; i < Q; ++i) {
+      if (EY[i] == 0) s0 += g[i];
+      else if (EY[i] == 1) sk += g[i];
+    }
+    u[1] = s0 + 2 * sk - drho_out_;
+  }
+  for (int i = 0; i < Q; ++i)
+    if (unknown & (1u << i)) g[i] = g[opp(i)] + T(6 * W[i] * (EX[i] * u[0] + EY[i] * u[1] + EZ[i] * u[2]));
+  // Tangential correction: +r/2 and -r/2 on the two unknown diagonals of a tangential axis; where
+  // a wall took one of them (edge node) the whole residual goes on the one left.
+  const int px = at_min ? 7 : 9, mx = at_min ? 10 : 8, pz = at_min ? 15 : 18, mz = at_min ? 17 : 16;
+  auto has = [&](int i) { return ((unknown >> i) & 1u) != 0; };
+  auto correct = [&](int axis, int p, int m) {
+    double j = 0;
+    for (int i = 0; i < Q; ++i) j += component(i, axis) * double(g[i]);
+    const double r = u[axis] - j;
+    if (has(p) && has(m)) { g[p] += T(0.5 * r); g[m] -= T(0.5 * r); }
+    else if (has(p)) g[p] += T(r);
+    else if (has(m)) g[m] -= T(r);
+  };
+  correct(0, px, mx);
+  correct(2, pz, mz);
+  // Normal closure on the axis unknown (always unknown on an open face): the inlet imposes
+  // rho0 u_y exactly (its density follows), the outlet imposes drho exactly (its u_y follows).
+  const int ax = at_min ? 3 : 4;
+  if (has(ax)) {
+    double j = 0, rho = 0;
+    for (int i = 0; i < Q; ++i) { j += EY[i] * double(g[i]); rho += double(g[i]); }
+    if (at_min) g[ax] += T(u[1] - j);
+    else g[ax] += T(drho_out_ - rho);
+  }
+}
+
+template <class T>
+void Lattice<T>::gather(int x, int y, int z, T* g) const {
+  const std::size_t c = cell(x, y, z);
+  if (x > 0 && y > 0 && z > 0 && x < spec_.nx - 1 && y < spec_.ny - 1 && z < spec_.nz - 1) {
+    const std::ptrdiff_t sx = 1, sy = spec_.nx, sz = std::ptrdiff_t(spec_.nx) * spec_.ny;
+    for (int i = 0; i < Q; ++i) g[i] = cur_[std::size_t(i) * ncell_ + c - (EX[i] * sx + EY[i] * sy + EZ[i] * sz)];
+    return;
+  }
+  unsigned unknown = 0;
+  for (int i = 0; i < Q; ++i) {
+    std::size_t sc;
+    bool op;
+    int j = resolve(x, y, z, i, sc, op);
+    g[i] = cur_[std::size_t(j) * ncell_ + sc];
+    if (op) unknown |= 1u << i;
+  }
+  if (unknown) zou_he(g, unknown, y == 0);
+}
+
+template <class T>
+template <Collision C, bool F>
+void Lattice<T>::edge_cell(int x, int y, int z) {
+  T g[Q];
+  gather(x, y, z, g);
+  relax<T, C, F>(g, T(rates_.omega_plus), T(rates_.omega_minus), T(spec_.body_force.x), T(spec_.body_force.y),
+                 T(spec_.body_force.z));
+  const std::size_t c = cell(x, y, z);
+  for (int i = 0; i < Q; ++i) nxt_[std::size_t(i) * ncell_ + c] = g[i];
+}
+
+template <class T>
+template <Collision C, bool F>
+void Lattice<T>::sweep() {
+  const T wp = T(rates_.omega_plus), wm = T(rates_.omega_minus);
+  const T fx = T(spec_.body_force.x), fy = T(spec_.body_force.y), fz = T(spec_.body_force.z);
+  const int nx = spec_.nx, ny = spec_.ny, nz = spec_.nz;
+#pragma omp parallel for collapse(2) schedule(static) if (ncell_ >= kParallelCells)
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y) {
+      // Row (y, z): the source of each direction is one pointer for all interior x.
+      const T* src[Q];
+      T* dst[Q];
+      unsigned unknown = 0;
+      const std::size_t base = cell(1, y, z);
+      for (int i = 0; i < Q; ++i) {
+        std::size_t sc;
+        bool op;
+        int j = resolve(1, y, z, i, sc, op);
+        src[i] = cur_ + std::size_t(j) * ncell_ + sc;
+        dst[i] = nxt_ + std::size_t(i) * ncell_ + base;
+        if (op) unknown |= 1u << i;
+      }
+      const int n = nx - 2;
+      if (!unknown) {
+#pragma omp simd
+        for (int k = 0; k < n; ++k) {
+          T g[Q];
+#pragma GCC unroll 19
+          for (int i = 0; i < Q; ++i) g[i] = src[i][k];
+          relax<T, C, F>(g, wp, wm, fx, fy, fz);
+#pragma GCC unroll 19
+          for (int i = 0; i < Q; ++i) dst[i][k] = g[i];
+        }
+      } else {
+        for (int k = 0; k < n; ++k) {
+          T g[Q];
+          for (int i = 0; i < Q; ++i) g[i] = src[i][k];
+          zou_he(g, unknown, y == 0);
+          relax<T, C, F>(g, wp, wm, fx, fy, fz);
+          for (int i = 0; i < Q; ++i) dst[i][k] = g[i];
+        }
+      }
+      edge_cell<C, F>(0, y, z);
+      edge_cell<C, F>(nx - 1, y, z);
+    }
+}
+
+template <class T>
+void Lattice<T>::stream_collide() {
+  const bool force = spec_.body_force.x != 0 || spec_.body_force.y != 0 || spec_.body_force.z != 0;
+  if (spec_.collision == Collision::BGK) {
+    if (force) sweep<Collision::BGK, true>();
+    else sweep<Collision::BGK, false>();
+  } else {
+    if (force) sweep<Collision::TRT, true>();
+    else sweep<Collision::TRT, false>();
+  }
+}
+
+template <class T>
+void Lattice<T>::finish_step() {
+  std::swap(cur_, nxt_);
+  ++steps_;
+}
+
+template <class T>
+Moments<double> Lattice<T>::macroscopic(int x, int y, int z) const {
+  T g[Q];
+  gather(x, y, z, g);
+  Moments<T> m = moments<T>(g, T(spec_.body_force.x), T(spec_.body_force.y), T(spec_.body_force.z));
+  return {double(m.drho), double(m.ux), double(m.uy), double(m.uz)};
+}
+
+template <class T>
+double Lattice<T>::plane_flux_y(int y) const {
+  if (y < 0 || y > spec_.ny - 2) throw std::invalid_argument("plane_flux_y: y out of range");
+  // A population heading out through a no-slip x/z face is bounced back to its own node and
+  // does not cross the plane; through a free-slip or periodic face it does.
+  auto crosses = [&](int x, int z, int i) {
+    int xd = x + EX[i], zd = z + EZ[i];
+    if (xd < 0 && spec_.bc[0] == Bc::NoSlip) return false;
+    if (xd >= spec_.nx && spec_.bc[1] == Bc::NoSlip) return false;
+    if (zd < 0 && spec_.bc[4] == Bc::NoSlip) return false;
+    if (zd >= spec_.nz && spec_.bc[5] == Bc::NoSlip) return false;
+    return true;
+  };
+  double sum = 0;
+  for (int z = 0; z < spec_.nz; ++z)
+    for (int x = 0; x < spec_.nx; ++x)
+      for (int i = 0; i < Q; ++i) {
+        if (EY[i] == 1 && crosses(x, z, i)) sum += double(post(i)[cell(x, y, z)]);
+        if (EY[i] == -1 && crosses(x, z, i)) sum -= double(post(i)[cell(x, y + 1, z)]);
+      }
+  return sum;
+}
+
+template <class T>
+double Lattice<T>::total_mass_deviation() const {
+  double s = 0;
+  for (int i = 0; i < Q; ++i) {
+    const T* p = post(i);
+#pragma omp parallel for reduction(+ : s) schedule(static) if (ncell_ >= kParallelCells)
+    for (std::size_t c = 0; c < ncell_; ++c) s += double(p[c]);
+  }
+  return s;
+}
+
+template class Lattice<float>;
+template class Lattice<double>;
+
+}  // namespace bedlab::lbm

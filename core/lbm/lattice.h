@@ -1,0 +1,111 @@
+// D3Q19 lattice: structure of arrays, two copies (A/B), fused pull stream-collide, OpenMP.
+//
+// Storage: population i of cell c at data[i * ncell + c], c = (z * ny + y) * nx + x (the
+// GasField3D order); node (x, y, z) sits at ((x + 1/2) dx, (y + 1/2) dx, (z + 1/2) dx), so a
+// halfway bounce-back wall lies exactly on the box face. The stored values are post-collision
+// deviations g_i = f_i - w_i (rho0 = 1). One step: for every node pull g_i from x - e_i
+// (boundaries below), collide, write; then swap the copies.
+//
+// Boundaries per face (x_min, x_max, y_min, y_max, z_min, z_max):
+//   Periodic  - wraps (the opposite face must be periodic too).
+//   NoSlip    - halfway bounce-back: g_i(x) <- g*_-i(x) when x - e_i lies beyond the face.
+//   FreeSlip  - specular reflection: the normal component of e_i is flipped, the node is not
+//               shifted along that axis (halfway, so the wall also lies on the face).
+//   VelocityInlet  (y_min only) / PressureOutlet (y_max only) - Zou & He (1997), written for the
+//               incompressible equilibrium: unknown g_i = g_-i + 6 w_i e_i.u (non-equilibrium
+//               bounce-back), plus a tangential correction so sum g e_t = rho0 u_t exactly; the
+//               outlet velocity follows from rho0 u_y = sum_{e_y=0} g + 2 sum_{e_y=+1} g - drho_out
+//               with u_x = u_z = 0. Where a population comes through both a no-slip face and an open
+//               face (edge nodes), the no-slip face wins.
+// Body force: Guo forcing (collide.h), uniform, in lattice units (momentum per cell per step).
+#pragma once
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "common/vec3.h"
+#include "lbm/collide.h"
+
+namespace bedlab::lbm {
+
+// Lattices below this many cells run single-threaded (tests: thread start-up and barriers cost
+// more than the work on a shared 2-core machine).
+constexpr std::size_t kParallelCells = 65536;
+
+enum class Bc : std::uint8_t { Periodic, NoSlip, FreeSlip, VelocityInlet, PressureOutlet };
+
+struct LatticeSpec {
+  int nx = 3, ny = 3, nz = 3;  // each >= 3
+  std::array<Bc, 6> bc{Bc::Periodic, Bc::Periodic, Bc::Periodic, Bc::Periodic, Bc::Periodic, Bc::Periodic};
+  Collision collision = Collision::BGK;
+  double tau = 1.0;             // > 1/2
+  double trt_magic = 3.0 / 16;  // Lambda of TRT
+  Vec3 body_force;              // lattice units
+};
+
+template <class T>
+class Lattice {
+ public:
+  explicit Lattice(const LatticeSpec& spec);  // throws std::invalid_argument for an inconsistent spec
+
+  const LatticeSpec& spec() const { return spec_; }
+  int nx() const { return spec_.nx; }
+  int ny() const { return spec_.ny; }
+  int nz() const { return spec_.nz; }
+  std::size_t cells() const { return ncell_; }
+  std::size_t cell(int x, int y, int z) const { return (std::size_t(z) * spec_.ny + y) * spec_.nx + x; }
+  RelaxRates rates() const { return rates_; }
+
+  void set_inlet_velocity(const Vec3& u) { u_in_ = u; }   // lattice units (u.y > 0 enters)
+  void set_outlet_density(double drho) { drho_out_ = drho; }
+  void set_body_force(const Vec3& f) { spec_.body_force = f; }
+  const Vec3& inlet_velocity() const { return u_in_; }
+
+  // Every node at equilibrium with drho, u.
+  void fill_equilibrium(double drho, const Vec3& u);
+
+  void step() { stream_collide(); finish_step(); }
+  // Split step for the particle coupling: stream_collide() writes every node as fluid; a
+  // partially-saturated pass may then overwrite solid nodes through next(); finish_step() swaps.
+  void stream_collide();
+  void finish_step();
+
+  // Pre-collision populations of node (x, y, z) as the next step will see them (pull with all
+  // boundary rules, Zou-He included), deviation form.
+  void gather(int x, int y, int z, T* g) const;
+  // drho and u (lattice units) of node (x, y, z), from gather() (so u includes the Guo shift).
+  Moments<double> macroscopic(int x, int y, int z) const;
+  // Mass crossing the plane between y and y + 1 in one step (exact, from the stored populations).
+  double plane_flux_y(int y) const;
+  double total_mass_deviation() const;  // sum of all g (conserved by periodic/no-slip lattices)
+
+  const T* post(int i) const { return cur_ + std::size_t(i) * ncell_; }
+  T* next(int i) { return nxt_ + std::size_t(i) * ncell_; }
+  long long steps_done() const { return steps_; }
+
+ private:
+  // Source of population i at node (x, y, z): direction j, cell, and whether it enters through an
+  // open face (then the value is a bounce-back placeholder that Zou-He replaces).
+  int resolve(int x, int y, int z, int i, std::size_t& src_cell, bool& open) const;
+  void zou_he(T* g, unsigned unknown, bool at_min) const;
+  template <Collision C, bool F>
+  void sweep();
+  template <Collision C, bool F>
+  void edge_cell(int x, int y, int z);
+
+  LatticeSpec spec_;
+  std::size_t ncell_ = 0;
+  RelaxRates rates_;
+  std::vector<T> a_, b_;
+  T* cur_ = nullptr;
+  T* nxt_ = nullptr;
+  Vec3 u_in_;
+  double drho_out_ = 0;
+  long long steps_ = 0;
+};
+
+extern template class Lattice<float>;
+extern template class Lattice<double>;
+
+}  // namespace bedlab::lbm

@@ -1,0 +1,115 @@
+// Particle -> node solid fractions (see solid_map.h for the formulas).
+#include "lbm/solid_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bedlab::lbm {
+
+double SolidNodes::volume(int pid) const {
+  double v = 0;
+  for (const auto& n : nodes)
+    for (int s = 0; s < n.count; ++s)
+      if (n.pid[s] == pid) v += n.eps[s];
+  return v;
+}
+
+double cube_fraction(double dx, double dy, double dz, double r, const SolidMapOptions& opt) {
+  const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+  constexpr double kHalfDiag = 0.8660254037844386;  // sqrt(3)/2
+  if (d >= r + kHalfDiag) return 0;
+  if (d <= r - kHalfDiag) return 1;
+  if (opt.method == FractionMethod::ClosedForm) {
+    double w = d > 1e-12 ? (std::abs(dx) + std::abs(dy) + std::abs(dz)) / d : 1.0;
+    return std::clamp((r - d) / w + 0.5, 0.0, 1.0);
+  }
+  const int s = opt.samples_per_axis;
+  const double h = 1.0 / s, r2 = r * r;
+  int inside = 0;
+  for (int k = 0; k < s; ++k) {
+    double pz = dz - 0.5 + (k + 0.5) * h;
+    for (int j = 0; j < s; ++j) {
+      double py = dy - 0.5 + (j + 0.5) * h;
+      double a = py * py + pz * pz;
+      for (int i = 0; i < s; ++i) {
+        double px = dx - 0.5 + (i + 0.5) * h;
+        inside += (px * px + a <= r2);
+      }
+    }
+  }
+  return double(inside) / (double(s) * s * s);
+}
+
+void SolidMapper::map(const LatticeSpec& spec, const std::vector<ParticleState>& parts, const SolidMapOptions& opt,
+                      SolidNodes& out) {
+  const std::size_t ncell = std::size_t(spec.nx) * spec.ny * spec.nz;
+  if (head_.size() != ncell) head_.assign(ncell, -1);
+  out.nodes.clear();
+  out.dropped_fraction = 0;
+  const int n[3] = {spec.nx, spec.ny, spec.nz};
+  const bool periodic[3] = {spec.bc[0] == Bc::Periodic, spec.bc[2] == Bc::Periodic, spec.bc[4] == Bc::Periodic};
+  constexpr double kReach = 0.8660254037844386;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    const ParticleState& ps = parts[p];
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = int(std::ceil(ps.x[a] - ps.r - kReach - 0.5));
+      hi[a] = int(std::floor(ps.x[a] + ps.r + kReach - 0.5));
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k) {
+      int kz = k;
+      if (kz < 0 || kz >= n[2]) {
+        if (!periodic[2]) continue;
+        kz = ((kz % n[2]) + n[2]) % n[2];
+      }
+      for (int j = lo[1]; j <= hi[1]; ++j) {
+        int jy = j;
+        if (jy < 0 || jy >= n[1]) {
+          if (!periodic[1]) continue;
+          jy = ((jy % n[1]) + n[1]) % n[1];
+        }
+        for (int i = lo[0]; i <= hi[0]; ++i) {
+          int ix = i;
+          if (ix < 0 || ix >= n[0]) {
+            if (!periodic[0]) continue;
+            ix = ((ix % n[0]) + n[0]) % n[0];
+          }
+          double e = cube_fraction(i + 0.5 - ps.x.x, j + 0.5 - ps.x.y, k + 0.5 - ps.x.z, ps.r, opt);
+          if (e <= 0) continue;
+          std::size_t c = (std::size_t(kz) * n[1] + jy) * n[0] + ix;
+          std::int32_t h = head_[c];
+          if (h < 0) {
+            h = std::int32_t(out.nodes.size());
+            head_[c] = h;
+            SolidNode nd;
+            nd.cell = c;
+            nd.x = ix; nd.y = jy; nd.z = kz;
+            out.nodes.push_back(nd);
+          }
+          SolidNode& nd = out.nodes[h];
+          if (nd.count < kSlots) {
+            nd.pid[nd.count] = int(p);
+            nd.eps[nd.count] = float(e);
+            ++nd.count;
+          } else {
+            int m = 0;
+            for (int s = 1; s < kSlots; ++s)
+              if (nd.eps[s] < nd.eps[m]) m = s;
+            double lost = std::min<double>(e, nd.eps[m]);
+            if (e > nd.eps[m]) { nd.pid[m] = int(p); nd.eps[m] = float(e); }
+            out.dropped_fraction += lost;
+          }
+        }
+      }
+    }
+  }
+  for (auto& nd : out.nodes) {
+    head_[nd.cell] = -1;
+    double s = 0;
+    for (int q = 0; q < nd.count; ++q) s += nd.eps[q];
+    if (s > 1)
+      for (int q = 0; q < nd.count; ++q) nd.eps[q] = float(nd.eps[q] / s);
+  }
+}
+
+}  // namespace bedlab::lbm

@@ -1,0 +1,69 @@
+// Solid fraction eps_s of each lattice node covered by each particle (Noble & Torczynski 1998
+// partially saturated cells). Lattice units throughout: node (i, j, k) is the unit cube centred at
+// (i + 1/2, j + 1/2, k + 1/2); positions are X / dx, radii r / dx.
+//
+// Methods:
+//  closed_form - linear in the signed distance to the sphere surface, with the width of the cube
+//                projected on the surface normal n:  eps = clamp((r - |x - X|) / w + 1/2, 0, 1),
+//                w = |n_x| + |n_y| + |n_z| (a cube cut by a plane; exact for the half-covered cube,
+//                linearised elsewhere; volume-preserving to O(w^2 / r^2)).
+//  sampling    - cubes that may cut the surface (| |x - X| - r | < sqrt(3)/2) are sampled with
+//                s^3 sub-cell midpoints (s = samples_per_axis); others are 0 or 1.
+// Several particles may share a node: each node keeps up to kSlots (particle, eps) pairs; a fifth
+// particle replaces the smallest if larger (the lost fraction is counted in `dropped_fraction`). If the
+// fractions of a node sum above 1 (overlapping particles) they are scaled to sum to 1.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "common/vec3.h"
+#include "lbm/lattice.h"
+
+namespace bedlab::lbm {
+
+struct ParticleState {  // lattice units
+  Vec3 x;      // centre, X / dx
+  Vec3 v;      // velocity, V dt / dx
+  Vec3 w;      // angular velocity, omega dt
+  double r = 0;  // radius / dx
+};
+
+enum class FractionMethod { ClosedForm, Sampling };
+
+struct SolidMapOptions {
+  FractionMethod method = FractionMethod::ClosedForm;
+  int samples_per_axis = 4;
+};
+
+constexpr int kSlots = 4;
+
+struct SolidNode {
+  std::size_t cell = 0;
+  int x = 0, y = 0, z = 0;
+  int count = 0;
+  int pid[kSlots] = {0, 0, 0, 0};
+  float eps[kSlots] = {0, 0, 0, 0};
+};
+
+struct SolidNodes {
+  std::vector<SolidNode> nodes;
+  double dropped_fraction = 0;  // sum of eps lost to the kSlots limit
+  std::size_t size() const { return nodes.size(); }
+  double volume(int pid) const;  // sum of eps of particle pid (its discretised volume)
+};
+
+// Fraction of the unit cube centred at offset (dx, dy, dz) from a sphere of radius r.
+double cube_fraction(double dx, double dy, double dz, double r, const SolidMapOptions& opt);
+
+class SolidMapper {
+ public:
+  // Rebuilds `out` for the particles on a lattice with the given spec (periodic axes wrap).
+  void map(const LatticeSpec& spec, const std::vector<ParticleState>& parts, const SolidMapOptions& opt,
+           SolidNodes& out);
+
+ private:
+  std::vector<std::int32_t> head_;  // node index per cell, -1 if none (kept all -1 between calls)
+};
+
+}  // namespace bedlab::lbm
