@@ -1,0 +1,164 @@
+#include "dem/contact_effect.h"
+
+#include <omp.h>
+
+#include <algorithm>
+
+#include "dem/parallel.h"
+#include "scene/scene.h"
+
+namespace bedlab::dem {
+
+ContactEffect::ContactEffect(const Scene& s, bool friction, bool rotation)
+    : params_(make_contact_params(s)), friction_(friction), rotation_(rotation && friction) {
+  const bool tdash = params_.eta_t > 0 && params_.kt > 0;
+  const bool pair = !params_.nominal_mass;
+  // Pick the instantiation once: no friction / rotation / dashpot / mass code when off.
+#define BEDLAB_PICK(F, R, T, P) \
+  if (friction_ == F && rotation_ == R && tdash == T && pair == P) kernel_ = &ContactEffect::kernel<F, R, T, P>;
+  BEDLAB_PICK(false, false, false, false) BEDLAB_PICK(false, false, false, true)
+  BEDLAB_PICK(false, false, true, false) BEDLAB_PICK(false, false, true, true)
+  BEDLAB_PICK(true, false, false, false) BEDLAB_PICK(true, false, false, true)
+  BEDLAB_PICK(true, false, true, false) BEDLAB_PICK(true, false, true, true)
+  BEDLAB_PICK(true, true, false, false) BEDLAB_PICK(true, true, false, true)
+  BEDLAB_PICK(true, true, true, false) BEDLAB_PICK(true, true, true, true)
+#undef BEDLAB_PICK
+  const double skin = s.run.neighbour_skin_m > 0 ? s.run.neighbour_skin_m : 0.15 * s.particles.diameter_m;
+  nl_.configure(s.box_m, skin);
+}
+
+void ContactEffect::setup(World& w) { rebuild(w.particles, kernel_threads(static_cast<long>(w.particles.size()))); }
+
+void ContactEffect::rebuild(const Particles& p, int threads) {
+  threads_ = threads;
+  nl_.build(p, threads);
+  const std::size_t n = nl_.size();
+  rs_.resize(n);
+  ims_.resize(n);
+  xs_.resize(n);
+  vs_.resize(n);
+  if (rotation_) ws_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    rs_[k] = p.radius[nl_.perm[k]];
+    ims_[k] = p.inv_mass[nl_.perm[k]];
+  }
+  if (!params_.nominal_mass) {
+    pair_sqrt_m_.resize(nl_.pair_count());
+    for (std::size_t a = 0; a < n; ++a)
+      for (int k = nl_.row_start[a]; k < nl_.row_start[a + 1]; ++k) {
+        const double is = ims_[a] + ims_[nl_.nbr[k]];   // 1/m_ij = 1/m_i + 1/m_j (frozen: 0)
+        pair_sqrt_m_[k] = is > 0 ? std::sqrt(1.0 / is) : 0.0;
+      }
+  }
+  fbuf_.resize(threads);
+  tbuf_.resize(threads);
+  lo_.assign(threads, 0);
+  hi_.assign(threads, 0);
+  for (int t = 0; t < threads; ++t) {
+    fbuf_[t].assign(n, Vec3{});
+    if (rotation_) tbuf_[t].assign(n, Vec3{});
+    const int a0 = nl_.chunk[t], a1 = nl_.chunk[t + 1];
+    int hi = a1;
+    for (int a = a0; a < a1; ++a)
+      for (int k = nl_.row_start[a]; k < nl_.row_start[a + 1]; ++k) hi = std::max(hi, nl_.nbr[k] + 1);
+    lo_[t] = a0;
+    hi_[t] = a1 > a0 ? hi : a0;
+  }
+}
+
+void ContactEffect::add_forces(World& w) {
+  Particles& p = w.particles;
+  const int threads = kernel_threads(static_cast<long>(p.size()));
+  if (threads != threads_ || nl_.needs_rebuild(p)) rebuild(p, threads);
+  const long n = static_cast<long>(nl_.size());
+  const int* perm = nl_.perm.data();
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+  for (long k = 0; k < n; ++k) {
+    xs_[k] = p.pos[perm[k]];
+    vs_[k] = p.vel[perm[k]];
+    if (rotation_) ws_[k] = p.omega[perm[k]];
+  }
+  (this->*kernel_)(w.dt_s);
+  // Fixed-order reduction over threads (deterministic for a given thread count).
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+  for (long k = 0; k < n; ++k) {
+    Vec3 f, t;
+    for (int th = 0; th < threads_; ++th)
+      if (k >= lo_[th] && k < hi_[th]) {
+        f += fbuf_[th][k];
+        if (rotation_) t += tbuf_[th][k];
+      }
+    p.force[perm[k]] += f;
+    if (rotation_) p.torque[perm[k]] += t;
+  }
+}
+
+template <bool Fric, bool Rot, bool TDash, bool PairMass>
+void ContactEffect::kernel(double dt) {
+  const ContactParams c = params_;
+  const Vec3* x = xs_.data();
+  const Vec3* v = vs_.data();
+  const Vec3* w = Rot ? ws_.data() : nullptr;
+  const double* r = rs_.data();
+  const int* start = nl_.row_start.data();
+  const int* nbr = nl_.nbr.data();
+  Vec3* shear = nl_.shear.data();
+  const double* psm = PairMass ? pair_sqrt_m_.data() : nullptr;
+  // Damping mass "nominal": the nominal sphere pair, m_ij = m/2 (the peers' fixed gamma_n).
+  const double sm_nom = std::sqrt(0.5 * c.m_nominal);
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+    const int t = omp_get_thread_num();
+    Vec3* F = fbuf_[t].data();
+    Vec3* T = Rot ? tbuf_[t].data() : nullptr;
+    for (int k = lo_[t]; k < hi_[t]; ++k) F[k] = Vec3{};
+    if constexpr (Rot)
+      for (int k = lo_[t]; k < hi_[t]; ++k) T[k] = Vec3{};
+    const Vec3 zero{};
+    for (int a = nl_.chunk[t]; a < nl_.chunk[t + 1]; ++a) {
+      const Vec3 xa = x[a], va = v[a];
+      const Vec3 wa = Rot ? w[a] : zero;
+      const double ra = r[a];
+      Vec3 fa, ta;
+      for (int k = start[a]; k < start[a + 1]; ++k) {
+        const int b = nbr[k];
+        const Vec3 d = xa - x[b];
+        const double r2 = dot(d, d);
+        const double cut = ra + r[b];
+        if (r2 >= cut * cut) {
+          if constexpr (Fric) shear[k] = zero;  // contact over: history ends
+          continue;
+        }
+        const double dist = std::sqrt(r2);
+        const Vec3 nrm = d * (1.0 / dist);
+        const double sm = PairMass ? psm[k] : sm_nom;
+        const ContactResult res = contact_force<Fric, Rot, TDash>(
+            c, nrm, cut - dist, ra, r[b], va - v[b], wa, Rot ? w[b] : zero, c.damp_n_per_sqrt_kg * sm,
+            c.damp_t_per_sqrt_kg * sm, shear[k], dt);
+        fa += res.f;
+        F[b] -= res.f;
+        if constexpr (Rot) {
+          ta -= ra * res.n_cross_ft;
+          T[b] -= r[b] * res.n_cross_ft;
+        }
+      }
+      F[a] += fa;
+      if constexpr (Rot) T[a] += ta;
+    }
+  }
+}
+
+double ContactEffect::elastic_energy_J(const Particles& p) const {
+  double e = 0;
+  for (std::size_t a = 0; a < nl_.size(); ++a)
+    for (int k = nl_.row_start[a]; k < nl_.row_start[a + 1]; ++k) {
+      const int i = nl_.perm[a], j = nl_.perm[nl_.nbr[k]];
+      const Vec3 d = p.pos[i] - p.pos[j];
+      const double delta = p.radius[i] + p.radius[j] - norm(d);
+      if (delta > 0) e += 0.5 * params_.kn * delta * delta;
+      if (friction_) e += 0.5 * params_.kt * dot(nl_.shear[k], nl_.shear[k]);
+    }
+  return e;
+}
+
+}  // namespace bedlab::dem

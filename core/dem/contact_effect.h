@@ -1,0 +1,47 @@
+// Particle-particle contacts (seed eqs. 1-2) over the Verlet list; effect "contacts".
+// Friction and rotation are chosen at construction and select a kernel instantiation with no
+// tangential / rotational code path when off.
+#pragma once
+#include <vector>
+
+#include "dem/contact_law.h"
+#include "dem/neighbor_list.h"
+#include "engine/effect.h"
+
+namespace bedlab::dem {
+
+class ContactEffect : public Effect {
+ public:
+  ContactEffect(const Scene& s, bool friction, bool rotation);
+  std::string name() const override { return "contacts"; }
+  void setup(World& w) override;
+  void add_forces(World& w) override;
+  // Collision time of the lightest pair / 5 (see ContactParams::max_stable_dt_s).
+  double max_stable_dt_s() const override { return params_.max_stable_dt_s(); }
+
+  const NeighborList& neighbors() const { return nl_; }
+  const ContactParams& params() const { return params_; }
+  // Elastic energy stored in the normal springs, sum 1/2 k_n delta^2 (J), from the last step's
+  // positions. Tangential springs add 1/2 k_t |delta_t|^2 (included).
+  double elastic_energy_J(const Particles& p) const;
+
+  template <bool Fric, bool Rot, bool TDash, bool PairMass>
+  void kernel(double dt);
+
+ private:
+  void rebuild(const Particles& p, int threads);
+  using Kernel = void (ContactEffect::*)(double);
+  ContactParams params_;
+  bool friction_, rotation_;
+  Kernel kernel_ = nullptr;
+  NeighborList nl_;
+  int threads_ = 0;
+  // Sorted-space copies (slot k = particle perm[k]).
+  std::vector<Vec3> xs_, vs_, ws_;
+  std::vector<double> rs_, ims_;
+  std::vector<double> pair_sqrt_m_;  // sqrt(m_ij) per pair (damping mass "pair")
+  std::vector<std::vector<Vec3>> fbuf_, tbuf_;  // per-thread force / torque, sorted space
+  std::vector<int> lo_, hi_;                    // slots thread t writes: [lo_[t], hi_[t])
+};
+
+}  // namespace bedlab::dem

@@ -1,0 +1,106 @@
+// The seed's soft-sphere contact law (Cundall & Strack linear spring-dashpot with Coulomb cap).
+//
+// Sign conventions: n is the unit vector from j to i (from the wall into particle i),
+// delta = r_i + r_j - |x_i - x_j| > 0 the overlap, v_n = (v_i - v_j) . n the normal relative
+// velocity, SEPARATION-positive (v_n < 0 while the particles approach; -v_n = d(delta)/dt is
+// the approach-positive rate). With that sign the seed's normal law
+//     F_n = max(0, k_n delta - 2 eta_n sqrt(m_ij k_n) v_n)                         (seed eq. 1)
+// adds damping resistance while approaching and never turns attractive.
+// Tangential (seed eq. 2): a spring on delta_t = int v_t dt (kept per contact, rotated into the
+// current tangent plane each step) plus a dashpot, capped by Coulomb:
+//     F_t = -(k_t delta_t + 2 eta_t sqrt(m_ij k_t) v_t),   |F_t| <= mu k_n delta
+// The cap is mu k_n delta as the seed writes it (the elastic normal force), not mu |F_n| as
+// LAMMPS uses: they differ only by the normal dashpot term, and the seed's form keeps the
+// friction limit independent of the normal damping (and nonzero while the cut-off is active).
+// When the cap is hit the spring is reset consistently: delta_t is rescaled so that
+// k_t |delta_t| equals the cap (sliding keeps the spring at its Coulomb limit).
+#pragma once
+#include <cmath>
+#include <string>
+
+#include "common/vec3.h"
+
+namespace bedlab {
+struct Scene;
+struct Material;
+}
+
+namespace bedlab::dem {
+
+// eta = -ln e / sqrt(pi^2 + ln^2 e): exact for the linear dashpot WITHOUT the max(0, ...)
+// cut-off (force allowed to turn attractive). With the cut-off it yields a higher e.
+double eta_textbook(double restitution);
+// Restitution obtained with the seed's cut-off for damping factor eta, by integrating the
+// 1-DOF contact ODE  x'' = -(x + 2 eta x')  (time in 1/omega_0, x' = 1 at impact) with RK4 until
+// the force x + 2 eta x' reaches zero (or x = 0 for eta = 0); e = -x'(end). The particles then
+// separate force-free, so this is the rebound velocity ratio.
+double restitution_with_cutoff(double eta);
+// Inverse of restitution_with_cutoff (bisection; monotone decreasing in eta). e = 1 -> 0.
+double eta_exact(double restitution);
+// eta_n for a material: "exact" (default) or "textbook".
+double eta_normal(const Material& m);
+
+// Everything the kernels need, derived once from the scene.
+struct ContactParams {
+  double kn = 0, kt = 0, mu = 0;
+  double eta_n = 0, eta_t = 0;
+  bool nominal_mass = false;  // damping mass: nominal sphere (peers' fixed gamma_n) or m_ij
+  double m_nominal = 0;       // kg, mass of the nominal sphere
+  double density_kg_per_m3 = 0;
+  // Damping coefficient c = 2 eta sqrt(m k) = damp_*_per_sqrt_kg * sqrt(m).
+  double damp_n_per_sqrt_kg = 0, damp_t_per_sqrt_kg = 0;
+  double min_diameter_m = 0, max_diameter_m = 0;  // bounds the scene's size distribution allows
+  // Largest dt: undamped collision time pi sqrt(m_min/2 / k_n) of the lightest pair, / 5.
+  double max_stable_dt_s() const;
+};
+ContactParams make_contact_params(const Scene& s);
+
+// Output of one contact: force on i (on j: minus that) and n x F_t (torque on i is
+// -r_i n x F_t, on j -r_j n x F_t).
+struct ContactResult {
+  Vec3 f;
+  Vec3 n_cross_ft;
+};
+
+// One contact. dv = v_i - v_j, w_i/w_j angular velocities (zero for a wall), rj = 0 for a wall.
+// cn, ct: damping coefficients 2 eta sqrt(m_ij k). `shear` = delta_t (history, updated).
+// Templates remove the friction / rotation / tangential dashpot code paths when off.
+template <bool Friction, bool Rotation, bool TangentialDashpot>
+inline ContactResult contact_force(const ContactParams& c, const Vec3& n, double delta, double ri,
+                                   double rj, const Vec3& dv, const Vec3& wi, const Vec3& wj,
+                                   double cn, double ct, Vec3& shear, double dt) {
+  ContactResult out;
+  const double vn = dot(dv, n);                   // separation-positive
+  const double fn_el = c.kn * delta;
+  double fn = fn_el - cn * vn;                    // seed eq. 1
+  fn = fn > 0 ? fn : 0;
+  out.f = fn * n;
+  if constexpr (Friction) {
+    Vec3 vr = dv;
+    if constexpr (Rotation) vr -= cross(ri * wi + rj * wj, n);  // contact-point velocities
+    const Vec3 vt = vr - dot(vr, n) * n;
+    // Rotate the stored displacement into the current tangent plane, keeping its length.
+    const double s2 = dot(shear, shear);
+    if (s2 > 0) {
+      shear -= dot(shear, n) * n;
+      const double p2 = dot(shear, shear);
+      if (p2 > 0) shear *= std::sqrt(s2 / p2);
+    }
+    shear += vt * dt;                             // delta_t = int v_t dt
+    Vec3 ft = -c.kt * shear;
+    if constexpr (TangentialDashpot) ft -= ct * vt;
+    const double cap = c.mu * fn_el;              // seed: mu k_n delta_n
+    const double ft2 = dot(ft, ft);
+    if (ft2 > cap * cap) {
+      ft *= cap / std::sqrt(ft2);
+      const double sl = std::sqrt(dot(shear, shear));
+      if (sl > 0) shear *= cap / (c.kt * sl);     // k_t |delta_t| = cap while sliding
+    }
+    out.f += ft;
+    out.n_cross_ft = cross(n, ft);
+  }
+  (void)ri; (void)rj; (void)wi; (void)wj; (void)ct; (void)dt;
+  return out;
+}
+
+}  // namespace bedlab::dem

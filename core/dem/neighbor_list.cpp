@@ -1,0 +1,178 @@
+#include "dem/neighbor_list.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "common/errors.h"
+#include "dem/parallel.h"
+
+namespace bedlab::dem {
+
+void CellGrid::setup(const Vec3& box, double min_cell) {
+  auto dim = [&](double L, int& n, double& h) {
+    n = std::max(1, static_cast<int>(std::floor(L / min_cell)));
+    n = std::min(n, 1 << 10);
+    h = L / n;
+  };
+  dim(box.x, nx, hx);
+  dim(box.y, ny, hy);
+  dim(box.z, nz, hz);
+}
+
+int CellGrid::cell_index(const Vec3& x, int& ix, int& iy, int& iz) const {
+  auto clampi = [](double v, int n) {
+    int i = static_cast<int>(std::floor(v));
+    return i < 0 ? 0 : (i >= n ? n - 1 : i);
+  };
+  ix = clampi(x.x / hx, nx);
+  iy = clampi(x.y / hy, ny);
+  iz = clampi(x.z / hz, nz);
+  return (iz * ny + iy) * nx + ix;  // x fastest: slabs of x-rows, sorted order follows
+}
+
+void NeighborList::configure(const Vec3& box, double skin_m) {
+  if (!(skin_m > 0)) throw InputError("run.neighbour_skin_m", "must be > 0 (0 selects 0.15 d)");
+  box_ = box;
+  skin_ = skin_m;
+  builds_ = 0;
+  perm.clear();
+  pos_at_build_.clear();
+}
+
+bool NeighborList::needs_rebuild(const Particles& p) const {
+  const std::size_t n = p.size();
+  if (builds_ == 0 || n != pos_at_build_.size()) return true;
+  const double lim2 = 0.25 * skin_ * skin_;
+  const Vec3* x = p.pos.data();
+  const Vec3* x0 = pos_at_build_.data();
+  int moved = 0;
+#pragma omp parallel for schedule(static) reduction(| : moved) if (parallel(static_cast<long>(n)))
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 d = x[i] - x0[i];
+    moved |= dot(d, d) > lim2 ? 1 : 0;
+  }
+  return moved != 0;
+}
+
+void NeighborList::build(const Particles& p, int threads) {
+  const int n = static_cast<int>(p.size());
+  threads = std::max(1, threads);
+  std::vector<int> old_start = std::move(row_start), old_nbr = std::move(nbr);
+  std::vector<Vec3> old_shear = std::move(shear);
+
+  double rmax = 0;
+  for (int i = 0; i < n; ++i) rmax = std::max(rmax, p.radius[i]);
+  CellGrid g;
+  g.setup(box_, 2 * rmax + skin_);
+  const int nc = g.count();
+
+  // Stable counting sort by cell (deterministic: ties keep index order).
+  cell_of_.resize(n);
+  cell_start_.assign(nc + 1, 0);
+  int ix, iy, iz;
+  for (int i = 0; i < n; ++i) {
+    cell_of_[i] = g.cell_index(p.pos[i], ix, iy, iz);
+    ++cell_start_[cell_of_[i] + 1];
+  }
+  for (int c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
+  perm.resize(n);
+  {
+    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (int i = 0; i < n; ++i) perm[fill[cell_of_[i]]++] = i;
+  }
+  std::vector<Vec3> xs(n);
+  std::vector<double> rs(n);
+  for (int a = 0; a < n; ++a) {
+    xs[a] = p.pos[perm[a]];
+    rs[a] = p.radius[perm[a]];
+  }
+
+  // Pairs b > a within r_a + r_b + skin, over the 27-cell stencil. Rows are split into
+  // `threads` static pieces built in parallel and concatenated in order (deterministic).
+  std::vector<std::vector<int>> part(threads);
+  std::vector<int> count(n + 1, 0);
+#pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
+  for (int t = 0; t < threads; ++t) {
+    const int a0 = static_cast<int>(static_cast<long long>(n) * t / threads);
+    const int a1 = static_cast<int>(static_cast<long long>(n) * (t + 1) / threads);
+    std::vector<int>& out = part[t];
+    out.reserve(static_cast<std::size_t>(a1 - a0) * 8);
+    int jx, jy, jz;
+    for (int a = a0; a < a1; ++a) {
+      g.cell_index(xs[a], jx, jy, jz);
+      const std::size_t before = out.size();
+      for (int cz = std::max(0, jz - 1); cz <= std::min(g.nz - 1, jz + 1); ++cz)
+        for (int cy = std::max(0, jy - 1); cy <= std::min(g.ny - 1, jy + 1); ++cy) {
+          const int row = (cz * g.ny + cy) * g.nx;
+          const int b0 = std::max(a + 1, cell_start_[row + std::max(0, jx - 1)]);
+          const int b1 = cell_start_[row + std::min(g.nx - 1, jx + 1) + 1];
+          for (int b = b0; b < b1; ++b) {
+            const Vec3 d = xs[a] - xs[b];
+            const double cut = rs[a] + rs[b] + skin_;
+            if (dot(d, d) < cut * cut) out.push_back(b);
+          }
+        }
+      count[a + 1] = static_cast<int>(out.size() - before);
+    }
+  }
+  row_start.resize(n + 1);
+  row_start[0] = 0;
+  for (int a = 0; a < n; ++a) row_start[a + 1] = row_start[a] + count[a + 1];
+  nbr.clear();
+  nbr.reserve(row_start[n]);
+  for (auto& v : part) nbr.insert(nbr.end(), v.begin(), v.end());
+  shear.assign(nbr.size(), Vec3{});
+
+  // Row chunks for the force kernel, balanced by pair count (+ a per-row cost of 1 pair).
+  chunk.assign(threads + 1, n);
+  chunk[0] = 0;
+  const double total = static_cast<double>(nbr.size()) + n;
+  for (int t = 1, a = 0; t < threads; ++t) {
+    const double target = total * t / threads;
+    while (a < n && row_start[a] + a < target) ++a;
+    chunk[t] = a;
+  }
+
+  std::vector<std::int64_t> ids(n);
+  for (int a = 0; a < n; ++a) ids[a] = p.id[perm[a]];
+  if (!old_shear.empty()) carry_history(old_start, old_nbr, old_shear, ids);
+  sorted_ids_ = std::move(ids);
+  pos_at_build_ = p.pos;
+  ++builds_;
+}
+
+void NeighborList::carry_history(const std::vector<int>& old_start, const std::vector<int>& old_nbr,
+                                 const std::vector<Vec3>& old_shear, const std::vector<std::int64_t>& ids) {
+  // Old history keyed by (lower id, higher id), oriented lower -> higher. Old ids are those of
+  // the old build (sorted_ids_), so a changed particle array cannot mix pairs up.
+  struct Entry {
+    std::int64_t lo, hi;
+    Vec3 s;
+  };
+  std::vector<Entry> old;
+  const int n_old = static_cast<int>(old_start.size()) - 1;
+  for (int a = 0; a < n_old; ++a)
+    for (int k = old_start[a]; k < old_start[a + 1]; ++k) {
+      const Vec3& s = old_shear[k];
+      if (s.x == 0 && s.y == 0 && s.z == 0) continue;
+      const std::int64_t ia = sorted_ids_[a], ib = sorted_ids_[old_nbr[k]];
+      old.push_back(ia < ib ? Entry{ia, ib, s} : Entry{ib, ia, -s});
+    }
+  if (old.empty()) return;
+  const int n = static_cast<int>(perm.size());
+  auto less = [](const Entry& u, const Entry& v) { return std::tie(u.lo, u.hi) < std::tie(v.lo, v.hi); };
+  std::sort(old.begin(), old.end(), less);
+#pragma omp parallel for schedule(static) if (parallel(n))
+  for (int a = 0; a < n; ++a)
+    for (int k = row_start[a]; k < row_start[a + 1]; ++k) {
+      const std::int64_t ia = ids[a], ib = ids[nbr[k]];
+      const Entry key{std::min(ia, ib), std::max(ia, ib), {}};
+      auto it = std::lower_bound(old.begin(), old.end(), key, less);
+      if (it != old.end() && it->lo == key.lo && it->hi == key.hi) shear[k] = ia < ib ? it->s : -it->s;
+    }
+}
+
+}  // namespace bedlab::dem

@@ -1,0 +1,62 @@
+// Linked cells + Verlet half list with skin, in cell-sorted order, with per-pair contact history.
+//
+// On each build the particles are counting-sorted by cell: `perm[k]` is the particle index of
+// sorted slot k. Pairs are stored in that sorted space (a < b, CSR row a), so a kernel that
+// gathers positions/velocities into sorted order walks memory almost sequentially.
+// Cutoff of a pair: r_a + r_b + skin. The list stays valid until some particle has moved more
+// than skin / 2 since the build (then no pair can have come into contact unseen).
+// Contact history (the tangential displacement delta_t per pair) survives rebuilds: it is
+// carried over keyed by the pair's global particle ids, so re-sorting never loses it.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "common/vec3.h"
+#include "dem/particles.h"
+
+namespace bedlab::dem {
+
+class NeighborList {
+ public:
+  // box: domain size (origin at 0; particles outside are binned into the edge cells).
+  void configure(const Vec3& box, double skin_m);
+  double skin() const { return skin_; }
+
+  // Never built, particle count changed, or some particle moved > skin/2 since the build.
+  bool needs_rebuild(const Particles& p) const;
+  // Sort, bin, find pairs; carry the history of pairs that existed before (by particle id).
+  // `threads`: number of row chunks for the kernels (balanced by pair count).
+  void build(const Particles& p, int threads);
+
+  std::size_t size() const { return perm.size(); }
+  std::size_t pair_count() const { return nbr.size(); }
+  long long builds() const { return builds_; }
+
+  std::vector<int> perm;        // sorted slot -> particle index
+  std::vector<int> row_start;   // CSR: pairs of row a are [row_start[a], row_start[a+1])
+  std::vector<int> nbr;         // partner b (> a) of each pair, sorted space
+  std::vector<Vec3> shear;      // delta_t per pair (m), zero when not touching
+  std::vector<int> chunk;       // rows of thread t: [chunk[t], chunk[t+1])
+
+ private:
+  void carry_history(const std::vector<int>& old_start, const std::vector<int>& old_nbr,
+                     const std::vector<Vec3>& old_shear, const std::vector<std::int64_t>& ids);
+  Vec3 box_;
+  double skin_ = 0;
+  std::vector<Vec3> pos_at_build_;  // index space
+  std::vector<std::int64_t> sorted_ids_;  // particle ids of the sorted slots at the last build
+  std::vector<int> cell_start_, cell_of_;
+  long long builds_ = 0;
+};
+
+// Bins the particles into cells of at least `min_cell` and returns a stable counting sort
+// order (used by the neighbour list and by the packing generator's overlap checks).
+struct CellGrid {
+  int nx = 1, ny = 1, nz = 1;
+  double hx = 1, hy = 1, hz = 1;
+  void setup(const Vec3& box, double min_cell);
+  int cell_index(const Vec3& x, int& ix, int& iy, int& iz) const;
+  int count() const { return nx * ny * nz; }
+};
+
+}  // namespace bedlab::dem

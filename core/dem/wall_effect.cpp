@@ -1,0 +1,138 @@
+#include "dem/wall_effect.h"
+
+#include <omp.h>
+
+#include <algorithm>
+
+#include "dem/parallel.h"
+#include "scene/scene.h"
+
+namespace bedlab::dem {
+
+WallEffect::WallEffect(const Scene& s, bool friction, bool rotation)
+    : params_(make_contact_params(s)), friction_(friction), rotation_(rotation && friction), box_(s.box_m) {
+  for (int f = 0; f < 6; ++f)
+    if (s.walls.face[f] == "wall") faces_.push_back(f);
+  skin_ = s.run.neighbour_skin_m > 0 ? s.run.neighbour_skin_m : 0.15 * s.particles.diameter_m;
+  const bool tdash = params_.eta_t > 0 && params_.kt > 0;
+  const bool pair = !params_.nominal_mass;
+#define BEDLAB_PICK(F, R, T, P) \
+  if (friction_ == F && rotation_ == R && tdash == T && pair == P) kernel_ = &WallEffect::kernel<F, R, T, P>;
+  BEDLAB_PICK(false, false, false, false) BEDLAB_PICK(false, false, false, true)
+  BEDLAB_PICK(false, false, true, false) BEDLAB_PICK(false, false, true, true)
+  BEDLAB_PICK(true, false, false, false) BEDLAB_PICK(true, false, false, true)
+  BEDLAB_PICK(true, false, true, false) BEDLAB_PICK(true, false, true, true)
+  BEDLAB_PICK(true, true, false, false) BEDLAB_PICK(true, true, false, true)
+  BEDLAB_PICK(true, true, true, false) BEDLAB_PICK(true, true, true, true)
+#undef BEDLAB_PICK
+}
+
+double WallEffect::max_stable_dt_s() const {
+  // Wall contact: m_ij = m, so t_c = pi sqrt(m_min / k_n) = sqrt(2) x the pair value.
+  return params_.max_stable_dt_s() * std::sqrt(2.0);
+}
+
+double WallEffect::gap(const Particles& p, int i, int face) const {
+  const int axis = face / 2;
+  const double x = p.pos[i][axis];
+  return (face % 2 == 0) ? x : box_[axis] - x;
+}
+
+void WallEffect::rebuild(const Particles& p) {
+  // History of the old candidates keyed by id * 8 + face.
+  std::vector<std::pair<std::int64_t, Vec3>> old;
+  for (std::size_t c = 0; c < cand_i_.size(); ++c) {
+    const Vec3& s = shear_[c];
+    if (s.x != 0 || s.y != 0 || s.z != 0) old.emplace_back(ids_at_build_[cand_i_[c]] * 8 + cand_face_[c], s);
+  }
+  std::sort(old.begin(), old.end(), [](const auto& u, const auto& v) { return u.first < v.first; });
+  cand_i_.clear();
+  cand_face_.clear();
+  const int n = static_cast<int>(p.size());
+  for (int i = 0; i < n; ++i)
+    for (int f : faces_)
+      if (gap(p, i, f) < p.radius[i] + skin_) {
+        cand_i_.push_back(i);
+        cand_face_.push_back(static_cast<std::uint8_t>(f));
+      }
+  shear_.assign(cand_i_.size(), Vec3{});
+  if (!old.empty())
+    for (std::size_t c = 0; c < cand_i_.size(); ++c) {
+      const std::int64_t key = p.id[cand_i_[c]] * 8 + cand_face_[c];
+      auto it = std::lower_bound(old.begin(), old.end(), key,
+                                 [](const auto& u, std::int64_t k) { return u.first < k; });
+      if (it != old.end() && it->first == key) shear_[c] = it->second;
+    }
+  threads_ = kernel_threads(n);
+  const int nc = static_cast<int>(cand_i_.size());
+  chunk_.assign(threads_ + 1, nc);
+  chunk_[0] = 0;
+  for (int t = 1; t < threads_; ++t) {
+    int c = static_cast<int>(static_cast<long long>(nc) * t / threads_);
+    c = std::max(c, chunk_[t - 1]);
+    while (c > 0 && c < nc && cand_i_[c] == cand_i_[c - 1]) ++c;  // one particle, one thread
+    chunk_[t] = c;
+  }
+  pos_at_build_ = p.pos;
+  ids_at_build_ = p.id;
+}
+
+void WallEffect::add_forces(World& w) {
+  Particles& p = w.particles;
+  bool redo = p.size() != pos_at_build_.size() || kernel_threads(static_cast<long>(p.size())) != threads_;
+  if (!redo) {
+    const long n = static_cast<long>(p.size());
+    const double lim2 = skin_ * skin_;
+    int moved = 0;
+#pragma omp parallel for schedule(static) reduction(| : moved) if (parallel(n))
+    for (long i = 0; i < n; ++i) {
+      const Vec3 d = p.pos[i] - pos_at_build_[i];
+      moved |= dot(d, d) > lim2 ? 1 : 0;
+    }
+    redo = moved != 0;
+  }
+  if (redo) rebuild(p);
+  (this->*kernel_)(p, w.dt_s);
+}
+
+template <bool Fric, bool Rot, bool TDash, bool PairMass>
+void WallEffect::kernel(Particles& p, double dt) {
+  const ContactParams c = params_;
+  const double sm_nom = std::sqrt(c.m_nominal);  // "nominal": m of the nominal sphere
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+    const int t = omp_get_thread_num();
+    const Vec3 zero{};
+    for (int k = chunk_[t]; k < chunk_[t + 1]; ++k) {
+      const int i = cand_i_[k];
+      const int face = cand_face_[k];
+      const double r = p.radius[i];
+      const double delta = r - gap(p, i, face);
+      if (delta <= 0) {
+        if constexpr (Fric) shear_[k] = zero;
+        continue;
+      }
+      Vec3 nrm;  // from the wall into the particle
+      nrm[face / 2] = (face % 2 == 0) ? 1.0 : -1.0;
+      double sm = sm_nom;
+      if constexpr (PairMass) sm = p.inv_mass[i] > 0 ? std::sqrt(p.mass[i]) : 0.0;
+      const ContactResult res = contact_force<Fric, Rot, TDash>(
+          c, nrm, delta, r, 0.0, p.vel[i], Rot ? p.omega[i] : zero, zero, c.damp_n_per_sqrt_kg * sm,
+          c.damp_t_per_sqrt_kg * sm, shear_[k], dt);
+      p.force[i] += res.f;
+      if constexpr (Rot) p.torque[i] -= r * res.n_cross_ft;
+    }
+  }
+}
+
+double WallEffect::elastic_energy_J(const Particles& p) const {
+  double e = 0;
+  for (std::size_t k = 0; k < cand_i_.size(); ++k) {
+    const double delta = p.radius[cand_i_[k]] - gap(p, cand_i_[k], cand_face_[k]);
+    if (delta > 0) e += 0.5 * params_.kn * delta * delta;
+    if (friction_) e += 0.5 * params_.kt * dot(shear_[k], shear_[k]);
+  }
+  return e;
+}
+
+}  // namespace bedlab::dem

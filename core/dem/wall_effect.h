@@ -1,0 +1,49 @@
+// Particle-wall contacts with the same law as particle pairs (m_ij = m of the particle, the
+// wall flat at each box face of kind "wall", at rest); effect "walls".
+// Candidates (particle, face) within r + skin of a face are listed and refreshed when any
+// particle has moved more than skin since (the wall itself does not move). The tangential
+// history per (particle id, face) survives refreshes.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_law.h"
+#include "engine/effect.h"
+
+namespace bedlab::dem {
+
+class WallEffect : public Effect {
+ public:
+  WallEffect(const Scene& s, bool friction, bool rotation);
+  std::string name() const override { return "walls"; }
+  void setup(World& w) override { rebuild(w.particles); }
+  void add_forces(World& w) override;
+  // Undamped particle-wall collision time of the lightest particle / 5.
+  double max_stable_dt_s() const override;
+  // 1/2 k_n delta^2 + 1/2 k_t |delta_t|^2 over the wall contacts (J).
+  double elastic_energy_J(const Particles& p) const;
+  std::size_t candidate_count() const { return cand_i_.size(); }
+
+  template <bool Fric, bool Rot, bool TDash, bool PairMass>
+  void kernel(Particles& p, double dt);
+
+ private:
+  void rebuild(const Particles& p);
+  double gap(const Particles& p, int i, int face) const;  // distance centre - wall
+  using Kernel = void (WallEffect::*)(Particles&, double);
+  ContactParams params_;
+  bool friction_, rotation_;
+  Kernel kernel_ = nullptr;
+  Vec3 box_;
+  double skin_ = 0;
+  std::vector<int> faces_;           // active faces: 0..5 = x_min, x_max, y_min, y_max, z_min, z_max
+  std::vector<int> cand_i_;          // candidates sorted by particle index
+  std::vector<std::uint8_t> cand_face_;
+  std::vector<Vec3> shear_;
+  std::vector<int> chunk_;           // thread t: candidates [chunk_[t], chunk_[t+1]), split at particle boundaries
+  std::vector<Vec3> pos_at_build_;
+  std::vector<std::int64_t> ids_at_build_;
+  int threads_ = 0;
+};
+
+}  // namespace bedlab::dem

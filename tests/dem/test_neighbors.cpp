@@ -1,0 +1,118 @@
+// Verlet list vs brute force, history carried across rebuilds, determinism per thread count.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <set>
+
+#include "dem/contact_effect.h"
+#include "dem/dem_driver.h"
+#include "dem/neighbor_list.h"
+#include "dem/packing.h"
+#include "dem/py_random.h"
+#include "scene/scene.h"
+
+using namespace bedlab;
+using namespace bedlab::dem;
+
+namespace {
+Scene dense_scene() {
+  Scene s;
+  s.box_m = {8e-3, 16e-3, 4e-3};
+  s.particles.count = 350;  // solid fraction 0.26 (random fill jams near 0.3 here)
+  s.packing.kind = "random_fill";
+  s.packing.seed = 11;
+  s.packing.initial_speed_m_per_s = 0.1;
+  return s;
+}
+
+std::set<std::pair<std::int64_t, std::int64_t>> brute(const Particles& p, double extra) {
+  std::set<std::pair<std::int64_t, std::int64_t>> s;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      const double c = p.radius[i] + p.radius[j] + extra;
+      const Vec3 d = p.pos[i] - p.pos[j];
+      if (dot(d, d) < c * c) s.insert({p.id[i], p.id[j]});
+    }
+  return s;
+}
+std::set<std::pair<std::int64_t, std::int64_t>> listed(const NeighborList& nl, const Particles& p) {
+  std::set<std::pair<std::int64_t, std::int64_t>> s;
+  for (std::size_t a = 0; a < nl.size(); ++a)
+    for (int k = nl.row_start[a]; k < nl.row_start[a + 1]; ++k) {
+      const auto i = p.id[nl.perm[a]], j = p.id[nl.perm[nl.nbr[k]]];
+      s.insert({std::min(i, j), std::max(i, j)});
+    }
+  return s;
+}
+}  // namespace
+
+TEST(Neighbors, ListHoldsEveryPairWithinCutoffAndKeepsHistory) {
+  Scene s = dense_scene();
+  Particles p;
+  build_packing(s, p);
+  const double skin = 0.15 * 0.9e-3;
+  NeighborList nl;
+  nl.configure(s.box_m, skin);
+  nl.build(p, 2);
+  EXPECT_EQ(listed(nl, p), brute(p, skin));
+  // Mark each pair's history with its ids (oriented lower id -> higher id).
+  auto mark = [&](std::int64_t lo, std::int64_t hi) { return Vec3{double(lo), double(hi), 1.0}; };
+  for (std::size_t a = 0; a < nl.size(); ++a)
+    for (int k = nl.row_start[a]; k < nl.row_start[a + 1]; ++k) {
+      const auto i = p.id[nl.perm[a]], j = p.id[nl.perm[nl.nbr[k]]];
+      nl.shear[k] = i < j ? mark(i, j) : -mark(j, i);
+    }
+  // Move everything by < skin/2: still valid, and every touching pair is listed.
+  PyRandom rng(5);
+  for (Vec3& x : p.pos) x += Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)} * (0.28 * skin);
+  EXPECT_FALSE(nl.needs_rebuild(p));
+  for (const auto& pr : brute(p, 0.0)) EXPECT_TRUE(listed(nl, p).count(pr));
+  // Shuffle particle order (ids kept) and move one particle beyond skin/2: rebuild carries history.
+  const auto before = listed(nl, p);
+  std::swap(p.pos[0], p.pos[5]);
+  std::swap(p.radius[0], p.radius[5]);
+  std::swap(p.id[0], p.id[5]);
+  p.pos[1].y += 0.6 * skin;
+  EXPECT_TRUE(nl.needs_rebuild(p));
+  nl.build(p, 1);
+  int kept = 0;
+  for (std::size_t a = 0; a < nl.size(); ++a)
+    for (int k = nl.row_start[a]; k < nl.row_start[a + 1]; ++k) {
+      const auto i = p.id[nl.perm[a]], j = p.id[nl.perm[nl.nbr[k]]];
+      const Vec3 want = before.count({std::min(i, j), std::max(i, j)})
+                            ? (i < j ? mark(i, j) : -mark(j, i)) : Vec3{};
+      ASSERT_EQ(nl.shear[k].x, want.x);
+      ASSERT_EQ(nl.shear[k].y, want.y);
+      ASSERT_EQ(nl.shear[k].z, want.z);
+      kept += want.z != 0;
+    }
+  EXPECT_GT(kept, 100);
+}
+
+namespace {
+std::vector<Vec3> run_with_threads(int threads, int steps) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  Scene s = dense_scene();
+  DemDriver d(s);
+  d.run(steps);
+  omp_set_num_threads(saved);
+  std::vector<Vec3> x = d.particles().pos;
+  x.insert(x.end(), d.particles().omega.begin(), d.particles().omega.end());
+  return x;
+}
+}  // namespace
+
+TEST(Neighbors, DeterministicForFixedThreadCount) {
+  const auto a = run_with_threads(2, 3000), b = run_with_threads(2, 3000);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].x, b[i].x);
+    ASSERT_EQ(a[i].y, b[i].y);
+    ASSERT_EQ(a[i].z, b[i].z);
+  }
+  // A different thread count only changes the summation order (round-off, chaotic growth is
+  // still small after 3000 steps): positions agree to 1e-9 m.
+  const auto c = run_with_threads(1, 3000);
+  for (std::size_t i = 0; i < a.size() / 2; ++i) EXPECT_NEAR(a[i].y, c[i].y, 1e-9);
+}

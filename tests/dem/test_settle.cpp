@@ -1,0 +1,72 @@
+// The Table 1 bed (6144 spheres, box 28.8 x 57.6 x 5.4 mm, y up) settled under gravity.
+// 1) Scene defaults (exact eta_n, pair damping mass, tangential dashpot eta_t = eta_n, paper
+//    size distribution) from a random loose fill: void fraction of the settled bed in
+//    [0.40, 0.43] (the seed's static bed: 26.1 mm, about 0.42).
+// 2) The peers' case (gen_data.py lattice, uniform d, textbook eta, nominal damping mass, no
+//    tangential dashpot, dt = 2e-6 s, to t = 0.2 s): top particle centre within 2 % of
+//    LAMMPS's 26.386 mm (LIGGGHTS: 26.403 mm). About 1e5 steps each: 1-2 min per test.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "dem/bed_metrics.h"
+#include "dem/dem_driver.h"
+#include "scene/scene.h"
+
+using namespace bedlab;
+using namespace bedlab::dem;
+
+namespace {
+Scene table1() {
+  Scene s;
+  s.box_m = {28.8e-3, 57.6e-3, 5.4e-3};
+  s.particles.count = 6144;
+  s.particles.diameter_m = 0.9e-3;
+  s.particles.density_kg_per_m3 = 1000;
+  s.packing.kind = "random_fill";
+  s.packing.seed = 1;
+  return s;
+}
+
+Scene peers() {
+  Scene s = table1();
+  s.particles.sizes.kind = "uniform";
+  s.particles.material.normal_damping = "textbook";
+  s.particles.material.damping_mass = "nominal";
+  s.particles.material.tangential_damping = 0;
+  s.packing.kind = "lattice";
+  s.packing.seed = 20240607;
+  s.packing.lattice_spacing_m = {0.96e-3, 0.96e-3, 1.08e-3};
+  s.packing.initial_speed_m_per_s = 0.05;
+  s.run.dt_s = 2e-6;
+  s.run.neighbour_skin_m = 1.35e-4;
+  return s;
+}
+}  // namespace
+
+TEST(Settle, Table1BedVoidFraction) {
+  DemDriver d(table1());
+  // Fill of the whole 57.6 mm box: falls for ~0.1 s; settled (KE < 1e-6 of its peak) by 0.35 s.
+  double ke_peak = 0;
+  while (d.time_s() < 0.35) {
+    d.run(1000);
+    ke_peak = std::max(ke_peak, d.kinetic_energy_J());
+  }
+  const BedMetrics m = bed_metrics(d.particles(), d.scene().box_m);
+  std::printf("Table 1 settle: t = %.3f s, KE/KE_peak = %.2e, bed height %.3f mm, void fraction %.4f, top centre %.3f mm\n",
+              d.time_s(), d.kinetic_energy_J() / ke_peak, m.bed_height_m * 1e3, m.bed_void_fraction,
+              m.top_centre_m * 1e3);
+  EXPECT_LT(d.kinetic_energy_J(), 1e-4 * ke_peak);
+  EXPECT_GE(m.bed_void_fraction, 0.40);
+  EXPECT_LE(m.bed_void_fraction, 0.43);
+}
+
+TEST(Settle, PeersLatticeTopMatchesLammps) {
+  DemDriver d(peers());
+  d.advance_to(0.2);
+  const BedMetrics m = bed_metrics(d.particles(), d.scene().box_m);
+  std::printf("peers' case at t = %.3f s: top particle centre %.3f mm (LAMMPS 26.386, LIGGGHTS 26.403), "
+              "bed height %.3f mm, void fraction %.4f\n",
+              d.time_s(), m.top_centre_m * 1e3, m.bed_height_m * 1e3, m.bed_void_fraction);
+  EXPECT_NEAR(m.top_centre_m, 26.386e-3, 0.02 * 26.386e-3);
+}
