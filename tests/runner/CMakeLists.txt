@@ -16,3 +16,13 @@ if(NOT BEDLAB_TSAN AND NOT BEDLAB_ASAN)
   gtest_discover_tests(test_runner_tsan PROPERTIES LABELS "runner;tsan"
                        ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1")
 endif()
+
+# The same runner over the real engine (needs bedlab_engine built from its sources).
+get_target_property(engine_type bedlab_engine TYPE)
+if(engine_type STREQUAL "STATIC_LIBRARY")
+  add_executable(test_runner_simulation test_runner_simulation.cpp)
+  target_link_libraries(test_runner_simulation PRIVATE bedlab_runner bedlab_engine GTest::gtest_main)
+  target_compile_definitions(test_runner_simulation PRIVATE
+    BEDLAB_RUNNER_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/scenes")
+  gtest_discover_tests(test_runner_simulation PROPERTIES LABELS "runner")
+endif()
