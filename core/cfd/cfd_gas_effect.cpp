@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cfd/face_interp.h"
 #include "common/errors.h"
 #include "scene/scene.h"
 
@@ -172,11 +173,8 @@ double CfdGasEffect::pressure_drop_Pa() const {
   const Grid& g = grid_;
   double sum = 0;
   for (int k = 0; k < g.n[2]; ++k)
-    for (int i = 0; i < g.n[0]; ++i) {
-      const double p0 = state_.p[g.cell(i, 0, k)], p1 = state_.p[g.cell(i, 1, k)];
-      sum += p0 + 0.5 * (p0 - p1);  // linear extrapolation to y = 0
-    }
-  return sum / (g.n[0] * g.n[2]) - 0.0;  // outlet pressure is 0
+    for (int i = 0; i < g.n[0]; ++i) sum += face_pressure(state_, 1, g.face(1, {i, 0, k}));  // p(y = 0)
+  return sum / (g.n[0] * g.n[2]) - 0.0;  // minus the outlet pressure, 0
 }
 
 std::vector<double> CfdGasEffect::mass_imbalance_kg_per_s() const {
@@ -189,14 +187,12 @@ void CfdGasEffect::write_diagnostics(World& w) const {
   auto& d = w.diagnostics;
   d["pressure_drop_Pa"] = pressure_drop_Pa();
   d["fluid_force_per_area_Pa"] = (sums_.drag.y + sums_.pressure.y) / (box_.x * box_.z);
-  double e = 0;
-  int n = 0;
-  for (double x : state_.eps)
-    if (x < 1.0 - 1e-12) {
-      e += x;
-      ++n;
-    }
-  d["mean_void_fraction"] = n ? e / n : 1.0;
+  double e = 0, wsum = 0;  // solid-weighted: the void fraction the average particle sees
+  for (double x : state_.eps) {
+    e += x * (1 - x);
+    wsum += 1 - x;
+  }
+  d["mean_void_fraction"] = wsum > 0 ? e / wsum : 1.0;
   d["gas_simple_iterations"] = report_.iterations;
   d["gas_simple_converged"] = report_.converged ? 1 : 0;
   d["gas_mass_residual"] = report_.residual_corrected;

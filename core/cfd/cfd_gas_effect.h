@@ -9,13 +9,14 @@
 // pressure drop is measurable.
 //
 // Diagnostics (world.diagnostics):
-//   pressure_drop_Pa         p(y = 0) - p(top): cross-section mean of the bottom-row pressure
-//                            extrapolated linearly to the inlet plane, minus the outlet pressure
-//                            (0); dynamic pressure (gas hydrostatic head removed).
+//   pressure_drop_Pa         p(y = 0) - p(top): cross-section mean of the inlet-plane pressure
+//                            (the bottom cells' gradient continued to y = 0, face_interp.h) minus
+//                            the outlet pressure (0); dynamic pressure (gas head removed).
 //   fluid_force_per_area_Pa  sum over particles of the vertical drag + pressure-gradient force
 //                            (hydrostatic buoyancy excluded) / (box width * thickness); equals
 //                            (bed weight - buoyancy) / area in a fluidised bed.
-//   mean_void_fraction       mean void fraction of the cells that hold particle volume.
+//   mean_void_fraction       solid-volume-weighted mean cell void fraction, sum eps (1-eps) / sum (1-eps)
+//                            (the void fraction the average particle sees; 1 without particles).
 //   gas_simple_iterations, gas_simple_converged (0/1), gas_mass_residual (max relative cell
 //   imbalance after the last correction), gas_clamped_cells, gas_courant, gas_fluid_dt_s,
 //   gas_solver_wall_s, gas_coupling_wall_s (accumulated wall time of the gas and the coupling).

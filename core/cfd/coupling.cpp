@@ -32,16 +32,20 @@ double Coupling::beta(const DragLaw& law, const Particles& p, std::size_t i, con
   return law.coefficient(in);
 }
 
+Vec3 Coupling::gas_velocity(std::size_t i, const Particles& p, const GasState& s) const {
+  return interpolate_faces(s.grid, flux_, p.pos[i]) * (1.0 / particle_eps(i, s));
+}
+
 void Coupling::drag_sources(const DragLaw& law, const Particles& p, GasState& s) {
   const Grid& g = s.grid;
   const double inv_v = 1.0 / g.volume();
   s.drag_coef.assign(g.cells(), 0.0);
   for (int a = 0; a < 3; ++a) s.drag_src[a].assign(g.cells(), 0.0);
+  superficial_velocity(s, flux_);
   for (std::size_t i = 0; i < shares_.size(); ++i) {
     const CellShare& sh = shares_[i];
     if (sh.n == 0) continue;
-    const Vec3 u = interpolate_faces(g, s.vel, p.pos[i]);
-    const double b = beta(law, p, i, s, u);
+    const double b = beta(law, p, i, s, gas_velocity(i, p, s));
     for (int k = 0; k < sh.n; ++k) {
       const double wb = sh.w[k] * b * inv_v;
       s.drag_coef[sh.cell[k]] += wb;
@@ -53,17 +57,19 @@ void Coupling::drag_sources(const DragLaw& law, const Particles& p, GasState& s)
 CouplingSums Coupling::particle_forces(const DragLaw& law, const Particles& p, const GasState& s,
                                        std::vector<Vec3>& force) {
   CouplingSums sums;
-  const Grid& g = s.grid;
-  std::array<std::vector<double>, 3> grad;
-  pressure_gradient(s, grad);
+  superficial_velocity(s, flux_);
+  cell_pressure_gradient(s, grad_);
   force.assign(p.n_local, Vec3{});
   for (std::size_t i = 0; i < shares_.size(); ++i) {
-    if (shares_[i].n == 0) continue;
+    const CellShare& sh = shares_[i];
+    if (sh.n == 0) continue;
     const double r = p.radius[i];
     const double vp = 4.0 / 3.0 * kPi * r * r * r;
-    const Vec3 u = interpolate_faces(g, s.vel, p.pos[i]);
+    const Vec3 u = gas_velocity(i, p, s);
     const Vec3 fd = beta(law, p, i, s, u) * (u - p.vel[i]);
-    const Vec3 fp = -vp * interpolate_faces(g, grad, p.pos[i]);
+    Vec3 gp;
+    for (int k = 0; k < sh.n; ++k) gp += sh.w[k] * grad_[sh.cell[k]];
+    const Vec3 fp = -vp * gp;
     const Vec3 fb = buoyancy_ ? -rho_ * vp * g_ : Vec3{};
     force[i] = fd + fp + fb;
     sums.drag += fd;

@@ -2,12 +2,15 @@
 //
 // Gas side: each particle's drag coefficient beta_p is spread over the cells with the same
 // shares as its volume (void_fraction.h), giving the implicit cell source -(B u - S),
-// B = sum w beta_p / V_cell, S = sum w beta_p v_p / V_cell; faces take the mean of their two cells.
-// Particle side: with u and grad p interpolated trilinearly from the staggered faces to the
-// particle centre (face_interp.h) and eps_p = sum w eps_cell,
+// B = sum w beta_p / V_cell, S = sum w beta_p v_p / V_cell (faces: momentum.cpp).
+// Particle side, with eps_p = sum w eps_cell over the particle's shares:
+//   gas velocity  u = (eps u)_interp / eps_p, the superficial velocity interpolated trilinearly
+//                 from the staggered faces (face_interp.h) -- continuous across the bed surface;
+//   grad p        = sum w (grad p)_cell (face pressures split by drag resistance, face_interp.h);
 //   F = beta_p (u - v)  -  V_p grad p  -  rho_g V_p g
 //       drag (model A)    pressure grad.  hydrostatic buoyancy (p excludes the gas head)
 #pragma once
+#include <array>
 #include <vector>
 
 #include "cfd/drag_law.h"
@@ -45,12 +48,15 @@ class Coupling {
 
  private:
   double beta(const DragLaw& law, const Particles& p, std::size_t i, const GasState& s, const Vec3& u) const;
+  Vec3 gas_velocity(std::size_t i, const Particles& p, const GasState& s) const;  // needs flux_ filled
   double rho_, mu_;
   Vec3 g_;
   bool buoyancy_;
   double d_mean_ = 0;
   std::vector<CellShare> shares_;
   std::vector<double> vs_;
+  std::array<std::vector<double>, 3> flux_;  // superficial face velocity
+  std::vector<Vec3> grad_;                   // cell pressure gradient
 };
 
 }  // namespace bedlab::cfd

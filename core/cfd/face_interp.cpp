@@ -43,29 +43,52 @@ Vec3 interpolate_faces(const Grid& g, const std::array<std::vector<double>, 3>& 
   return {interpolate_face(g, 0, field[0], x), interpolate_face(g, 1, field[1], x), interpolate_face(g, 2, field[2], x)};
 }
 
-void pressure_gradient(const GasState& s, std::array<std::vector<double>, 3>& grad) {
+void superficial_velocity(const GasState& s, std::array<std::vector<double>, 3>& flux) {
   const Grid& g = s.grid;
   for (int a = 0; a < 3; ++a) {
-    grad[a].assign(g.faces(a), 0.0);
+    flux[a].resize(g.faces(a));
     for (int f = 0; f < g.faces(a); ++f) {
-      auto q = g.face_coords(a, f);
-      const int m = q[a];
-      if (a != 1 && (m == 0 || m == g.n[a])) continue;  // slip wall
-      auto ql = q;
-      if (a == 1 && m == 0) {  // inlet: the gradient of the first interior face
-        if (g.n[1] < 2) continue;
-        ql[1] = 0;
-        auto qr = q;
-        qr[1] = 1;
-        grad[a][f] = (s.p[g.cell(qr)] - s.p[g.cell(ql)]) / g.h[1];
-        continue;
-      }
-      ql[a] = m - 1;
-      if (m == g.n[a]) {  // outlet face, p = 0 there
-        grad[a][f] = (0.0 - s.p[g.cell(ql)]) / (0.5 * g.h[a]);
-        continue;
-      }
-      grad[a][f] = (s.p[g.cell(q)] - s.p[g.cell(ql)]) / g.h[a];
+      const int m = g.face_coords(a, f)[a];
+      if (a == 1 && m == 0)
+        flux[a][f] = s.inlet_superficial_m_per_s;
+      else if (a != 1 && (m == 0 || m == g.n[a]))
+        flux[a][f] = 0.0;
+      else
+        flux[a][f] = s.face_eps(a, f) * s.vel[a][f];
+    }
+  }
+}
+
+double face_pressure(const GasState& s, int a, int f) {
+  const Grid& g = s.grid;
+  auto q = g.face_coords(a, f);
+  const int m = q[a];
+  if (a == 1 && m == g.n[1]) return 0.0;  // outlet
+  if (m == 0 && a == 1) {                  // inlet
+    const double p0 = s.p[g.cell(q)];
+    auto qa = q;
+    qa[1] = 1;
+    return 2 * p0 - face_pressure(s, 1, g.face(1, qa));
+  }
+  if (m == g.n[a]) q[a] = m - 1;  // slip walls: the adjacent cell's pressure
+  if (m == 0 || m == g.n[a]) return s.p[g.cell(q)];
+  auto ql = q;
+  ql[a] = m - 1;
+  const int L = g.cell(ql), R = g.cell(q);
+  const double rl = s.drag_coef[L] / (s.eps[L] * s.eps[L]), rr = s.drag_coef[R] / (s.eps[R] * s.eps[R]);
+  const double w = (rl + rr > 0) ? rl / (rl + rr) : 0.5;
+  return s.p[L] + w * (s.p[R] - s.p[L]);
+}
+
+void cell_pressure_gradient(const GasState& s, std::vector<Vec3>& grad) {
+  const Grid& g = s.grid;
+  grad.assign(g.cells(), Vec3{});
+  for (int c = 0; c < g.cells(); ++c) {
+    const auto q = g.cell_coords(c);
+    for (int a = 0; a < 3; ++a) {
+      auto qh = q;
+      qh[a] += 1;
+      grad[c][a] = (face_pressure(s, a, g.face(a, qh)) - face_pressure(s, a, g.face(a, q))) / g.h[a];
     }
   }
 }

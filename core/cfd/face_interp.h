@@ -16,10 +16,19 @@ double interpolate_face(const Grid& g, int a, const std::vector<double>& field, 
 // All three components.
 Vec3 interpolate_faces(const Grid& g, const std::array<std::vector<double>, 3>& field, const Vec3& x);
 
-// The pressure gradient on the faces: (p_R - p_L)/h inside; 0 on the slip walls; at the inlet
-// the first interior value (p linear there, as in the pressure-drop extrapolation); at the
-// outlet (0 - p_top)/(h/2) (p = 0 on the outlet face).
-void pressure_gradient(const GasState& s, std::array<std::vector<double>, 3>& grad);
+// Superficial velocity eps_f u_f on every face (inlet U, walls 0): continuous across a jump of
+// eps (the bed surface), unlike the interstitial velocity, so this is the field interpolated
+// to the particles (interstitial u = interpolated eps u / eps_particle).
+void superficial_velocity(const GasState& s, std::array<std::vector<double>, 3>& flux);
+
+// Pressure on face f of axis a. Inside, the face splits the drop between its two cells in
+// proportion to their drag resistance r = B / eps^2 (the two-half treatment of the momentum
+// drag, momentum.cpp), linear (mean) where neither cell holds particles. Slip walls: the cell
+// pressure (zero normal gradient); outlet: 0; inlet (y = 0): 2 p_0 - p(face above), i.e. the
+// bottom cell's gradient continued to the inlet plane.
+double face_pressure(const GasState& s, int a, int f);
+// Cell pressure gradient (p(upper face) - p(lower face)) / h per axis, Pa/m.
+void cell_pressure_gradient(const GasState& s, std::vector<Vec3>& grad);
 
 // Cell-centred velocity (mean of the two faces of each component).
 Vec3 cell_velocity(const GasState& s, int cell);

@@ -98,8 +98,19 @@ void SimpleSolver::assemble_momentum(int a, const GasState& s, double dt) {
       }  // Nb::same: a_nb (phi_nb - phi_P) = 0, dropped from both sides; Nb::none: no link
     }
     const double ap0 = rho_ * eps_f_old * V / dt;
-    const double B = outlet ? s.drag_coef[cL] : 0.5 * (s.drag_coef[cL] + s.drag_coef[cR]);
-    const double S = outlet ? s.drag_src[a][cL] : 0.5 * (s.drag_src[a][cL] + s.drag_src[a][cR]);
+    // Drag of the CV integrated per half cell with the superficial velocity eps_f u_f continuous
+    // across the face (interstitial eps_f u_f / eps in each half), so that a jump of eps (the
+    // bed surface) keeps each half's pressure drop: -eps_f dp/dy = B_f u_f - S_f with
+    //   B_f = eps_f^2 / 2 (B_L / eps_L^2 + B_R / eps_R^2),  S_f = eps_f / 2 (S_L / eps_L + S_R / eps_R)
+    // (both reduce to B, S where eps is uniform).
+    double B, S;
+    if (outlet) {
+      B = s.drag_coef[cL];
+      S = s.drag_src[a][cL];
+    } else {
+      B = 0.5 * eps_f * eps_f * (s.drag_coef[cL] / (epsL * epsL) + s.drag_coef[cR] / (epsR * epsR));
+      S = 0.5 * eps_f * (s.drag_src[a][cL] / epsL + s.drag_src[a][cR] / epsR);
+    }
     const double pL = s.p[cL], pR = outlet ? -pL : s.p[cR];  // outlet ghost: p = 0 on the face
     const double ap = sum_a + ap0 + B * V;
     r.b += ap0 * s.vel_old[a][f] + eps_f * (pL - pR) * Aa + S * V;
