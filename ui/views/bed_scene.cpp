@@ -131,7 +131,15 @@ void BedScene::update(const Frame& f, const ViewOptions& o) {
   box_ = f.box;
   outline_->SetBounds(0, f.box.x, 0, f.box.y, 0, f.box.z);
 
-  p3d_.update(f, visible_particles(f, o.clip_to_slab), o);
+  int vp[2] = {500, 500};
+  if (ren3d_->GetRenderWindow()) {
+    const int* sz = ren3d_->GetSize();  // this renderer's viewport, pixels
+    vp[0] = sz[0];
+    vp[1] = sz[1];
+  }
+  const double ts = text_scale_for(std::min(vp[0], vp[1]));
+  for (vtkTextActor* t : {text3d_.Get(), text2d_.Get()}) t->GetTextProperty()->SetFontSize(int(std::lround(14 * ts)));
+  p3d_.update(f, visible_particles(f, o.clip_to_slab), o, ts);
   const auto slice = slice_for(f, o);
   s3d_.update(o.slice_in_3d ? slice.get() : nullptr, o);
   // 2-D view: the plane drawn behind the particles it cuts (|centre - plane| < radius).
@@ -142,7 +150,7 @@ void BedScene::update(const Frame& f, const ViewOptions& o) {
   }
   p2d_.update(f, cut, o);
   const double thickness = slice ? (slice->normal_axis == 0 ? f.box.x : slice->normal_axis == 1 ? f.box.y : f.box.z) : 0;
-  s2d_.update(slice.get(), o, thickness);
+  s2d_.update(slice.get(), o, thickness, ts);
   p2d_.scalar_bar()->SetVisibility(false);
   empty2d_->SetVisibility(!s2d_.visible());
 
@@ -154,13 +162,12 @@ void BedScene::update(const Frame& f, const ViewOptions& o) {
 
 void BedScene::update_overlays(const Frame& f, const GasSlice* s, const ViewOptions& o) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "t = %.4f s    U = %.3f m/s    %s    N = %zu%s", f.time_s,
-                f.inlet_velocity_m_per_s, f.method.empty() ? "dem" : f.method.c_str(), f.count(),
-                o.clip_to_slab ? "  (mid-z slab)" : "");
+  std::snprintf(buf, sizeof buf, "t = %.4f s   U = %.3f m/s\n%s   N = %zu%s", f.time_s, f.inlet_velocity_m_per_s,
+                f.method.empty() ? "dem" : f.method.c_str(), f.count(), o.clip_to_slab ? "  (mid-z slab)" : "");
   overlay_ = buf;
   auto dp = f.diagnostics.find("pressure_drop_Pa");
   if (dp != f.diagnostics.end()) {
-    std::snprintf(buf, sizeof buf, "\ndp = %.1f Pa", dp->second);
+    std::snprintf(buf, sizeof buf, "   dP = %.1f Pa", dp->second);
     overlay_ += buf;
   }
   if (!extra_text_.empty()) overlay_ += "\n" + extra_text_;

@@ -67,7 +67,8 @@ void ParticleLayer::set_solid_colour(double r, double g, double b) {
   if (r >= 0) actor_->GetProperty()->SetColor(r, g, b);
 }
 
-void ParticleLayer::update(const Frame& f, const std::vector<std::size_t>& which, const ViewOptions& o) {
+void ParticleLayer::update(const Frame& f, const std::vector<std::size_t>& which, const ViewOptions& o,
+                           double text_scale) {
   const auto values = particle_values(f, o.colour_by, o.id_stripes);
   const vtkIdType n = vtkIdType(which.size());
   points_->SetNumberOfPoints(n);
@@ -98,7 +99,7 @@ void ParticleLayer::update(const Frame& f, const std::vector<std::size_t>& which
     fill_lut(lut_, is_signed(o.colour_by) ? ColourMap::CoolWarm : ColourMap::Viridis, cr.lo, cr.hi);
   }
   lut_->Modified();
-  style_scalar_bar(bar_, label(o.colour_by), 0.80, 0.25);
+  style_scalar_bar(bar_, label(o.colour_by), 0.82, 0.2, text_scale);
   const bool stripes = o.colour_by == ColourBy::IdStripes;
   bar_->SetUseCustomLabels(stripes);
   if (stripes) {  // one label per band, at the band's centre

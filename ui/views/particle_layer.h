@@ -24,7 +24,7 @@ class ParticleLayer {
   ~ParticleLayer();
   void add_to(vtkRenderer* r, bool with_scalar_bar);
   // Draw the particles of `f` listed in `which` (see visible_particles).
-  void update(const Frame& f, const std::vector<std::size_t>& which, const ViewOptions& o);
+  void update(const Frame& f, const std::vector<std::size_t>& which, const ViewOptions& o, double text_scale = 1);
   // Draw every splat in one colour (rgb in 0..1) instead of by value; negative r: by value.
   void set_solid_colour(double r, double g, double b);
   vtkScalarBarActor* scalar_bar() { return bar_; }

@@ -38,7 +38,7 @@ void SliceLayer::add_to(vtkRenderer* r, bool with_scalar_bar) {
   if (with_scalar_bar) r->AddActor2D(bar_);
 }
 
-void SliceLayer::update(const GasSlice* s, const ViewOptions& o, double depth_offset_m) {
+void SliceLayer::update(const GasSlice* s, const ViewOptions& o, double depth_offset_m, double text_scale) {
   std::vector<float> v;
   if (s) v = slice_values(*s, o.slice_field);
   visible_ = !v.empty();
@@ -68,7 +68,7 @@ void SliceLayer::update(const GasSlice* s, const ViewOptions& o, double depth_of
   fill_lut(lut_, is_signed(o.slice_field) ? ColourMap::CoolWarm : ColourMap::Viridis, cr.lo, cr.hi);
   lut_->Modified();
   actor_->GetProperty()->Modified();
-  style_scalar_bar(bar_, label(o.slice_field), 0.80, 0.25);
+  style_scalar_bar(bar_, label(o.slice_field), 0.82, 0.2, text_scale);
 }
 
 }  // namespace bedlab::views

@@ -24,7 +24,7 @@ class SliceLayer {
   // Shows `s` (hides the layer when null or when the field is missing). The plane is drawn
   // `depth_offset_m` behind its position along the normal (the 2-D view puts it behind the
   // particles that the plane cuts).
-  void update(const GasSlice* s, const ViewOptions& o, double depth_offset_m = 0);
+  void update(const GasSlice* s, const ViewOptions& o, double depth_offset_m = 0, double text_scale = 1);
   bool visible() const { return visible_; }
   vtkScalarBarActor* scalar_bar() { return bar_; }
 

@@ -68,8 +68,12 @@ void use_project_font(vtkTextProperty* p, int size, bool bold) {
   p->SetColor(0.1, 0.1, 0.1);
 }
 
-void style_scalar_bar(vtkScalarBarActor* bar, const std::string& title, double x, double y) {
-  bar->SetTitle(title.c_str());
+double text_scale_for(int viewport_px) { return std::clamp(viewport_px / 500.0, 0.6, 1.5); }
+
+void style_scalar_bar(vtkScalarBarActor* bar, const std::string& title, double x, double y, double scale) {
+  std::string t = title;
+  if (auto k = t.find(" ("); k != std::string::npos) t[k] = '\n';
+  bar->SetTitle(t.c_str());
   bar->SetNumberOfLabels(5);
   bar->SetOrientationToVertical();
   bar->SetPosition(x, y);
@@ -78,9 +82,9 @@ void style_scalar_bar(vtkScalarBarActor* bar, const std::string& title, double x
   bar->SetBarRatio(0.3);
   bar->SetLabelFormat("%-#6.3g");
   bar->UnconstrainedFontSizeOn();
-  use_project_font(bar->GetTitleTextProperty(), 14, true);
-  use_project_font(bar->GetLabelTextProperty(), 13);
-  bar->GetTitleTextProperty()->SetJustificationToLeft();
+  use_project_font(bar->GetTitleTextProperty(), int(std::lround(14 * scale)), true);
+  use_project_font(bar->GetLabelTextProperty(), int(std::lround(13 * scale)));
+  bar->GetTitleTextProperty()->SetJustificationToCentered();
 }
 
 }  // namespace bedlab::views

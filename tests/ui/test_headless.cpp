@@ -1,0 +1,171 @@
+// Headless OSMesa rendering with DISPLAY unset: pictures are not blank, clipping and splat
+// size follow the frame, and a fixed synthetic frame matches the committed reference image
+// within an RMS tolerance (set BEDLAB_UPDATE_REFERENCE=1 to rewrite the reference).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+
+#include "headless/headless_renderer.h"
+#include "synthetic_frame.h"
+#include "views/image_stats.h"
+
+using namespace bedlab;
+namespace fs = std::filesystem;
+
+namespace {
+views::ImageStats stats(const std::vector<unsigned char>& rgb, int w, int h) {
+  return views::image_stats(rgb.data(), w, h, 3, std::size_t(w) * 3);
+}
+// RGB, top row first, as render_rgb returns.
+std::vector<unsigned char> read_png(const std::string& path, int* w, int* h) {
+  vtkNew<vtkPNGReader> r;
+  r->SetFileName(path.c_str());
+  r->Update();
+  vtkImageData* img = r->GetOutput();
+  int d[3];
+  img->GetDimensions(d);
+  *w = d[0];
+  *h = d[1];
+  const int nc = img->GetNumberOfScalarComponents();
+  std::vector<unsigned char> out(std::size_t(d[0]) * d[1] * 3);
+  auto* px = static_cast<unsigned char*>(img->GetScalarPointer());
+  for (int y = 0; y < d[1]; ++y)
+    for (int x = 0; x < d[0]; ++x)
+      for (int c = 0; c < 3; ++c)
+        out[(std::size_t(y) * d[0] + x) * 3 + c] = px[(std::size_t(d[1] - 1 - y) * d[0] + x) * nc + c];
+  return out;
+}
+// Pixels far from the background (which is light grey-blue): a particle's footprint.
+std::size_t dark_pixels(const std::vector<unsigned char>& rgb) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3)
+    if (rgb[i] + rgb[i + 1] + rgb[i + 2] < 3 * 150) ++n;
+  return n;
+}
+Frame one_particle(float d) {
+  Frame f;
+  f.box = {0.02, 0.02, 0.02};
+  f.pos = {0.01f, 0.01f, 0.01f};
+  f.vel = {0, 0, 0};
+  f.omega = {0, 0, 0};
+  f.diameter = {d};
+  f.id = {0};
+  return f;
+}
+}  // namespace
+
+TEST(Headless, RendersWithoutAnyDisplay) {
+  ASSERT_EQ(std::getenv("DISPLAY"), nullptr);
+  const Frame f = synth::synthetic_frame();
+  headless::HeadlessRenderer r(640, 360);
+  auto rgb = r.render_rgb(f, {});
+  ASSERT_EQ(rgb.size(), 640u * 360u * 3u);
+  EXPECT_TRUE(views::looks_rendered(stats(rgb, 640, 360)));
+  EXPECT_EQ(r.particles_drawn(), f.count());
+  EXPECT_TRUE(r.slice_drawn());
+  EXPECT_NE(r.overlay_text().find("U = 1.200 m/s"), std::string::npos);
+}
+
+TEST(Headless, ClipToSlabDrawsOnlyTheMidThirdOfZ) {
+  const Frame f = synth::synthetic_frame();
+  std::size_t expected = 0;
+  for (std::size_t i = 0; i < f.count(); ++i) {
+    const double z = f.pos[3 * i + 2];
+    expected += (z >= f.box.z / 3 && z <= 2 * f.box.z / 3);
+  }
+  headless::HeadlessRenderer r(320, 240);
+  views::ViewOptions o;
+  o.clip_to_slab = true;
+  o.layout = views::Layout::Particles;
+  r.render_rgb(f, o);
+  EXPECT_EQ(r.particles_drawn(), expected);
+  EXPECT_GT(expected, 0u);
+  EXPECT_LT(expected, f.count());
+}
+
+TEST(Headless, SplatAreaScalesWithTheDiameterSquared) {
+  // Same camera (the box fixes it), diameters d and 2d: footprint area ratio 4 (within 10 %).
+  headless::HeadlessRenderer r(400, 400);
+  views::ViewOptions o;
+  o.layout = views::Layout::Particles;
+  o.camera = views::CameraPreset::Front;
+  o.overlays = false;
+  o.colour_by = views::ColourBy::Size;            // below the range: viridis' dark low end
+  o.particle_range = views::ColourRange{100, 200};
+  Frame empty = one_particle(0.002f);
+  empty.pos.clear(); empty.vel.clear(); empty.omega.clear(); empty.diameter.clear(); empty.id.clear();
+  const double a0 = double(dark_pixels(r.render_rgb(empty, o)));  // the box outline alone
+  const double a1 = double(dark_pixels(r.render_rgb(one_particle(0.002f), o))) - a0;
+  const double a2 = double(dark_pixels(r.render_rgb(one_particle(0.004f), o))) - a0;
+  ASSERT_GT(a1, 50.0);
+  EXPECT_NEAR(a2 / a1, 4.0, 0.4);
+}
+
+TEST(Headless, CameraPresetsGiveDifferentPictures) {
+  const Frame f = synth::synthetic_frame();
+  headless::HeadlessRenderer r(320, 240);
+  views::ViewOptions o;
+  o.layout = views::Layout::Particles;
+  o.camera = views::CameraPreset::Front;
+  const auto front = r.render_rgb(f, o);
+  o.camera = views::CameraPreset::Side;
+  const auto side = r.render_rgb(f, o);
+  const auto d = views::rms_difference(front.data(), side.data(), 320, 240, 3, 960, 960);
+  EXPECT_GT(std::max({d[0], d[1], d[2]}), 10.0);
+}
+
+TEST(Headless, MatchesTheReferenceImage) {
+  const fs::path ref = fs::path(BEDLAB_UI_REFERENCE_DIR) / "synthetic_both_iso_640x360.png";
+  const Frame f = synth::synthetic_frame();
+  headless::HeadlessRenderer r(640, 360);
+  views::ViewOptions o;  // side by side, iso camera, colour by v_y
+  if (std::getenv("BEDLAB_UPDATE_REFERENCE")) {
+    r.render_png(f, o, ref.string());
+    GTEST_SKIP() << "reference rewritten: " << ref;
+  }
+  ASSERT_TRUE(fs::exists(ref)) << ref;
+  const auto now = r.render_rgb(f, o);
+  int w = 0, h = 0;
+  const auto want = read_png(ref.string(), &w, &h);
+  ASSERT_EQ(w, 640);
+  ASSERT_EQ(h, 360);
+  const auto d = views::rms_difference(now.data(), want.data(), w, h, 3, std::size_t(w) * 3, std::size_t(w) * 3);
+  // Tolerance: llvmpipe versions differ in rasterisation details by a few levels; a wrong
+  // camera, colour map or missing layer moves the RMS by tens.
+  for (int c = 0; c < 3; ++c) EXPECT_LT(d[c], 6.0) << "channel " << c;
+}
+
+TEST(Headless, ChartPngHasTheSeriesColour) {
+  views::Series s{"dp", {}, {}};
+  for (int i = 0; i <= 50; ++i) {
+    s.x.push_back(0.01 * i);
+    s.y.push_back(500 + 100 * std::sin(0.2 * i));
+  }
+  const fs::path out = fs::temp_directory_path() / "bedlab_test_chart.png";
+  headless::write_chart_png({s}, {"Pressure drop", "t (s)", "dP (Pa)"}, out.string(), 600, 400);
+  ASSERT_TRUE(fs::exists(out));
+  int w = 0, h = 0;
+  const auto rgb = read_png(out.string(), &w, &h);
+  EXPECT_EQ(w, 600);
+  std::size_t line = 0;  // pixels of the series colour (31, 119, 180)
+  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3)
+    line += std::abs(rgb[i] - 31) < 40 && std::abs(rgb[i + 1] - 119) < 40 && std::abs(rgb[i + 2] - 180) < 40;
+  EXPECT_GT(line, 300u);
+  fs::remove(out);
+}
+
+TEST(Headless, WritingIntoAMissingDirectoryThrows) {
+  headless::HeadlessRenderer r(64, 64);
+  EXPECT_THROW(r.render_png(synth::synthetic_frame(256), {}, "/nonexistent-dir/x.png"), std::runtime_error);
+}
+
+int main(int argc, char** argv) {
+  unsetenv("DISPLAY");  // and no X is needed at all: OSMesa
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

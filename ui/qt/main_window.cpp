@@ -1,0 +1,304 @@
+#include "qt/main_window.h"
+
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMessageBox>
+#include <QShortcut>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTimer>
+
+#include <algorithm>
+
+#include <vtkGenericOpenGLRenderWindow.h>
+
+#include "qt/control_panel.h"
+#include "qt/replay_source.h"
+#include "qt/vtk_view_widget.h"
+#include "runner/simulation_stepper.h"
+#include "scene/scene.h"
+
+namespace bedlab::gui {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  auto* split = new QSplitter(Qt::Vertical, this);
+  view_ = new VtkViewWidget(split, true);
+  view_->setObjectName("bedView");
+  chart_view_ = new VtkViewWidget(split, false);
+  chart_view_->setObjectName("chartView");
+  split->addWidget(view_);
+  split->addWidget(chart_view_);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 1);
+  panel_ = new ControlPanel(this);
+  auto* outer = new QSplitter(Qt::Horizontal, this);
+  outer->addWidget(split);
+  outer->addWidget(panel_);
+  outer->setStretchFactor(0, 1);
+  setCentralWidget(outer);
+  status_ = new QLabel(this);
+  statusBar()->addWidget(status_, 1);
+
+  scene_.attach(view_->render_window(), views::Layout::SideBySide);
+  chart_view_->render_window()->AddRenderer(chart_.renderer());
+  dp_series_.name = "pressure drop";
+  chart_.set({}, {"Pressure drop", "t (s)", "dP (Pa)"});
+
+  view_->set_before_render([this] {
+    if (camera_pending_) {
+      scene_.apply_camera(camera_request_);
+      camera_pending_ = false;
+    }
+    if (scene_dirty_ && shown_) {
+      scene_.update(*shown_, opts_);
+      scene_dirty_ = false;
+    }
+  });
+  connect(view_, &VtkViewWidget::rendered, this, [this] {
+    metrics_.render_took(view_->last_render_ms());
+    metrics_.frame_drawn(shown_snap_ ? shown_snap_->stats.commands_applied : 0);
+    emit frame_drawn();
+    if (continuous_) {
+      scene_dirty_ = true;
+      view_->update();
+    }
+  });
+
+  poll_timer_ = new QTimer(this);
+  poll_timer_->setTimerType(Qt::PreciseTimer);
+  connect(poll_timer_, &QTimer::timeout, this, &MainWindow::poll_runner);
+  poll_timer_->start(5);
+  chart_timer_ = new QTimer(this);
+  connect(chart_timer_, &QTimer::timeout, this, &MainWindow::refresh_chart);
+  chart_timer_->start(250);
+  status_timer_ = new QTimer(this);
+  connect(status_timer_, &QTimer::timeout, this, &MainWindow::refresh_status);
+  status_timer_->start(500);
+  replay_timer_ = new QTimer(this);
+  connect(replay_timer_, &QTimer::timeout, this, [this] {
+    if (!replay_) return;
+    const int next = panel_->scrubber()->value() + 1;
+    if (next >= int(replay_->count())) set_playing(false);
+    else panel_->set_scrub_index(next);
+  });
+
+  connect(panel_, &ControlPanel::scene_chosen, this, [this](const QString& p) { load_scene(p); });
+  connect(panel_, &ControlPanel::open_file_requested, this, &MainWindow::choose_replay_file);
+  connect(panel_, &ControlPanel::play_toggled, this, &MainWindow::set_playing);
+  connect(panel_, &ControlPanel::step_clicked, this, [this] { if (runner_) runner_->step(1); });
+  connect(panel_, &ControlPanel::reset_clicked, this, [this] {
+    if (runner_) {
+      runner_->reset();
+      runner_->set_inlet_velocity(panel_->u());  // the slider keeps its U across a reset
+    }
+  });
+  connect(panel_, &ControlPanel::u_changed, this, [this](double u) {
+    if (runner_) metrics_.u_posted(runner_->set_inlet_velocity(u));
+  });
+  connect(panel_, &ControlPanel::view_options_changed, this, &MainWindow::view_options_changed);
+  connect(panel_, &ControlPanel::camera_clicked, this, [this](views::CameraPreset p) {
+    opts_.camera = p;
+    camera_request_ = p;
+    camera_pending_ = true;
+    view_->update();
+  });
+  connect(panel_, &ControlPanel::export_clicked, this, &MainWindow::export_png);
+  connect(panel_, &ControlPanel::scrub_changed, this, [this](int i) {
+    if (replay_ && i >= 0 && std::size_t(i) < replay_->count()) show_frame(replay_->frame(std::size_t(i)));
+  });
+
+  auto* space = new QShortcut(QKeySequence(Qt::Key_Space), this);
+  connect(space, &QShortcut::activated, this, [this] { set_playing(!panel_->play_button()->isChecked()); });
+  auto* reset = new QShortcut(QKeySequence(Qt::Key_R), this);
+  connect(reset, &QShortcut::activated, this, [this] { if (runner_) runner_->reset(); });
+  resize(1280, 800);
+}
+
+MainWindow::~MainWindow() { stop_live(); }
+
+void MainWindow::stop_live() {
+  runner_.reset();  // joins the solver thread
+  shown_snap_.reset();
+  pending_snap_.reset();
+}
+
+void MainWindow::set_scene_list(const QStringList& paths, const QString& current) {
+  panel_->set_scenes(paths, current);
+}
+
+void MainWindow::start_live(runner::StepperFactory factory, const QString& title, double u_max) {
+  stop_live();
+  replay_.reset();
+  replay_timer_->stop();
+  runner::RunnerOptions o;
+  o.publish_interval_s = 1.0 / 120;
+  runner_ = std::make_unique<runner::SolverRunner>(std::move(factory), o);
+  title_ = title;
+  setWindowTitle("bedlab — " + title);
+  panel_->set_replay(false, 0);
+  panel_->set_u_range(u_max);
+  panel_->set_u(runner_->latest()->stats.inlet_velocity_m_per_s);
+  panel_->set_playing(false);
+  dp_series_.x.clear();
+  dp_series_.y.clear();
+  history_cursor_ = 0;
+  history_generation_ = 0;
+  seen_serial_ = 0;
+  scene_.set_extra_text("");
+  poll_runner();
+}
+
+void MainWindow::load_scene(const QString& path, const std::vector<std::string>& overrides) {
+  try {
+    Scene s = load_scene_file(path.toStdString(), overrides);
+    double u_max = 1.0;  // slider range: twice the largest scheduled U, at least 1 m/s
+    u_max = std::max(u_max, 2.0 * s.gas.inlet.velocity_m_per_s);
+    u_max = std::max(u_max, 2.0 * s.gas.inlet.sweep_max_m_per_s * (s.gas.inlet.kind == "sweep"));
+    for (double v : s.gas.inlet.velocities_m_per_s) u_max = std::max(u_max, 2.0 * v);
+    const QString name = QString::fromStdString(s.name.empty() ? QFileInfo(path).baseName().toStdString() : s.name);
+    start_live(runner::simulation_factory(std::move(s)), name, std::min(u_max, 20.0));
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, "bedlab", QString("Cannot load %1:\n%2").arg(path, e.what()));
+  }
+}
+
+void MainWindow::open_replay(const QString& h5_path) {
+  auto src = std::make_unique<ReplaySource>(h5_path.toStdString());  // throws InputError
+  stop_live();
+  replay_ = std::move(src);
+  title_ = QFileInfo(h5_path).fileName();
+  setWindowTitle("bedlab — replay " + title_);
+  panel_->set_replay(true, int(replay_->count()));
+  panel_->set_playing(false);
+  scene_.set_extra_text("replay: " + title_.toStdString());
+  chart_.set({replay_->pressure_series()}, {"Pressure drop", "t (s)", "dP (Pa)"});
+  chart_view_->update();
+  if (replay_->count() > 0) show_frame(replay_->frame(0));
+}
+
+void MainWindow::choose_replay_file() {
+  const QString f = QFileDialog::getOpenFileName(this, "Open a saved run", QDir::currentPath(), "HDF5 (*.h5)");
+  if (f.isEmpty()) return;
+  try {
+    open_replay(f);
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, "bedlab", e.what());
+  }
+}
+
+void MainWindow::set_playing(bool play) {
+  panel_->set_playing(play);
+  if (runner_) {
+    if (play) runner_->resume();
+    else runner_->pause();
+  } else if (replay_) {
+    if (play) replay_timer_->start(100);
+    else replay_timer_->stop();
+  }
+}
+
+void MainWindow::set_inlet_velocity(double u) {
+  panel_->set_u(u);
+  if (runner_) metrics_.u_posted(runner_->set_inlet_velocity(u));
+}
+
+void MainWindow::show_frame(std::shared_ptr<const Frame> f) {
+  shown_ = std::move(f);
+  scene_dirty_ = true;
+  const bool field = shown_ && shown_->field;
+  if (field != slice_movable_) {
+    slice_movable_ = field;
+    panel_->set_slice_position_enabled(field, field ? "Plane position along the slice normal"
+                                                    : "This run publishes only the solver's mid-plane slice");
+  }
+  view_->update();
+}
+
+void MainWindow::poll_runner() {
+  if (!runner_) return;
+  const std::uint64_t s = runner_->serial();
+  if (s == seen_serial_) return;
+  seen_serial_ = s;
+  shown_snap_ = runner_->latest();
+  show_frame(shown_snap_->frame);
+}
+
+void MainWindow::view_options_changed() {
+  double extent = 0;
+  if (shown_) {
+    const int axis = shown_->slice ? shown_->slice->normal_axis : 2;
+    extent = shown_->box[axis];
+  }
+  panel_->apply_to(opts_, extent);
+  scene_dirty_ = true;
+  view_->update();
+}
+
+void MainWindow::refresh_chart() {
+  if (!runner_) return;
+  auto samples = runner_->history().read_since(&history_cursor_);
+  if (samples.empty()) return;
+  for (const auto& s : samples) {
+    if (s.generation != history_generation_) {
+      history_generation_ = s.generation;
+      dp_series_.x.clear();
+      dp_series_.y.clear();
+    }
+    auto it = s.values.find("pressure_drop_Pa");
+    if (it == s.values.end()) continue;
+    dp_series_.x.push_back(s.time_s);
+    dp_series_.y.push_back(it->second);
+  }
+  if (dp_series_.x.size() > 4000) {  // keep the chart cheap: every other point of the old half
+    views::Series thin{dp_series_.name, {}, {}, dp_series_.rgb, false};
+    for (std::size_t i = 0; i < dp_series_.x.size(); i += (i < dp_series_.x.size() / 2 ? 2 : 1)) {
+      thin.x.push_back(dp_series_.x[i]);
+      thin.y.push_back(dp_series_.y[i]);
+    }
+    dp_series_ = std::move(thin);
+  }
+  chart_.set({dp_series_}, {"Pressure drop", "t (s)", "dP (Pa)"});
+  chart_view_->update();
+}
+
+void MainWindow::refresh_status() {
+  QString text;
+  if (runner_ && shown_snap_) {
+    const auto& st = shown_snap_->stats;
+    text = QString("step %1 ms | steps %2 | t = %3 s | sim speed %4 sim s / wall s | view %5 fps (draw %6 ms) | N = %7")
+               .arg(st.step_cost_ms, 0, 'f', 2)
+               .arg(st.steps)
+               .arg(st.time_s, 0, 'f', 4)
+               .arg(st.sim_speed, 0, 'g', 3)
+               .arg(metrics_.fps(), 0, 'f', 1)
+               .arg(metrics_.mean_render_ms(), 0, 'f', 1)
+               .arg(shown_ ? qulonglong(shown_->count()) : 0);
+    if (!st.error.empty()) text += " | " + QString::fromStdString(st.error);
+    panel_->set_readout(QString("%1\nsim speed: %2 sim s per wall s\nsolver: %3 ms/step (dt = %4 s)")
+                            .arg(title_)
+                            .arg(st.sim_speed, 0, 'g', 3)
+                            .arg(st.step_cost_ms, 0, 'f', 2)
+                            .arg(st.dt_s, 0, 'g', 3));
+  } else if (replay_ && shown_) {
+    text = QString("replay %1 | t = %2 s | view %3 fps").arg(title_).arg(shown_->time_s, 0, 'f', 4).arg(metrics_.fps(), 0, 'f', 1);
+    panel_->set_readout(QString::fromStdString(replay_->note()));
+  }
+  status_->setText(text);
+}
+
+void MainWindow::set_continuous_redraw(bool on) {
+  continuous_ = on;
+  view_->update();
+}
+
+bool MainWindow::save_screenshot(const QString& path) { return grab().save(path, "PNG"); }
+
+void MainWindow::export_png() {
+  const QString f = QFileDialog::getSaveFileName(this, "Export view", QDir::currentPath() + "/bedlab.png", "PNG (*.png)");
+  if (!f.isEmpty() && !save_screenshot(f)) QMessageBox::warning(this, "bedlab", "Cannot write " + f);
+}
+
+}  // namespace bedlab::gui

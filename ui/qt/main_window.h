@@ -1,0 +1,87 @@
+// bedlab's main window: the 3-D particle view and the gas-slice view side by side (one VTK
+// widget, two viewports), the live pressure-drop chart below, the control panel at the right,
+// per-step cost and speeds in the status bar. Live mode drives a SolverRunner (the solver in its
+// own thread); replay mode shows a saved HDF5 run with a time scrubber.
+#pragma once
+#include <QMainWindow>
+#include <memory>
+
+#include "qt/view_metrics.h"
+#include "runner/solver_runner.h"
+#include "views/bed_scene.h"
+#include "views/chart_scene.h"
+#include "views/view_options.h"
+
+class QLabel;
+class QTimer;
+
+namespace bedlab::gui {
+
+class ControlPanel;
+class ReplaySource;
+class VtkViewWidget;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Live run of `factory` (a scene's Simulation, or a test stepper). `u_max` sets the slider
+  // range. Throws what the factory throws (InputError for a bad scene).
+  void start_live(runner::StepperFactory factory, const QString& title, double u_max_m_per_s);
+  // Loads a scene file (resources/scenes/*.json) and starts it live, paused.
+  void load_scene(const QString& path, const std::vector<std::string>& overrides = {});
+  void open_replay(const QString& h5_path);
+  void set_scene_list(const QStringList& paths, const QString& current);
+
+  void set_playing(bool play);
+  void set_inlet_velocity(double u);  // as if the slider moved
+  bool save_screenshot(const QString& path);  // the whole window, PNG
+  // Redraw continuously (re-uploading the particles each time) instead of on new frames only:
+  // what --measure-fps uses to measure the view's drawing rate.
+  void set_continuous_redraw(bool on);
+
+  runner::SolverRunner* runner() { return runner_.get(); }
+  ControlPanel* panel() { return panel_; }
+  VtkViewWidget* view_widget() { return view_; }
+  const ViewMetrics& metrics() const { return metrics_; }
+  std::shared_ptr<const Frame> shown_frame() const { return shown_; }
+  // The runner's snapshot currently on screen (null in replay mode).
+  std::shared_ptr<const runner::Published> shown_snapshot() const { return shown_snap_; }
+
+ signals:
+  void frame_drawn();
+
+ private:
+  void poll_runner();
+  void refresh_chart();
+  void refresh_status();
+  void show_frame(std::shared_ptr<const Frame> f);
+  void view_options_changed();
+  void export_png();
+  void choose_replay_file();
+  void stop_live();
+
+  VtkViewWidget* view_ = nullptr;
+  VtkViewWidget* chart_view_ = nullptr;
+  ControlPanel* panel_ = nullptr;
+  QLabel* status_ = nullptr;
+  QTimer *poll_timer_, *chart_timer_, *status_timer_, *replay_timer_;
+  views::BedScene scene_;
+  views::ChartScene chart_;
+  views::ViewOptions opts_;
+  std::unique_ptr<runner::SolverRunner> runner_;
+  std::unique_ptr<ReplaySource> replay_;
+  std::shared_ptr<const Frame> shown_;
+  std::shared_ptr<const runner::Published> shown_snap_, pending_snap_;
+  bool continuous_ = false;
+  bool scene_dirty_ = false, camera_pending_ = false, slice_movable_ = true;
+  views::CameraPreset camera_request_ = views::CameraPreset::Iso;
+  std::uint64_t seen_serial_ = 0, history_cursor_ = 0, history_generation_ = 0;
+  views::Series dp_series_;
+  ViewMetrics metrics_;
+  QString title_;
+};
+
+}  // namespace bedlab::gui
