@@ -21,7 +21,9 @@ double cube_fraction(double dx, double dy, double dz, double r, const SolidMapOp
   if (d <= r - kHalfDiag) return 1;
   if (opt.method == FractionMethod::ClosedForm) {
     double w = d > 1e-12 ? (std::abs(dx) + std::abs(dy) + std::abs(dz)) / d : 1.0;
-    return std::clamp((r - d) / w + 0.5, 0.0, 1.0);
+    // The ramp over a curved surface adds 4 pi r (w/2)^2 / 3 of volume; the shift w^2 / (12 r)
+    // of the surface removes it.
+    return std::clamp((r - w * w / (12 * r) - d) / w + 0.5, 0.0, 1.0);
   }
   const int s = opt.samples_per_axis;
   const double h = 1.0 / s, r2 = r * r;

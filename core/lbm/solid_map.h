@@ -4,9 +4,11 @@
 //
 // Methods:
 //  closed_form - linear in the signed distance to the sphere surface, with the width of the cube
-//                projected on the surface normal n:  eps = clamp((r - |x - X|) / w + 1/2, 0, 1),
+//                projected on the surface normal n:
+//                eps = clamp((r - w^2/(12 r) - |x - X|) / w + 1/2, 0, 1),
 //                w = |n_x| + |n_y| + |n_z| (a cube cut by a plane; exact for the half-covered cube,
-//                linearised elsewhere; volume-preserving to O(w^2 / r^2)).
+//                linearised elsewhere), with the surface moved in by w^2 / (12 r) so that the ramp
+//                over the curved surface keeps the sphere volume (error O(w^4 / r^4) otherwise).
 //  sampling    - cubes that may cut the surface (| |x - X| - r | < sqrt(3)/2) are sampled with
 //                s^3 sub-cell midpoints (s = samples_per_axis); others are 0 or 1.
 // Several particles may share a node: each node keeps up to kSlots (particle, eps) pairs; a fifth

@@ -1,0 +1,39 @@
+// gas.lbm parsing (field list and ranges in lbm_params.h).
+#include "lbm/lbm_params.h"
+
+#include <algorithm>
+
+namespace bedlab::lbm {
+
+LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
+  Fields f(lbm, "gas.lbm");
+  LbmParams p;
+  p.cells_per_diameter = f.number("cells_per_diameter", 2, 64, 6.0);
+  p.collision = f.choice("collision", {"bgk", "trt"}, "bgk") == "trt" ? Collision::TRT : Collision::BGK;
+  p.trt_magic = f.number("trt_magic", 0.01, 1, 3.0 / 16);
+  p.single_precision = f.choice("precision", {"double", "float"}, "double") == "float";
+  p.fraction.method = f.choice("solid_fraction", {"closed_form", "sampling"}, "closed_form") == "sampling"
+                          ? FractionMethod::Sampling
+                          : FractionMethod::ClosedForm;
+  p.fraction.samples_per_axis = int(f.integer("sampling_depth", 2, 16, 4));
+  const std::string term =
+      f.choice("solid_term", {"noble_torczynski", "seed_printed", "owen_sc2", "owen_sc3"}, "noble_torczynski");
+  p.psm.term = term == "seed_printed" ? SolidTerm::SeedPrinted
+               : term == "owen_sc2"   ? SolidTerm::OwenSC2
+               : term == "owen_sc3"   ? SolidTerm::OwenSC3
+                                      : SolidTerm::NobleTorczynski;
+  p.psm.weighting = f.choice("weighting", {"noble_torczynski", "solid_fraction"}, "noble_torczynski") ==
+                            "solid_fraction"
+                        ? Weighting::SolidFraction
+                        : Weighting::NobleTorczynski;
+  p.free_slip_walls = f.choice("wall", {"no_slip", "free_slip"}, "no_slip") == "free_slip";
+  p.coupling_interval = int(f.integer("coupling_interval", 0, 1000, 0));
+  p.max_lattice_velocity = f.number("max_lattice_velocity", 0, 0.3, 0.1, true, false);
+  p.expected_max_velocity_m_per_s =
+      f.number("expected_max_velocity_m_per_s", 0, 100, std::max(0.05, 3 * inlet_max_m_per_s), true, false);
+  p.field_max_cells = f.integer("field_max_cells", 1000, 100000000, 2000000);
+  f.finish();
+  return p;
+}
+
+}  // namespace bedlab::lbm

@@ -1,0 +1,42 @@
+// The scene's "gas.lbm" section, validated with Fields (path "gas.lbm"); unknown keys refused.
+//   cells_per_diameter     [2, 64], default 6        lattice spacing dx = d / N
+//   collision              "bgk" (default) | "trt"
+//   trt_magic              [0.01, 1], default 3/16   TRT Lambda
+//   precision              "double" (default) | "float"
+//   solid_fraction         "closed_form" (default) | "sampling"
+//   sampling_depth         [2, 16], default 4        sub-samples per axis (sampling only)
+//   solid_term             "noble_torczynski" (default) | "seed_printed" | "owen_sc2" | "owen_sc3"
+//   weighting              "noble_torczynski" (default) | "solid_fraction"  (B = eps)
+//   wall                   "no_slip" (default) | "free_slip"  (gas condition on faces of kind "wall")
+//   coupling_interval      [0, 1000], default 0 = auto   DEM steps per LBM step
+//   max_lattice_velocity   (0, 0.3], default 0.1
+//   expected_max_velocity_m_per_s  (0, 100], default 3 x the largest inlet velocity (>= 0.05)
+//   field_max_cells        [1000, 1e8], default 2e6  GasField3D is downsampled below this
+#pragma once
+#include <string>
+
+#include "lbm/collide.h"
+#include "lbm/psm.h"
+#include "lbm/solid_map.h"
+#include "scene/fields.h"
+
+namespace bedlab::lbm {
+
+struct LbmParams {
+  double cells_per_diameter = 6;
+  Collision collision = Collision::BGK;
+  double trt_magic = 3.0 / 16;
+  bool single_precision = false;
+  SolidMapOptions fraction;
+  PsmOptions psm;
+  bool free_slip_walls = false;
+  int coupling_interval = 0;
+  double max_lattice_velocity = 0.1;
+  double expected_max_velocity_m_per_s = 0;
+  long long field_max_cells = 2000000;
+};
+
+// `inlet_max_m_per_s` sets the default expected_max_velocity_m_per_s.
+LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s);
+
+}  // namespace bedlab::lbm

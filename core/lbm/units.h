@@ -1,0 +1,49 @@
+// SI <-> lattice units for the LBM, in one place.
+//   dx = d / N                       (N = gas.lbm.cells_per_diameter, d = nominal particle diameter)
+//   dt: the lattice velocity u_lat = U_max dt / dx must stay <= gas.lbm.max_lattice_velocity (a Mach
+//       limit, Ma = u_lat / c_s, c_s = 1/sqrt(3)); dt is a whole number k of DEM steps:
+//       k = gas.lbm.coupling_interval, or (0 = auto) the largest k with k dt_DEM <= dt_Mach.
+//   nu_lat = nu dt / dx^2,  tau = 1/2 + 3 nu_lat
+//   rho0 = 1: force F_SI = F_lat rho dx^4 / dt^2, torque T_SI = T_lat rho dx^5 / dt^2,
+//   velocity u_SI = u_lat dx / dt, pressure p_SI = rho (dx/dt)^2 drho / 3.
+// Stable ranges (refused with InputError otherwise):
+//   BGK: tau - 1/2 >= 0.01;  TRT (Lambda = 3/16): tau - 1/2 >= 0.002;  0 < u_lat <= 0.3.
+// (Measured here: below these the coarse-lattice bed runs grow checkerboard noise; see tests.)
+#pragma once
+#include "lbm/collide.h"
+
+namespace bedlab::lbm {
+
+constexpr double kMinTauExcessBgk = 0.01;
+constexpr double kMinTauExcessTrt = 0.002;
+constexpr double kMaxLatticeVelocityAllowed = 0.3;
+
+struct UnitInputs {
+  double diameter_m = 0.9e-3;
+  double cells_per_diameter = 6;
+  double viscosity_Pa_s = 1.8e-5;
+  double density_kg_per_m3 = 1.14;
+  double expected_max_velocity_m_per_s = 1.0;
+  double max_lattice_velocity = 0.1;
+  double dem_dt_s = 1e-6;
+  int coupling_interval = 0;  // 0 = auto
+  Collision collision = Collision::BGK;
+};
+
+struct Units {
+  double dx_m = 0, dt_s = 0, tau = 1, nu_lattice = 0, rho_kg_per_m3 = 1;
+  double lattice_velocity_max = 0;  // U_max dt / dx
+  int dem_steps_per_lbm_step = 1;
+  double velocity_to_si() const { return dx_m / dt_s; }
+  double force_to_si() const { return rho_kg_per_m3 * dx_m * dx_m * dx_m * dx_m / (dt_s * dt_s); }
+  double torque_to_si() const { return force_to_si() * dx_m; }
+  double pressure_to_si(double drho) const { return rho_kg_per_m3 * velocity_to_si() * velocity_to_si() * drho / 3; }
+  double mach() const { return lattice_velocity_max * 1.7320508075688772; }
+};
+
+// Largest LBM step the Mach limit allows (s).
+double mach_limited_dt_s(const UnitInputs& in);
+// Derives the units; throws InputError naming the gas.lbm field to change, with the range.
+Units derive_units(const UnitInputs& in);
+
+}  // namespace bedlab::lbm
