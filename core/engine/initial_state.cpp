@@ -43,8 +43,9 @@ std::map<std::string, double> particle_diagnostics(const Scene& scene, const Par
   d["rotational_energy_J"] = ke_r;
   d["mean_vertical_velocity_m_per_s"] = mass > 0 ? vy / mass : 0;
   dem::BedMetrics bed = dem::bed_metrics(p, scene.box_m);
-  d["bed_height_m"] = bed.height_m;
-  d["bed_void_fraction"] = bed.void_fraction;
+  d["bed_height_m"] = bed.bed_height_m;
+  d["bed_void_fraction"] = bed.bed_void_fraction;
+  d["bed_top_centre_m"] = bed.top_centre_m;
   return d;
 }
 

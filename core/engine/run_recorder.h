@@ -21,6 +21,7 @@ class RunRecorder {
   explicit RunRecorder(const Scene& scene) : scene_(scene) {}
   void add(Sample s) { samples_.push_back(std::move(s)); }
   const std::vector<Sample>& samples() const { return samples_; }
+  const Scene& scene() const { return scene_; }
   // Mean of `key` over samples with t >= from_s (NaN if none).
   double mean(const std::string& key, double from_s) const;
   // Column names (time, U, then every diagnostic seen), for CSV.
