@@ -112,7 +112,9 @@ void check(herr_t status, const std::string& what) {
 
 Handle file_access(bool locking) {
   Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "file access properties"));
-  check(H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST), "file format bounds");
+  // The 1.8 format: checksummed object headers, but no superblock-v3 "open for write" flag,
+  // which would make a file whose writer was killed unreadable until someone runs h5clear.
+  check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "file format bounds");
   if (!locking) check(H5Pset_file_locking(fapl, false, true), "file locking");
   // Close everything with the file: a handle left open by mistake must not keep it unflushed.
   check(H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG), "close degree");

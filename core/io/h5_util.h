@@ -53,7 +53,8 @@ class Handle {
 hid_t check(hid_t id, const std::string& what);
 void check(herr_t status, const std::string& what);
 
-// File access: latest file format (checksummed metadata, needed for the salvage read),
+// File access: the HDF5 1.8 file format (checksummed metadata, no "open for write" flag that
+// a killed writer would leave set),
 // optionally without file locking (readers must not block the run's writer).
 Handle file_access(bool locking);
 void close_file(Handle& file, const std::string& what);  // H5Fclose, checked

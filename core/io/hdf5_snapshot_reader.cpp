@@ -13,6 +13,7 @@
 #include "io/gas_fields_h5.h"
 #include "io/h5_util.h"
 #include "io/hdf5_snapshots.h"
+#include "io/snapshot_salvage.h"
 
 namespace bedlab {
 
@@ -78,8 +79,7 @@ void expect_shape(const std::vector<hsize_t>& dims, const std::vector<hsize_t>& 
   h5::fail("dataset '" + what + "' has shape " + got + ", expected " + exp);
 }
 
-XdmfSnapshot index_entry(hid_t file, const std::string& group) {
-  Handle g(h5::check(H5Gopen2(file, group.c_str(), H5P_DEFAULT), "open group"));
+XdmfSnapshot index_entry(hid_t g, const std::string& group) {
   if (!h5::has_attr(g, "complete")) h5::fail("incomplete (the run stopped while writing it)");
   XdmfSnapshot e;
   e.group = group;
@@ -113,11 +113,9 @@ Json parse_json_attr(hid_t file, const char* name, const std::string& path) {
 
 }  // namespace
 
-// Reads one snapshot from an open file (throws h5::H5Failure).
-static void read_snapshot(hid_t file, const std::string& group, Frame& meta, std::vector<double>& pos,
-                          std::vector<double>& vel, std::vector<double>& omega, std::vector<double>& diameter,
-                          std::vector<std::int64_t>& id) {
-  Handle g(h5::check(H5Gopen2(file, group.c_str(), H5P_DEFAULT), "open group"));
+// Reads one snapshot group (throws h5::H5Failure).
+static void read_snapshot(hid_t g, Frame& meta, std::vector<double>& pos, std::vector<double>& vel,
+                          std::vector<double>& omega, std::vector<double>& diameter, std::vector<std::int64_t>& id) {
   meta.time_s = h5::read_attr_double(g, "time_s");
   meta.step = h5::read_attr_int(g, "step");
   meta.inlet_velocity_m_per_s = h5::read_attr_double(g, "inlet_velocity_m_per_s");
@@ -198,23 +196,33 @@ SnapshotReader::SnapshotReader(std::string path) : path_(std::move(path)) {
     scene_json_ = parse_json_attr(file, "scene_json", path_);
     metadata_ = h5::has_attr(file, "metadata") ? parse_json_attr(file, "metadata", path_) : Json::object();
     if (!h5::has_link(file, "snapshots")) throw InputError(path_, "bedlab snapshot file without group /snapshots");
-    Handle snaps(h5::check(H5Gopen2(file, "snapshots", H5P_DEFAULT), "open /snapshots"));
-    std::vector<std::string> names = h5::link_names(snaps);
-    std::sort(names.begin(), names.end(),
-              [](const std::string& a, const std::string& b) { return group_number(a) < group_number(b); });
-    std::vector<std::string> dropped;
-    for (const std::string& name : names) {
-      const std::string group = "/snapshots/" + name;
-      try {
-        XdmfSnapshot e = index_entry(file, group);
-        if (!image_.empty()) {  // salvage: read everything once, so checksums are verified
-          State s;
-          read_snapshot(file, group, s.meta, s.pos, s.vel, s.omega, s.diameter, s.id);
+    std::vector<std::string> names, dropped;
+    std::string list_error;
+    try {
+      Handle snaps(h5::check(H5Gopen2(file, "snapshots", H5P_DEFAULT), "open /snapshots"));
+      names = h5::link_names(snaps);
+    } catch (const h5::H5Failure& f) {
+      list_error = f.what;
+    }
+    if (list_error.empty()) {
+      std::sort(names.begin(), names.end(),
+                [](const std::string& a, const std::string& b) { return group_number(a) < group_number(b); });
+      for (const std::string& name : names) {
+        const std::string group = "/snapshots/" + name;
+        try {
+          Handle g(h5::check(H5Gopen2(file, group.c_str(), H5P_DEFAULT), "open group"));
+          XdmfSnapshot e = index_entry(g, group);
+          if (!image_.empty()) {  // salvage: read everything once, so checksums are verified
+            State s;
+            read_snapshot(g, s.meta, s.pos, s.vel, s.omega, s.diameter, s.id);
+          }
+          index_.push_back(std::move(e));
+        } catch (const h5::H5Failure& f) {
+          dropped.push_back(name + ": " + f.what);
         }
-        index_.push_back(std::move(e));
-      } catch (const h5::H5Failure& f) {
-        dropped.push_back(name + ": " + f.what);
       }
+    } else {
+      recover_by_scanning(file, list_error);
     }
     if (!dropped.empty()) {
       std::string list;
@@ -227,6 +235,32 @@ SnapshotReader::SnapshotReader(std::string path) : path_(std::move(path)) {
   } catch (const h5::H5Failure& e) {
     throw InputError(path_, "corrupt bedlab snapshot file" + damaged + ": " + e.what);
   }
+}
+
+// The /snapshots link list is unreadable (its header torn by a kill mid-rewrite): find the
+// complete snapshot groups by address. In file order a later snapshot supersedes earlier
+// ones at the same or a later time (left behind by a resumed run that rewrote them).
+void SnapshotReader::recover_by_scanning(hid_t file, const std::string& list_error) {
+  std::vector<unsigned char> bytes = image_.empty() ? read_all(path_) : image_;
+  std::vector<std::pair<XdmfSnapshot, haddr_t>> found;
+  h5::scan_for_groups(file, bytes, [&](hid_t g) {
+    if (!h5::has_attr(g, "complete") || !h5::has_attr(g, "time_s") || !h5::has_link(g, "diameter")) return false;
+    State s;
+    read_snapshot(g, s.meta, s.pos, s.vel, s.omega, s.diameter, s.id);  // verifies the checksums
+    H5O_info_t info;
+    h5::check(H5Oget_info2(g, &info, H5O_INFO_BASIC), "object info");
+    XdmfSnapshot e = index_entry(g, "(group recovered at byte " + std::to_string(info.addr) + ")");
+    while (!found.empty() && found.back().first.time_s >= e.time_s) found.pop_back();
+    found.emplace_back(std::move(e), info.addr);
+    return true;
+  });
+  for (auto& [e, addr] : found) {
+    index_.push_back(std::move(e));
+    addresses_.push_back(addr);
+  }
+  salvage_note_ += (salvage_note_.empty() ? "" : "; ") + std::string("the snapshot list is damaged (") + list_error +
+                   "); " + std::to_string(index_.size()) + " snapshot(s) recovered by scanning the file";
+  if (index_.empty()) throw InputError(path_, salvage_note_ + "; none could be recovered");
 }
 
 std::vector<double> SnapshotReader::times() const {
@@ -252,7 +286,11 @@ SnapshotReader::State SnapshotReader::read_state(std::size_t i) const {
   State s;
   try {
     Handle file = open_file(path_, image_);
-    read_snapshot(file, index_[i].group, s.meta, s.pos, s.vel, s.omega, s.diameter, s.id);
+    Handle g(addresses_.empty() ? H5Gopen2(file, index_[i].group.c_str(), H5P_DEFAULT)
+                                : H5Oopen_by_addr(file, static_cast<haddr_t>(addresses_[i])));
+    if (!g.valid()) h5::fail("open group");
+    read_snapshot(g, s.meta, s.pos, s.vel, s.omega, s.diameter, s.id);
+    g.reset();
     h5::close_file(file, "close");
   } catch (const h5::H5Failure& e) {
     throw InputError(path_, "snapshot " + index_[i].group + " is corrupt: " + e.what);

@@ -17,7 +17,9 @@
 // Crash safety: each write() opens the file, appends one snapshot and closes it, so a run
 // killed between writes leaves every earlier snapshot readable. A snapshot torn by a crash
 // inside write() has no `complete` flag and is skipped by the reader; a truncated file is
-// salvaged (the snapshots that still checksum are kept, see SnapshotReader::salvaged()).
+// salvaged (the snapshots that still checksum are kept, see SnapshotReader::salvaged()); if
+// the kill tore the /snapshots header HDF5 was rewriting, the reader finds the earlier
+// snapshot groups by scanning the file (they are never modified after their own write).
 //
 // Threads: calls are serialised on one process-wide HDF5 lock; neither class keeps the file
 // open between calls, so a view may read while the solver writes.
@@ -107,12 +109,14 @@ class SnapshotReader {
  private:
   struct State;
   State read_state(std::size_t i) const;
+  void recover_by_scanning(std::int64_t file_id, const std::string& list_error);  // file_id: an hid_t
   std::string path_;
   Json scene_json_, metadata_;
   std::string bedlab_version_;
   std::string salvage_note_;
   std::vector<unsigned char> image_;  // salvage only: the file, padded to its recorded size
   std::vector<XdmfSnapshot> index_;
+  std::vector<std::uint64_t> addresses_;  // salvage only: snapshots found by scanning, by address
 };
 
 }  // namespace bedlab

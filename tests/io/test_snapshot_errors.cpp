@@ -154,6 +154,35 @@ TEST(SnapshotErrors, CorruptTailDamagesOnlyTheLastSnapshot) {
   }
 }
 
+// What a kill while HDF5 rewrites the /snapshots header in place can leave: a header with a
+// bad checksum. The snapshot groups themselves are intact and are found by scanning.
+TEST(SnapshotErrors, TornSnapshotListIsRecoveredByScanning) {
+  test::TempDir dir;
+  const std::string path = dir.file("torn.h5");
+  const std::size_t n = 100;
+  write_run(path, 4, n);
+  haddr_t header = 0;
+  {
+    h5::H5Session s;
+    h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+    h5::Handle g(H5Gopen2(f, "snapshots", H5P_DEFAULT));
+    H5O_info_t info;
+    ASSERT_GE(H5Oget_info2(g, &info, H5O_INFO_BASIC), 0);
+    header = info.addr;
+  }
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(header + 40));
+    for (int b = 0; b < 16; ++b) f.put('\x5a');
+  }
+  SnapshotReader r(path);
+  EXPECT_TRUE(r.salvaged());
+  EXPECT_NE(r.salvage_note().find("recovered by scanning"), std::string::npos) << r.salvage_note();
+  ASSERT_EQ(r.count(), 4u) << r.salvage_note();
+  EXPECT_EQ(r.scene_json(), (Json{{"name", "damaged"}}));
+  for (std::size_t i = 0; i < 4; ++i) expect_intact(r, i, n);
+}
+
 TEST(SnapshotErrors, RunKilledAtARandomMomentLeavesAReadableFile) {
   test::TempDir dir;
   const std::size_t n = 300;
