@@ -56,6 +56,20 @@ Units derive_units(const UnitInputs& in) {
                          format_number(std::ceil(n_min * 100) / 100) + ", a larger max_lattice_velocity" +
                          (in.collision == Collision::BGK ? ", or collision \"trt\" (limit 0.002)" : ""));
   }
+  const double re_lim = in.collision == Collision::BGK ? kMaxGridReynoldsBgk : kMaxGridReynoldsTrt;
+  if (u.grid_reynolds() > re_lim) {
+    // Re_g = u_lat / nu_lat falls like 1/N (auto dt) or 1/N^2 (fixed dt).
+    const double p = in.coupling_interval > 0 ? 0.5 : 1.0;
+    const double n_min = in.cells_per_diameter * std::pow(u.grid_reynolds() / re_lim, p);
+    throw InputError("gas.lbm.cells_per_diameter",
+                     "= " + format_number(in.cells_per_diameter) + " gives a grid Reynolds number u_lat/nu_lat = " +
+                         format_number(u.grid_reynolds()) + " (u_lat " + format_number(u.lattice_velocity_max) +
+                         ", tau " + format_number(u.tau) + ") above the stable limit " + format_number(re_lim) +
+                         " for collision \"" + (in.collision == Collision::BGK ? "bgk" : "trt") +
+                         "\"; use cells_per_diameter >= " + format_number(std::ceil(n_min * 100) / 100) +
+                         (in.collision == Collision::BGK ? " or collision \"trt\" (limit 25)" : "") +
+                         ", or a lower expected_max_velocity_m_per_s");
+  }
   return u;
 }
 

@@ -7,8 +7,10 @@
 //   rho0 = 1: force F_SI = F_lat rho dx^4 / dt^2, torque T_SI = T_lat rho dx^5 / dt^2,
 //   velocity u_SI = u_lat dx / dt, pressure p_SI = rho (dx/dt)^2 drho / 3.
 // Stable ranges (refused with InputError otherwise):
-//   BGK: tau - 1/2 >= 0.01;  TRT (Lambda = 3/16): tau - 1/2 >= 0.002;  0 < u_lat <= 0.3.
-// (Measured here: below these the coarse-lattice bed runs grow checkerboard noise; see tests.)
+//   tau - 1/2 >= 0.01 (BGK) / 0.002 (TRT, Lambda = 3/16);  0 < u_lat <= 0.3; and the grid Reynolds
+//   number Re_g = u_lat / nu_lat <= 10 (BGK) / 25 (TRT). The Re_g limits are measured: an impulsively
+//   started Zou-He channel (12 x 24 x 12, inlet U = u_lat / 3) blew up at Re_g = 15 (BGK, tau - 1/2 = 0.02)
+//   and 60 (TRT, 0.005) but stayed bounded at Re_g = 10 (BGK, 0.03) and 30 (TRT, 0.01) (tests/lbm).
 #pragma once
 #include "lbm/collide.h"
 
@@ -17,6 +19,8 @@ namespace bedlab::lbm {
 constexpr double kMinTauExcessBgk = 0.01;
 constexpr double kMinTauExcessTrt = 0.002;
 constexpr double kMaxLatticeVelocityAllowed = 0.3;
+constexpr double kMaxGridReynoldsBgk = 10;
+constexpr double kMaxGridReynoldsTrt = 25;
 
 struct UnitInputs {
   double diameter_m = 0.9e-3;
@@ -39,6 +43,7 @@ struct Units {
   double torque_to_si() const { return force_to_si() * dx_m; }
   double pressure_to_si(double drho) const { return rho_kg_per_m3 * velocity_to_si() * velocity_to_si() * drho / 3; }
   double mach() const { return lattice_velocity_max * 1.7320508075688772; }
+  double grid_reynolds() const { return lattice_velocity_max / nu_lattice; }
 };
 
 // Largest LBM step the Mach limit allows (s).

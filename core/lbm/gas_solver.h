@@ -1,0 +1,29 @@
+// The LBM gas with its particle coupling, behind one precision-independent interface:
+// map particles -> solid fractions, one stream-collide + partially-saturated step, forces out.
+// Lattice units inside; the effect converts at its boundary (units.h).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "common/vec3.h"
+#include "lbm/lattice.h"
+#include "lbm/psm.h"
+#include "lbm/solid_map.h"
+
+namespace bedlab::lbm {
+
+class GasSolver {
+ public:
+  virtual ~GasSolver() = default;
+  // One LBM step with the particles at `parts`; force/torque on each (lattice units).
+  virtual void advance(const std::vector<ParticleState>& parts, const Vec3& inlet_velocity,
+                       std::vector<Vec3>& force, std::vector<Vec3>& torque) = 0;
+  virtual Moments<double> macroscopic(int x, int y, int z) const = 0;
+  virtual const SolidNodes& solids() const = 0;
+  virtual const LatticeSpec& spec() const = 0;
+};
+
+std::unique_ptr<GasSolver> make_gas_solver(const LatticeSpec& spec, bool single_precision,
+                                           const SolidMapOptions& fraction, const PsmOptions& psm);
+
+}  // namespace bedlab::lbm

@@ -1,0 +1,199 @@
+// "gas:lbm" effect (behaviour described in lbm_effect.h).
+#include "lbm/lbm_effect.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/errors.h"
+#include "lbm/gas_solver.h"
+#include "lbm/lbm_params.h"
+#include "lbm/units.h"
+#include "scene/scene.h"
+
+namespace bedlab::lbm {
+namespace {
+
+double inlet_max(const InletSchedule& s) {
+  if (s.kind == "sweep") return s.sweep_max_m_per_s;
+  double m = s.velocity_m_per_s;
+  for (double v : s.velocities_m_per_s) m = std::max(m, v);
+  return m;
+}
+
+UnitInputs unit_inputs(const Scene& sc, const LbmParams& p, double dem_dt) {
+  UnitInputs in;
+  in.diameter_m = sc.particles.diameter_m;
+  in.cells_per_diameter = p.cells_per_diameter;
+  in.viscosity_Pa_s = sc.gas.viscosity_Pa_s;
+  in.density_kg_per_m3 = sc.gas.density_kg_per_m3;
+  in.expected_max_velocity_m_per_s = p.expected_max_velocity_m_per_s;
+  in.max_lattice_velocity = p.max_lattice_velocity;
+  in.dem_dt_s = dem_dt;
+  in.coupling_interval = p.coupling_interval;
+  in.collision = p.collision;
+  return in;
+}
+
+class LbmEffect final : public Effect {
+ public:
+  LbmEffect(const Scene& sc, LbmParams p) : p_(p), mach_dt_(mach_limited_dt_s(unit_inputs(sc, p, 1))) {}
+  std::string name() const override { return "gas:lbm"; }
+  double max_stable_dt_s() const override { return mach_dt_; }
+
+  void setup(World& w) override {
+    const Scene& sc = w.scene;
+    u_ = derive_units(unit_inputs(sc, p_, w.dt_s));
+    LatticeSpec s;
+    const double box[3] = {sc.box_m.x, sc.box_m.y, sc.box_m.z};
+    int n[3];
+    for (int a = 0; a < 3; ++a) n[a] = std::max(3, int(std::lround(box[a] / u_.dx_m)));
+    s.nx = n[0]; s.ny = n[1]; s.nz = n[2];
+    const Bc wall = p_.free_slip_walls ? Bc::FreeSlip : Bc::NoSlip;
+    for (int f = 0; f < 6; ++f) {
+      const bool open = sc.walls.face[f] == "open";
+      if (!open) { s.bc[f] = wall; continue; }
+      if (f == 2) s.bc[f] = Bc::VelocityInlet;
+      else if (f == 3) s.bc[f] = Bc::PressureOutlet;
+      else if (sc.walls.face[f ^ 1] == "open") s.bc[f] = Bc::Periodic;
+      else
+        throw InputError(std::string("walls.") + Walls::kNames[f],
+                         "gas.lbm needs an open x or z face to be open on both sides (periodic), or a wall");
+    }
+    s.collision = p_.collision;
+    s.tau = u_.tau;
+    s.trt_magic = p_.trt_magic;
+    solver_ = make_gas_solver(s, p_.single_precision, p_.fraction, p_.psm);
+    area_ = sc.box_m.x * sc.box_m.z;
+    first_step_ = w.step;
+  }
+
+  void add_forces(World& w) override {
+    Particles& P = w.particles;
+    const std::size_t n = P.n_local;
+    if ((w.step - first_step_) % u_.dem_steps_per_lbm_step == 0 || held_f_.size() != n) lbm_step(w);
+    for (std::size_t i = 0; i < n; ++i) {
+      P.force[i] += held_f_[i];
+      P.torque[i] += held_t_[i];
+    }
+    double fy = 0;
+    for (std::size_t i = 0; i < n; ++i) fy += held_f_[i].y;
+    w.diagnostics["pressure_drop_Pa"] = fy / area_;
+    w.diagnostics["lbm_tau"] = u_.tau;
+    w.diagnostics["lbm_mach"] = u_.mach();
+    w.diagnostics["lbm_dem_steps_per_lbm_step"] = u_.dem_steps_per_lbm_step;
+    w.diagnostics["lbm_solid_nodes"] = double(solver_->solids().size());
+  }
+
+  void fill_frame(Frame& fr) const override {
+    if (!solver_) return;
+    const LatticeSpec& s = solver_->spec();
+    const double dx = u_.dx_m, vs = u_.velocity_to_si();
+    auto slice = std::make_shared<GasSlice>();
+    const int kz = s.nz / 2;
+    slice->normal_axis = 2; slice->u_axis = 0; slice->v_axis = 1;
+    slice->position_m = (kz + 0.5) * dx;
+    slice->nu = s.nx; slice->nv = s.ny;
+    slice->du = slice->dv = dx;
+    const std::size_t m = std::size_t(s.nx) * s.ny;
+    auto& uy = slice->values["gas_velocity_y_m_per_s"];
+    auto& sp = slice->values["gas_speed_m_per_s"];
+    auto& pr = slice->values["pressure_Pa"];
+    auto& sf = slice->values["solid_fraction"];
+    uy.resize(m); sp.resize(m); pr.resize(m); sf.assign(m, 0.f);
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < s.ny; ++y)
+      for (int x = 0; x < s.nx; ++x) {
+        Moments<double> q = solver_->macroscopic(x, y, kz);
+        std::size_t c = std::size_t(y) * s.nx + x;
+        uy[c] = float(q.uy * vs);
+        sp[c] = float(std::sqrt(q.ux * q.ux + q.uy * q.uy + q.uz * q.uz) * vs);
+        pr[c] = float(u_.pressure_to_si(q.drho));
+      }
+    for (const SolidNode& nd : solver_->solids().nodes)
+      if (nd.z == kz)
+        for (int q = 0; q < nd.count; ++q) sf[std::size_t(nd.y) * s.nx + nd.x] += nd.eps[q];
+    fr.slice = slice;
+
+    auto field = std::make_shared<GasField3D>();
+    const double cells = double(s.nx) * s.ny * s.nz;
+    const int st = std::max(1, int(std::ceil(std::cbrt(cells / double(p_.field_max_cells)))));
+    field->nx = (s.nx + st - 1) / st; field->ny = (s.ny + st - 1) / st; field->nz = (s.nz + st - 1) / st;
+    field->spacing = {st * dx, st * dx, st * dx};
+    field->origin = {0, 0, 0};
+    const std::size_t fm = std::size_t(field->nx) * field->ny * field->nz;
+    auto& fx = field->values["gas_velocity_x_m_per_s"];
+    auto& fy = field->values["gas_velocity_y_m_per_s"];
+    auto& fz = field->values["gas_velocity_z_m_per_s"];
+    auto& fp = field->values["pressure_Pa"];
+    fx.resize(fm); fy.resize(fm); fz.resize(fm); fp.resize(fm);
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int k = 0; k < field->nz; ++k)
+      for (int j = 0; j < field->ny; ++j)
+        for (int i = 0; i < field->nx; ++i) {
+          // Cell (i, j, k) covers nodes [i st, i st + st); its value is the node nearest its centre.
+          int x = std::min(s.nx - 1, i * st + st / 2), y = std::min(s.ny - 1, j * st + st / 2),
+              z = std::min(s.nz - 1, k * st + st / 2);
+          Moments<double> q = solver_->macroscopic(x, y, z);
+          std::size_t c = (std::size_t(k) * field->ny + j) * field->nx + i;
+          fx[c] = float(q.ux * vs); fy[c] = float(q.uy * vs); fz[c] = float(q.uz * vs);
+          fp[c] = float(u_.pressure_to_si(q.drho));
+        }
+    fr.field = field;
+  }
+
+ private:
+  void lbm_step(World& w) {
+    const Particles& P = w.particles;
+    const std::size_t n = P.n_local;
+    const double inv_dx = 1 / u_.dx_m, vl = u_.dt_s / u_.dx_m;
+    parts_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      parts_[i] = {P.pos[i] * inv_dx, P.vel[i] * vl, P.omega[i] * u_.dt_s, P.radius[i] * inv_dx};
+    solver_->advance(parts_, {0, w.inlet_velocity_m_per_s * vl, 0}, f_lat_, t_lat_);
+    held_f_.resize(n);
+    held_t_.resize(n);
+    const double fs = u_.force_to_si(), ts = u_.torque_to_si();
+    for (std::size_t i = 0; i < n; ++i) {
+      held_f_[i] = f_lat_[i] * fs;
+      held_t_[i] = t_lat_[i] * ts;
+      if (!std::isfinite(held_f_[i].x + held_f_[i].y + held_f_[i].z))
+        throw NumericalError("gas:lbm: fluid force on particle " + std::to_string(P.id[i]) + " is not finite at t = " +
+                             std::to_string(w.time_s) + " s (tau " + std::to_string(u_.tau) +
+                             "); try a finer lattice, collision \"trt\" or a lower max_lattice_velocity");
+    }
+    const LatticeSpec& s = solver_->spec();
+    Moments<double> c = solver_->macroscopic(s.nx / 2, s.ny / 2, s.nz / 2);
+    if (!std::isfinite(c.drho + c.ux + c.uy + c.uz))
+      throw NumericalError("gas:lbm: gas velocity is not finite at the box centre at t = " + std::to_string(w.time_s) + " s");
+  }
+
+  LbmParams p_;
+  double mach_dt_;
+  Units u_;
+  std::unique_ptr<GasSolver> solver_;
+  std::vector<ParticleState> parts_;
+  std::vector<Vec3> f_lat_, t_lat_, held_f_, held_t_;
+  double area_ = 1;
+  long long first_step_ = 0;
+};
+
+}  // namespace
+
+EffectEntry gas_entry() {
+  EffectEntry e;
+  e.name = "gas:lbm";
+  e.summary = "lattice Boltzmann gas (D3Q19, He-Luo incompressible) coupled by Noble-Torczynski partially saturated cells";
+  e.wanted = [](const Scene& sc, std::string& why) {
+    bool on = sc.gas.model == "lbm";
+    why = on ? "gas.model is \"lbm\"" : "gas.model is \"" + sc.gas.model + "\", not \"lbm\"";
+    return on;
+  };
+  e.make = [](const Scene& sc, const EffectPlanList&) -> std::unique_ptr<Effect> {
+    LbmParams p = parse_lbm_params(sc.gas.lbm, inlet_max(sc.gas.inlet));
+    return std::make_unique<LbmEffect>(sc, p);
+  };
+  return e;
+}
+
+}  // namespace bedlab::lbm

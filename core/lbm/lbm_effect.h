@@ -1,0 +1,22 @@
+// The LBM-DEM gas model as an effect: "gas:lbm", built when scene.gas.model == "lbm".
+//
+// Lattice over scene.box_m (n = round(box / dx) nodes per axis, dx = d / N). Faces of kind "wall"
+// are halfway bounce-back (or specular with gas.lbm.wall = "free_slip"); y_min "open" is a Zou-He
+// velocity inlet at U = world.inlet_velocity_m_per_s (read every LBM step, so a live slider acts);
+// y_max "open" is a Zou-He pressure outlet (gauge 0); x or z "open" on both sides is periodic.
+// Coupling: one LBM step every k DEM steps (k from units.h, dt_LBM = k dt_DEM exactly); particles
+// are mapped to solid fractions at that step, the PSM force/torque is converted to SI once and held
+// (added to particles.force/torque on every DEM step until the next LBM step). Gas gravity (hydrostatic
+// pressure, buoyancy rho_g/rho_p ~ 1e-3) is not modelled.
+// Diagnostics: pressure_drop_Pa = sum of the held vertical fluid forces / (box x * box z),
+//   lbm_tau, lbm_mach (expected max velocity), lbm_dem_steps_per_lbm_step, lbm_solid_nodes.
+// fill_frame: GasSlice on the z mid-plane (gas_velocity_y_m_per_s, gas_speed_m_per_s, pressure_Pa,
+//   solid_fraction) and a GasField3D (every s-th node, s chosen so it holds <= gas.lbm.field_max_cells).
+#pragma once
+#include "engine/effect_registry.h"
+
+namespace bedlab::lbm {
+
+EffectEntry gas_entry();
+
+}  // namespace bedlab::lbm
