@@ -142,6 +142,7 @@ void write_attr(hid_t obj, const std::string& name, const std::string& v) {
   Handle type(check(H5Tcopy(H5T_C_S1), "string type"));
   check(H5Tset_size(type, std::max<std::size_t>(v.size(), 1)), "string size");
   check(H5Tset_cset(type, H5T_CSET_UTF8), "string charset");
+  check(H5Tset_strpad(type, H5T_STR_NULLPAD), "string padding");  // the size holds no terminator
   Handle space(check(H5Screate(H5S_SCALAR), "scalar space"));
   std::string padded = v.empty() ? std::string(1, '\0') : v;
   write_attr_raw(obj, name, type, space, padded.data());

@@ -191,3 +191,20 @@ TEST(Snapshots, EmptyRunIsReadable) {
 
 }  // namespace
 }  // namespace bedlab
+
+namespace bedlab {
+namespace {
+
+// Scene JSON beyond HDF5's 64 KiB compact-attribute limit (a scene with a long inlet table).
+TEST(Snapshots, LargeSceneJsonSurvives) {
+  test::TempDir dir;
+  const std::string path = dir.file("big.h5");
+  Json scene = {{"name", "big"}, {"table", Json::array()}};
+  for (int i = 0; i < 20000; ++i) scene["table"].push_back({0.001 * i, 0.3 + 1e-6 * i});
+  ASSERT_GT(scene.dump().size(), 200000u);
+  { SnapshotWriter(path, scene, Json::object()).write(test::sample_frame(2, 0, 0)); }
+  EXPECT_EQ(SnapshotReader(path).scene_json(), scene);
+}
+
+}  // namespace
+}  // namespace bedlab
