@@ -2,7 +2,8 @@
 // contacts, a gas model, a drag law...). Like a LAMMPS style it is a small class picked by
 // name: core/engine/effect_list.cpp holds one registration line per effect.
 //
-// Each DEM step the engine does (velocity Verlet):
+// Before the first step (and after a restore) the engine evaluates F(t0): zero forces, then
+// add_forces with world.initial_force_pass = true. Each DEM step then does (velocity Verlet):
 //   kick half + drift            (dem/integrator)
 //   zero forces
 //   for each effect: add_forces(world)     <- effects accumulate into particles.force/torque
@@ -30,6 +31,9 @@ struct World {
   double dt_s = 0;                   // DEM step
   double inlet_velocity_m_per_s = 0; // U now (schedule or live override)
   std::map<std::string, double> diagnostics;  // filled by effects: "pressure_drop_Pa", ...
+  // True during the one force evaluation before the first step (velocity Verlet needs F(t=0)).
+  // Gas models then return forces of their current state without advancing the fluid.
+  bool initial_force_pass = false;
 };
 
 class Effect {

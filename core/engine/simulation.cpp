@@ -47,20 +47,30 @@ double Simulation::inlet_velocity_m_per_s() const {
   return u_override_ ? *u_override_ : scene_.gas.inlet.at(time_);
 }
 
-void Simulation::step() {
+void Simulation::compute_forces() {
   using clock = std::chrono::steady_clock;
+  dem::zero_forces(particles_);
+  for (auto& e : effects_) {
+    auto t0 = clock::now();
+    e->add_forces(*world_);
+    e->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+  }
+}
+
+void Simulation::step() {
   World& w = *world_;
   w.time_s = time_;
   w.step = step_;
   w.dt_s = dt_;
   w.inlet_velocity_m_per_s = inlet_velocity_m_per_s();
-  dem::kick_drift(particles_, dt_, rotation_);
-  dem::zero_forces(particles_);
-  for (auto& e : effects_) {
-    auto t0 = clock::now();
-    e->add_forces(w);
-    e->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+  if (!forces_valid_) {  // F(t0) for the first half kick
+    w.initial_force_pass = true;
+    compute_forces();
+    w.initial_force_pass = false;
+    forces_valid_ = true;
   }
+  dem::kick_drift(particles_, dt_, rotation_);
+  compute_forces();
   dem::kick(particles_, dt_, rotation_);
   for (auto& e : effects_) e->end_step(w);
   ++step_;
@@ -99,6 +109,7 @@ void Simulation::restore(const Particles& p, double time_s, long long step) {
   time_ = time_s;
   step_ = step;
   for (auto& e : effects_) e->setup(*world_);
+  forces_valid_ = false;
 }
 
 Frame Simulation::make_frame() const {

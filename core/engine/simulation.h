@@ -41,6 +41,7 @@ class Simulation {
   void restore(const Particles& p, double time_s, long long step);
 
  private:
+  void compute_forces();      // zero forces, then every effect's add_forces (timed)
   void check_finite() const;  // NaN/Inf watchdog: throws NumericalError naming field, particle, time
   Scene scene_;
   Particles particles_;
@@ -52,6 +53,7 @@ class Simulation {
   double time_ = 0, dt_ = 0;
   long long step_ = 0;
   bool rotation_ = true;
+  bool forces_valid_ = false;  // F(t) of the current state has been evaluated
 };
 
 }  // namespace bedlab

@@ -1,0 +1,92 @@
+// bedlab-cli as a user runs it: exit codes, messages naming the field, the files a run writes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "engine_test_util.h"
+#include "io/hdf5_snapshots.h"
+
+using namespace bedlab;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string output;  // stdout + stderr
+};
+
+Result cli(const std::string& args) {
+  std::string cmd = std::string(BEDLAB_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+std::string write_scene(const std::filesystem::path& dir, const Json& j) {
+  auto path = dir / "scene.json";
+  std::ofstream(path) << j.dump(2);
+  return path.string();
+}
+
+TEST(Cli, BadInputExitsTwoNamingTheField) {
+  auto dir = test::temp_dir("cli_bad");
+  std::string scene = write_scene(dir, test::small_scene());
+  EXPECT_EQ(cli("").status, 2);
+  auto r = cli("frobnicate");
+  EXPECT_EQ(r.status, 2);
+  r = cli("run " + scene + " --bogus 3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--bogus"), std::string::npos) << r.output;
+  r = cli("run " + scene + " --set particles.material.restitution=1.5 --out " + (dir / "o").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("particles.material.restitution"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(0, 1]"), std::string::npos) << r.output;
+  r = cli("run " + scene + " --threads lots");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
+  r = cli("render " + scene);  // a JSON file is not an HDF5 snapshot file
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(cli("run --help").status, 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, RunWritesSummarySnapshotsAndTimeSeries) {
+  auto dir = test::temp_dir("cli_run");
+  Json j = test::small_scene(60, 0.004);
+  j["output"] = {{"snapshot_every_s", 0.001}};
+  std::string scene = write_scene(dir, j);
+  auto r = cli("run " + scene + " --quiet --threads 1 --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(dir / "out" / "summary.json");
+  Json s = Json::parse(in);
+  EXPECT_EQ(s["status"], "ok");
+  EXPECT_NEAR(s["sim_time_s"].get<double>(), 0.004, s["dt_s"].get<double>());
+  for (const char* k : {"bed_height_m", "bed_void_fraction", "wall_time_s", "cost_per_effect", "effects", "scene"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_EQ(s["effects"].size(), 5u);
+  EXPECT_EQ(s["scene"]["particles"]["count"], 60);
+  SnapshotReader snaps((dir / "out" / "snapshots.h5").string());
+  EXPECT_EQ(snaps.count(), 5u);  // t = 0, 1, 2, 3, 4 ms
+  EXPECT_NEAR(snaps.times().back(), 0.004, 1e-5);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "snapshots.xmf"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "timeseries.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, ExplainSaysWhyAnEffectIsOff) {
+  auto dir = test::temp_dir("cli_explain");
+  Json j = test::small_scene();
+  j["particles"]["material"]["friction"] = 0.0;
+  auto r = cli("scene explain " + write_scene(dir, j) + " --steps 50");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("[ off ] friction"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ms/step"), std::string::npos) << r.output;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
