@@ -118,7 +118,12 @@ Scene parse_scene(const Json& j) {
   dom.finish();
 
   Fields walls = root.object("walls");
-  for (int k = 0; k < 6; ++k) s.walls.face[k] = walls.choice(Walls::kNames[k], {"wall", "open"}, std::string("wall"));
+  for (int k = 0; k < 6; ++k)
+    s.walls.face[k] = walls.choice(Walls::kNames[k], {"wall", "open", "periodic"}, std::string("wall"));
+  for (int a = 0; a < 3; ++a)
+    if ((s.walls.face[2 * a] == "periodic") != (s.walls.face[2 * a + 1] == "periodic"))
+      walls.fail(Walls::kNames[2 * a + 1], std::string("must be \"periodic\" too when ") + Walls::kNames[2 * a] +
+                                               " is (periodic faces come in pairs)");
   walls.finish();
 
   s.gravity_m_per_s2 = root.vec3("gravity_m_per_s2", -1000, 1000, Vec3{0, -9.81, 0});
@@ -134,6 +139,12 @@ Scene parse_scene(const Json& j) {
   s.effects.dem = fx.boolean("dem", true);
   fx.finish();
 
+  for (int k = 0; k < 6; ++k)
+    if (s.walls.face[k] == "periodic" && s.effects.dem)
+      throw InputError(std::string("walls.") + Walls::kNames[k],
+                       "= \"periodic\" needs effects.dem = false: the DEM has no periodic images (use it for fixed "
+                       "arrays such as the periodic drag scene)");
+
   Fields gas = root.object("gas");
   s.gas.model = gas.choice("model", {"none", "cfd", "lbm"}, std::string("none"));
   s.gas.density_kg_per_m3 = gas.number("density_kg_per_m3", 0, 1e4, 1.14, true);
@@ -148,8 +159,9 @@ Scene parse_scene(const Json& j) {
   if (!s.gas.cfd.is_object()) gas.fail("cfd", "must be a JSON object");
   if (!s.gas.lbm.is_object()) gas.fail("lbm", "must be a JSON object");
   gas.finish();
-  if (s.gas.model != "none" && s.walls.face[2] != "open")
-    throw InputError("walls.y_min", "must be \"open\" (the gas inlet) when gas.model = \"" + s.gas.model + "\"");
+  if (s.gas.model != "none" && s.walls.face[2] == "wall")
+    throw InputError("walls.y_min", "must be \"open\" (the gas inlet) or \"periodic\" when gas.model = \"" +
+                                        s.gas.model + "\"");
 
   Fields run = root.object("run", true);
   s.run.duration_s = run.number("duration_s", 0, 1e6, std::nullopt, true);

@@ -55,8 +55,9 @@ struct Packing {
   std::string file;                  // hdf5: a bedlab output file whose last snapshot seeds the run
 };
 
-// Walls per face: "wall" (particles bounce, gas sees a wall) or "open" (particles leave freely
-// / gas inlet or outlet). Order: x_min, x_max, y_min, y_max, z_min, z_max.
+// Walls per face: "wall" (particles bounce, gas sees a wall), "open" (particles leave freely
+// / gas inlet or outlet) or "periodic" (in pairs: x_min with x_max...).
+// Order: x_min, x_max, y_min, y_max, z_min, z_max.
 struct Walls {
   std::array<std::string, 6> face{"wall", "wall", "wall", "wall", "wall", "wall"};
   static constexpr std::array<const char*, 6> kNames{"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
