@@ -35,8 +35,8 @@ CfdParams parse_cfd_params(const Scene& scene) {
     Fields s = f.object("simple");
     p.simple.tolerance = s.number("tolerance", 1e-12, 1e-2, 1e-6);
     p.simple.max_iterations = static_cast<int>(s.integer("max_iterations", 1, 100000, 200));
-    p.simple.velocity_relaxation = s.number("velocity_relaxation", 0, 1, 0.7, true, false);
-    p.simple.pressure_relaxation = s.number("pressure_relaxation", 0, 1, 0.3, true, false);
+    p.simple.velocity_relaxation = s.number("velocity_relaxation", 0, 1, 0.5, true, false);
+    p.simple.pressure_relaxation = s.number("pressure_relaxation", 0, 1, 0.8, true, false);
     p.simple.momentum_sweeps = static_cast<int>(s.integer("momentum_sweeps", 1, 1000, 4));
     s.finish();
   }

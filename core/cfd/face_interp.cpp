@@ -43,19 +43,17 @@ Vec3 interpolate_faces(const Grid& g, const std::array<std::vector<double>, 3>& 
   return {interpolate_face(g, 0, field[0], x), interpolate_face(g, 1, field[1], x), interpolate_face(g, 2, field[2], x)};
 }
 
+double superficial_face_velocity(const GasState& s, int a, int f) {
+  const int m = s.grid.face_coords(a, f)[a];
+  if (a == 1 && m == 0) return s.inlet_superficial_m_per_s;
+  if (a != 1 && (m == 0 || m == s.grid.n[a])) return 0.0;
+  return s.face_eps(a, f) * s.vel[a][f];
+}
+
 void superficial_velocity(const GasState& s, std::array<std::vector<double>, 3>& flux) {
-  const Grid& g = s.grid;
   for (int a = 0; a < 3; ++a) {
-    flux[a].resize(g.faces(a));
-    for (int f = 0; f < g.faces(a); ++f) {
-      const int m = g.face_coords(a, f)[a];
-      if (a == 1 && m == 0)
-        flux[a][f] = s.inlet_superficial_m_per_s;
-      else if (a != 1 && (m == 0 || m == g.n[a]))
-        flux[a][f] = 0.0;
-      else
-        flux[a][f] = s.face_eps(a, f) * s.vel[a][f];
-    }
+    flux[a].resize(s.grid.faces(a));
+    for (int f = 0; f < s.grid.faces(a); ++f) flux[a][f] = superficial_face_velocity(s, a, f);
   }
 }
 

@@ -20,6 +20,7 @@ Vec3 interpolate_faces(const Grid& g, const std::array<std::vector<double>, 3>& 
 // eps (the bed surface), unlike the interstitial velocity, so this is the field interpolated
 // to the particles (interstitial u = interpolated eps u / eps_particle).
 void superficial_velocity(const GasState& s, std::array<std::vector<double>, 3>& flux);
+double superficial_face_velocity(const GasState& s, int a, int f);
 
 // Pressure on face f of axis a. Inside, the face splits the drop between its two cells in
 // proportion to their drag resistance r = B / eps^2 (the two-half treatment of the momentum

@@ -2,6 +2,8 @@
 // staggered control volumes and Gauss-Seidel sweeps. See simple_solver.h for the equations.
 #include <algorithm>
 
+#include "cfd/face_interp.h"
+
 #include "cfd/simple_solver.h"
 
 namespace bedlab::cfd {
@@ -15,6 +17,7 @@ void SimpleSolver::assemble_momentum(int a, const GasState& s, double dt) {
   const double V = g.volume(), Aa = g.area(a), ha = g.h[a];
   const int na = g.n[a];
   auto& rows = rows_[a];
+  superficial_velocity(s, flux_);  // eps_f u_f of the present iterate, every face
   for (int f = 0; f < g.faces(a); ++f) {
     if (!solved_[a][f]) continue;
     const auto q = g.face_coords(a, f);
@@ -61,7 +64,7 @@ void SimpleSolver::assemble_momentum(int a, const GasState& s, double dt) {
         const int qb = q[b] + sg;
         auto fL = qL, fR = qR;
         fL[b] = fR[b] = q[b] + (sg > 0 ? 1 : 0);
-        const double flL = face_flux(s, b, g.face(b, fL)), flR = face_flux(s, b, g.face(b, fR));
+        const double flL = flux_[b][g.face(b, fL)], flR = flux_[b][g.face(b, fR)];
         F = rho_ * Ab * (outlet ? flL : 0.5 * (flL + flR));
         if (qb < 0 || qb >= g.n[b]) {
           if (b == 1 && qb < 0) {  // inlet: tangential gas velocity 0 half a cell away

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cfd/face_interp.h"
 #include "common/errors.h"
 
 namespace bedlab::cfd {
@@ -22,12 +23,7 @@ SimpleSolver::SimpleSolver(const Grid& g, double rho, double mu, const SimpleSet
   }
 }
 
-double SimpleSolver::face_flux(const GasState& s, int a, int f) {
-  const int m = s.grid.face_coords(a, f)[a];
-  if (a == 1 && m == 0) return s.inlet_superficial_m_per_s;
-  if (a != 1 && (m == 0 || m == s.grid.n[a])) return 0.0;
-  return s.face_eps(a, f) * s.vel[a][f];
-}
+double SimpleSolver::face_flux(const GasState& s, int a, int f) { return superficial_face_velocity(s, a, f); }
 
 double SimpleSolver::flux_scale(const GasState& s) const {
   return rho_ * g_.area(1) * std::max(std::abs(s.inlet_superficial_m_per_s), 1e-3);

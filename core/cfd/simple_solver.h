@@ -75,6 +75,7 @@ class SimpleSolver {
   std::array<std::vector<Row>, 3> rows_;
   std::array<std::vector<char>, 3> solved_;
   std::array<std::vector<double>, 3> d_;  // d = eps_f A / a_P (Patankar eq. 6.25)
+  std::array<std::vector<double>, 3> flux_;  // superficial face velocity of the present iterate
   std::vector<Eigen::Triplet<double>> trip_;
   Eigen::SparseMatrix<double> m_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
