@@ -64,7 +64,8 @@ struct ContactResult {
 
 // One contact. dv = v_i - v_j, w_i/w_j angular velocities (zero for a wall), rj = 0 for a wall.
 // cn, ct: damping coefficients 2 eta sqrt(m_ij k). `shear` = delta_t (history, updated).
-// Templates remove the friction / rotation / tangential dashpot code paths when off.
+// Templates remove the friction / rotation / tangential dashpot code paths when off. Written
+// without branches (selects only) so that the pair kernel vectorises across contacts.
 template <bool Friction, bool Rotation, bool TangentialDashpot>
 inline ContactResult contact_force(const ContactParams& c, const Vec3& n, double delta, double ri,
                                    double rj, const Vec3& dv, const Vec3& wi, const Vec3& wj,
@@ -80,22 +81,26 @@ inline ContactResult contact_force(const ContactParams& c, const Vec3& n, double
     if constexpr (Rotation) vr -= cross(ri * wi + rj * wj, n);  // contact-point velocities
     const Vec3 vt = vr - dot(vr, n) * n;
     // Rotate the stored displacement into the current tangent plane, keeping its length.
-    const double s2 = dot(shear, shear);
-    if (s2 > 0) {
-      shear -= dot(shear, n) * n;
-      const double p2 = dot(shear, shear);
-      if (p2 > 0) shear *= std::sqrt(s2 / p2);
-    }
-    shear += vt * dt;                             // delta_t = int v_t dt
-    Vec3 ft = -c.kt * shear;
+    Vec3 s = shear;
+    const double s2 = dot(s, s);
+    s -= dot(s, n) * n;
+    const double p2 = dot(s, s);
+    s *= p2 > 0 ? std::sqrt(s2 / (p2 > 0 ? p2 : 1.0)) : 0.0;
+    s += vt * dt;                                 // delta_t = int v_t dt
+    Vec3 ft = -c.kt * s;
     if constexpr (TangentialDashpot) ft -= ct * vt;
     const double cap = c.mu * fn_el;              // seed: mu k_n delta_n
     const double ft2 = dot(ft, ft);
-    if (ft2 > cap * cap) {
-      ft *= cap / std::sqrt(ft2);
-      const double sl = std::sqrt(dot(shear, shear));
-      if (sl > 0) shear *= cap / (c.kt * sl);     // k_t |delta_t| = cap while sliding
+    const bool slide = ft2 > cap * cap;
+    const double fac = slide ? cap / std::sqrt(slide ? ft2 : 1.0) : 1.0;
+    ft *= fac;
+    if constexpr (TangentialDashpot) {            // k_t |delta_t| = cap while sliding
+      const double sl2 = dot(s, s);
+      s *= (slide && sl2 > 0) ? cap / (c.kt * std::sqrt(sl2 > 0 ? sl2 : 1.0)) : 1.0;
+    } else {
+      s *= fac;                                   // F_t = -k_t delta_t: the same factor
     }
+    shear = s;
     out.f += ft;
     out.n_cross_ft = cross(n, ft);
   }
