@@ -30,7 +30,7 @@ int cmd_bench(const ArgList& argv) {
   if (a.has("--threads")) threads.push_back(static_cast<int>(a.integer("--threads", 1, 1, 1024)));
   else threads = {1, 2};
   for (int t : threads) {
-    std::printf("%s\n", run_dem_benchmark(t, steps).c_str());
+    std::printf("%s\n", bench::run_dem_benchmark(t, steps).c_str());
     std::fflush(stdout);
   }
   return kExitOk;
