@@ -18,7 +18,7 @@ endfunction()
 add_library(bedlab_base INTERFACE)
 target_include_directories(bedlab_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bedlab_base INTERFACE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
-target_compile_definitions(bedlab_base INTERFACE BEDLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(bedlab_base INTERFACE BEDLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BEDLAB_VERSION="${PROJECT_VERSION}")
 
 bedlab_module(scene)                          # scene file, validation, inlet schedule (includes common/)
 bedlab_module(dem DEPS bedlab_scene)          # soft-sphere DEM and its effects

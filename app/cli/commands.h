@@ -7,6 +7,7 @@ namespace bedlab::cli {
 
 using ArgList = std::vector<std::string>;
 int cmd_run(const ArgList& args);
+int cmd_resume(const ArgList& args);
 int cmd_scene(const ArgList& args);
 int cmd_bench(const ArgList& args);
 int cmd_render(const ArgList& args);

@@ -13,6 +13,7 @@ const char* kUsage =
     "commands:\n"
     "  run SCENE [--set path.to.key=value ...] [--out DIR] [--threads N] [--png-every DT]\n"
     "            run a scene headless; writes HDF5 snapshots, timeseries.csv, PNGs, summary.json\n"
+    "  resume DIR             continue a run from DIR/checkpoint.h5\n"
     "  scene check SCENE      validate a scene file\n"
     "  scene explain SCENE    list the effects built for the scene, why, and their cost per step\n"
     "  bench dem [--threads N] [--steps N]   DEM particle-steps/s on the Table 1 bed\n"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   cli::ArgList rest(argv + 2, argv + argc);
   try {
     if (cmd == "run") return cli::cmd_run(rest);
+    if (cmd == "resume") return cli::cmd_resume(rest);
     if (cmd == "scene") return cli::cmd_scene(rest);
     if (cmd == "bench") return cli::cmd_bench(rest);
     if (cmd == "render") return cli::cmd_render(rest);

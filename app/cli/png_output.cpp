@@ -35,9 +35,10 @@ PngOutput::PngOutput(std::filesystem::path dir, PngOptions o) : dir_(std::move(d
 }
 PngOutput::~PngOutput() = default;
 
-void PngOutput::write(const Frame& f) {
+void PngOutput::write(const Frame& f, long index) {
   char name[64];
-  std::snprintf(name, sizeof name, "frame_%06zu.png", count_++);
+  std::snprintf(name, sizeof name, "frame_%06ld.png", index);
+  ++count_;
   impl_->view.layout = f.slice ? views::Layout::SideBySide : views::Layout::Particles;
   impl_->renderer.render_png(f, impl_->view, (dir_ / name).string());
 }
@@ -103,7 +104,7 @@ PngOutput::PngOutput(std::filesystem::path dir, PngOptions) : dir_(std::move(dir
   throw InputError("--png-every", "this build has no headless renderer (configure with -DBEDLAB_WITH_VIEWS=ON)");
 }
 PngOutput::~PngOutput() = default;
-void PngOutput::write(const Frame&) {}
+void PngOutput::write(const Frame&, long) {}
 void PngOutput::write_charts(const RunRecorder&) {}
 #endif
 

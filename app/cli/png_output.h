@@ -22,7 +22,7 @@ class PngOutput {
   // Throws InputError("--png-every") in a build without the headless renderer.
   PngOutput(std::filesystem::path dir, PngOptions o);
   ~PngOutput();
-  void write(const Frame& f);                 // dir/frame_NNNNNN.png
+  void write(const Frame& f, long index);     // dir/frame_NNNNNN.png (index = t / png interval)
   void write_charts(const RunRecorder& rec);  // dir/../*.png
   std::size_t written() const { return count_; }
 

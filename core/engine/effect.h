@@ -14,6 +14,7 @@
 #pragma once
 #include <map>
 #include <string>
+#include <vector>
 
 #include "dem/particles.h"
 #include "engine/frame.h"
@@ -21,6 +22,9 @@
 namespace bedlab {
 
 struct Scene;
+
+// Arrays an effect saves into a checkpoint to continue bitwise (same type as io's ExtraState).
+using EffectState = std::map<std::string, std::vector<double>>;
 
 // What an effect may read and write during a step.
 struct World {
@@ -48,6 +52,12 @@ class Effect {
   virtual void fill_frame(Frame&) const {}
   // Largest dt this effect tolerates (s); the engine refuses a scene whose dt exceeds it.
   virtual double max_stable_dt_s() const { return 1e300; }
+  // Checkpoints: save what this effect needs to continue bitwise (keys prefixed "<name>/").
+  // It may also drop caches here (e.g. force a neighbour-list rebuild on the next step) so that
+  // the run going on from this point and a run resumed from the checkpoint take identical steps.
+  virtual void save_state(EffectState&) {}
+  // Called after setup() on a resumed run, with what save_state wrote.
+  virtual void load_state(const EffectState&) {}
   // Accumulated wall time spent in this effect (filled by the engine).
   double wall_seconds = 0;
 };

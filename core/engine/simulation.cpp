@@ -11,8 +11,16 @@
 namespace bedlab {
 
 Simulation::Simulation(Scene scene) : scene_(std::move(scene)) {
-  dt_ = time_step_s(scene_);
   load_initial_particles(scene_, particles_);
+  init();
+}
+
+Simulation::Simulation(Scene scene, const Particles& initial) : scene_(std::move(scene)), particles_(initial) {
+  init();
+}
+
+void Simulation::init() {
+  dt_ = time_step_s(scene_);
   if (!scene_.effects.dem)  // fixed bed: particles keep their place, forces are still computed
     for (std::size_t i = 0; i < particles_.size(); ++i) particles_.inv_mass[i] = particles_.inv_inertia[i] = 0;
   plan_ = plan_effects(scene_);
@@ -110,6 +118,23 @@ void Simulation::restore(const Particles& p, double time_s, long long step) {
   step_ = step;
   for (auto& e : effects_) e->setup(*world_);
   forces_valid_ = false;
+}
+
+void Simulation::restore_checkpoint(const Particles& p, double time_s, long long step, const EffectState& state) {
+  particles_ = p;
+  time_ = time_s;
+  step_ = step;
+  for (auto& e : effects_) {
+    e->setup(*world_);
+    e->load_state(state);
+  }
+  forces_valid_ = true;  // the checkpoint carries F(t)
+}
+
+EffectState Simulation::save_state() {
+  EffectState s;
+  for (auto& e : effects_) e->save_state(s);
+  return s;
 }
 
 Frame Simulation::make_frame() const {

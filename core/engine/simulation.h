@@ -18,6 +18,8 @@ class Simulation {
   // Builds particles (initial packing) and the effects the scene calls for.
   // Throws InputError for an invalid scene or a dt above an effect's stable limit.
   explicit Simulation(Scene scene);
+  // Resume: start from these particles (a checkpoint) instead of the scene's packing.
+  Simulation(Scene scene, const Particles& initial);
   ~Simulation();
 
   void step();                       // one DEM step
@@ -37,10 +39,16 @@ class Simulation {
   const EffectPlanList& plan() const { return plan_; }
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
   const std::map<std::string, double>& diagnostics() const;
-  // Restore state from a saved snapshot (checkpoint / resume).
+  // Restore state from a saved snapshot (forces are re-evaluated before the next step).
   void restore(const Particles& p, double time_s, long long step);
+  // Restore a checkpoint exactly: particles incl. the forces F(t) they were saved with, and the
+  // effects' state. Continuing then repeats the uninterrupted run bitwise (fixed thread count).
+  void restore_checkpoint(const Particles& p, double time_s, long long step, const EffectState& state);
+  // Collect every effect's state for a checkpoint (see Effect::save_state).
+  EffectState save_state();
 
  private:
+  void init();                // effects, dt checks, world; after particles_ are in place
   void compute_forces();      // zero forces, then every effect's add_forces (timed)
   void check_finite() const;  // NaN/Inf watchdog: throws NumericalError naming field, particle, time
   Scene scene_;

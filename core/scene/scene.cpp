@@ -179,6 +179,7 @@ Scene parse_scene(const Json& j) {
   Fields out = root.object("output");
   s.output.snapshot_every_s = out.number("snapshot_every_s", 0, 1e6, 0.0);
   s.output.png_every_s = out.number("png_every_s", 0, 1e6, 0.0);
+  s.output.checkpoint_every_s = out.number("checkpoint_every_s", 0, 1e6, 0.0);
   s.output.progress_every_s = out.number("progress_every_s", 0, 1e6, 1.0);
   s.output.hdf5 = out.boolean("hdf5", true);
   s.output.average_from_s = out.number("average_from_s", 0, 1e6, 0.0);
@@ -234,9 +235,7 @@ Scene load_scene_file(const std::string& path, const std::vector<std::string>& o
   for (const auto& o : overrides) apply_override(j, o);
   Json with_dir = j;
   with_dir["scene_dir"] = std::filesystem::absolute(path).parent_path().string();
-  Scene s = parse_scene(with_dir);
-  s.source = j;
-  return s;
+  return parse_scene(with_dir);  // source keeps scene_dir: a resumed run finds relative files
 }
 
 }  // namespace bedlab

@@ -94,6 +94,7 @@ struct RunSettings {
 struct Outputs {
   double snapshot_every_s = 0;  // HDF5 snapshots (0: first and last only)
   double png_every_s = 0;       // headless PNGs (0: none unless --png-every)
+  double checkpoint_every_s = 0; // atomic checkpoint for `resume` (0: snapshot interval, else duration / 10)
   double progress_every_s = 1;  // wall seconds between progress lines
   bool hdf5 = true;
   double average_from_s = 0;    // time averages (pressure drop) start here

@@ -1,0 +1,154 @@
+#include "run_driver.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "common/errors.h"
+#include "io/checkpoint.h"
+#include "io/csv_writer.h"
+#include "io/hdf5_snapshots.h"
+#include "io/summary_json.h"
+#include "progress.h"
+#include "run_summary.h"
+
+namespace bedlab::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+// Rows of an earlier timeseries.csv up to time t (resume), as samples.
+std::vector<Sample> read_samples_until(const fs::path& csv, double t_max) {
+  std::vector<Sample> out;
+  std::ifstream in(csv);
+  std::string line;
+  if (!std::getline(in, line)) return out;
+  std::vector<std::string> cols;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
+  while (std::getline(in, line)) {
+    std::stringstream rs(line);
+    Sample s;
+    std::size_t k = 0;
+    for (std::string v; std::getline(rs, v, ',') && k < cols.size(); ++k) {
+      double x = std::strtod(v.c_str(), nullptr);
+      if (cols[k] == "time_s") s.time_s = x;
+      else if (cols[k] == "inlet_velocity_m_per_s") s.inlet_velocity_m_per_s = x;
+      else if (!std::isnan(x)) s.values[cols[k]] = x;
+    }
+    if (k != cols.size() || s.time_s > t_max + 1e-12) break;  // a torn last row or past the checkpoint
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+double checkpoint_interval(const Scene& s) {
+  if (s.output.checkpoint_every_s > 0) return s.output.checkpoint_every_s;
+  if (s.output.snapshot_every_s > 0) return s.output.snapshot_every_s;
+  return s.run.duration_s / 10;
+}
+
+// Next multiple of `every` strictly after t (schedules restart cleanly on resume).
+double next_after(double t, double every, double eps) { return (std::floor((t + eps) / every) + 1) * every; }
+}  // namespace
+
+int drive(Simulation& sim, const DriveOptions& o) {
+  const Scene& scene = sim.scene();
+  const double t_end = scene.run.duration_s, dt = sim.dt_s(), eps = 0.5 * dt;
+  fs::create_directories(o.out);
+  RunRecorder rec(scene);
+  std::unique_ptr<CsvWriter> csv;
+  auto csv_row = [&](const Sample& s) {
+    if (!csv) csv = std::make_unique<CsvWriter>((o.out / "timeseries.csv").string(), rec.columns());
+    std::vector<double> row;
+    for (const auto& c : csv->columns()) {
+      if (c == "time_s") row.push_back(s.time_s);
+      else if (c == "inlet_velocity_m_per_s") row.push_back(s.inlet_velocity_m_per_s);
+      else row.push_back(s.values.count(c) ? s.values.at(c) : NAN);
+    }
+    csv->row(row);
+  };
+  if (o.resumed)
+    for (auto& s : read_samples_until(o.out / "timeseries.csv", sim.time_s())) rec.add(std::move(s));
+  for (const auto& s : rec.samples()) csv_row(s);  // rewrite the kept rows, then stream on
+
+  Json meta = {{"dt_s", dt}, {"threads", omp_get_max_threads()}};
+  std::unique_ptr<SnapshotWriter> h5;
+  if (scene.output.hdf5) {
+    SnapshotWriter::Options opt;
+    opt.append = o.resumed;
+    opt.drop_after_time_s = sim.time_s() + eps;
+    h5 = std::make_unique<SnapshotWriter>((o.out / "snapshots.h5").string(), scene.source, meta, opt);
+  }
+  std::unique_ptr<PngOutput> pngs;
+  if (o.png_every_s > 0) pngs = std::make_unique<PngOutput>(o.out / "png", o.png);
+
+  const double t_sample = std::max(dt, t_end / 1000.0);
+  const double t_snap = scene.output.snapshot_every_s > 0 ? scene.output.snapshot_every_s : t_end;
+  const double t_ckpt = checkpoint_interval(scene);
+  double t0 = sim.time_s();
+  // A fresh run emits at t = 0; a resumed one continues after the checkpoint time.
+  double next_sample = o.resumed ? next_after(t0, t_sample, eps) : 0;
+  double next_snap = o.resumed ? next_after(t0, t_snap, eps) : 0;
+  double next_png = o.resumed ? next_after(t0, o.png_every_s > 0 ? o.png_every_s : 1, eps) : 0;
+  double next_ckpt = next_after(t0, t_ckpt, eps);
+
+  Progress progress(t_end, scene.output.progress_every_s, o.quiet);
+  std::string failure;
+  auto emit = [&](bool last) {
+    double t = sim.time_s();
+    bool sample = t >= next_sample - eps || last, snap = t >= next_snap - eps || last,
+         shot = pngs && (t >= next_png - eps || last), ckpt = t >= next_ckpt - eps && !last;
+    if (sample || snap || shot) {
+      Frame f = sim.make_frame();
+      if (sample) {
+        rec.add({t, f.inlet_velocity_m_per_s, f.diagnostics});
+        csv_row(rec.samples().back());
+        next_sample = next_after(t, t_sample, eps);
+      }
+      if (snap) {
+        if (h5) h5->write(sim.particles(), f.time_s, f.step, f);  // double-precision state
+        next_snap = next_after(t, t_snap, eps);
+      }
+      if (shot) {
+        pngs->write(f, static_cast<long>(std::llround(t / o.png_every_s)));
+        next_png = next_after(t, o.png_every_s, eps);
+      }
+    }
+    if (ckpt) {
+      EffectState state = sim.save_state();
+      write_checkpoint(checkpoint_path(o.out).string(), sim.particles(), t, sim.step_count(), scene.source, state);
+      next_ckpt = next_after(t, t_ckpt, eps);
+    }
+  };
+  try {
+    if (!o.resumed) emit(false);
+    while (sim.time_s() < t_end - eps) {
+      sim.step();
+      emit(sim.time_s() >= t_end - eps);
+      progress.update(sim.time_s());
+    }
+  } catch (const NumericalError& e) {
+    failure = e.what();
+  }
+  progress.update(sim.time_s(), true);
+
+  // Written even after a numerical failure: nothing already computed is lost.
+  if (pngs) pngs->write_charts(rec);
+  write_json_atomic((o.out / "summary.json").string(), run_summary(sim, rec, progress.wall_s(), failure));
+  if (!failure.empty()) {
+    std::fprintf(stderr,
+                 "bedlab-cli: numerical failure: %s\n(outputs up to the last good step and the last checkpoint are kept in "
+                 "%s)\n",
+                 failure.c_str(), o.out.c_str());
+    return kExitNumerical;
+  }
+  std::printf("wrote %s\n", o.out.c_str());
+  return kExitOk;
+}
+
+}  // namespace bedlab::cli

@@ -1,0 +1,27 @@
+// The loop shared by `run` and `resume`: step the simulation to the scene's end, sampling the
+// time series, writing snapshots, PNGs and atomic checkpoints on their schedules, then the
+// summary. A numerical failure stops the loop and everything computed so far is kept.
+#pragma once
+#include <filesystem>
+
+#include "engine/run_recorder.h"
+#include "engine/simulation.h"
+#include "png_output.h"
+
+namespace bedlab::cli {
+
+struct DriveOptions {
+  std::filesystem::path out;
+  double png_every_s = 0;
+  PngOptions png;
+  bool quiet = false;
+  bool resumed = false;  // continue the files in `out` from the simulation's current time
+};
+
+// Returns the exit status (kExitOk or kExitNumerical).
+int drive(Simulation& sim, const DriveOptions& o);
+
+// Where run and resume keep the checkpoint.
+inline std::filesystem::path checkpoint_path(const std::filesystem::path& out) { return out / "checkpoint.h5"; }
+
+}  // namespace bedlab::cli
