@@ -1,10 +1,70 @@
 // Lattice: construction, boundary resolution, Zou-He, fused stream-collide sweep, probes.
 #include "lbm/lattice.h"
 
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <stdexcept>
 #include <string>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 namespace bedlab::lbm {
+
+namespace {
+
+// Cells per buffered chunk of a row (19 x 64 x 8 B = 9.7 kB of L1 for double).
+constexpr int kChunk = 64;
+
+// Fused pull stream + collide of n consecutive cells whose populations all come from the same
+// relative offsets: g_i(c) = src[c + off_i]. Branch-free body, vectorised by `omp simd`.
+template <class T, Collision C, bool F>
+__attribute__((noinline)) void simd_run(const T* __restrict src, T* __restrict dst, std::size_t dstride, int n,
+                     const std::ptrdiff_t* __restrict offs, T wp, T wm, T fx, T fy, T fz) {
+  std::ptrdiff_t o[Q];
+#pragma GCC unroll 19
+  for (int i = 0; i < Q; ++i) o[i] = offs[i];
+  // g is declared outside the loop on purpose: an array declared inside an `omp simd` body becomes
+  // an "omp simd array" that GCC 12 cannot vectorise ("no vectype"); outside, SRA turns it into
+  // 19 scalars after the unrolling.
+  T g[Q];
+#pragma omp simd
+  for (int k = 0; k < n; ++k) {
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) g[i] = src[k + o[i]];
+    relax<T, C, F>(g, wp, wm, fx, fy, fz);
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) dst[i * dstride + k] = g[i];
+  }
+}
+
+// dst[0, n) = buf[0, n); whole aligned 64-byte lines with non-temporal stores.
+template <class T>
+inline void stream_copy(T* __restrict dst, const T* __restrict buf, int n) {
+  int k = 0;
+#if defined(__AVX512F__)
+  constexpr int V = 64 / int(sizeof(T));
+  while (k < n && (reinterpret_cast<std::uintptr_t>(dst + k) & 63u) != 0) { dst[k] = buf[k]; ++k; }
+  for (; k + V <= n; k += V) {
+    if constexpr (sizeof(T) == 8) _mm512_stream_pd(reinterpret_cast<double*>(dst + k), _mm512_loadu_pd(buf + k));
+    else _mm512_stream_ps(reinterpret_cast<float*>(dst + k), _mm512_loadu_ps(buf + k));
+  }
+#endif
+  for (; k < n; ++k) dst[k] = buf[k];
+}
+
+inline void store_fence() {
+#if defined(__AVX512F__)
+  _mm_sfence();
+#endif
+}
+
+}  // namespace
+
+template <class T>
+void Lattice<T>::FreeDeleter::operator()(T* p) const { std::free(p); }
 
 template <class T>
 Lattice<T>::Lattice(const LatticeSpec& s) : spec_(s) {
@@ -21,18 +81,40 @@ Lattice<T>::Lattice(const LatticeSpec& s) : spec_(s) {
   rates_.omega_plus = 1.0 / s.tau;
   rates_.omega_minus = s.collision == Collision::TRT ? 1.0 / (0.5 + s.trt_magic / (s.tau - 0.5)) : rates_.omega_plus;
   ncell_ = std::size_t(s.nx) * s.ny * s.nz;
-  a_.assign(std::size_t(Q) * ncell_, T(0));
-  b_.assign(std::size_t(Q) * ncell_, T(0));
-  cur_ = a_.data();
-  nxt_ = b_.data();
+  constexpr std::size_t line = 64 / sizeof(T);
+  stride_ = (ncell_ + line - 1) / line * line;
+  const std::size_t total = 2 * std::size_t(Q) * stride_;
+  mem_.reset(static_cast<T*>(std::aligned_alloc(64, total * sizeof(T))));
+  if (!mem_) throw std::bad_alloc();
+  T* m = mem_.get();
+#pragma omp parallel for schedule(static) if (ncell_ >= kParallelCells)
+  for (std::size_t c = 0; c < total; ++c) m[c] = T(0);
+  cur_ = m;
+  nxt_ = m + std::size_t(Q) * stride_;
+  // Pull tables of the 27 node classes, from resolve() at one representative node of each.
+  for (int cz = 0; cz < 3; ++cz)
+    for (int cy = 0; cy < 3; ++cy)
+      for (int cx = 0; cx < 3; ++cx) {
+        const int x = cx == 0 ? 0 : (cx == 1 ? 1 : s.nx - 1), y = cy == 0 ? 0 : (cy == 1 ? 1 : s.ny - 1),
+                  z = cz == 0 ? 0 : (cz == 1 ? 1 : s.nz - 1);
+        PullClass& pc = cls_[cx + 3 * cy + 9 * cz];
+        pc.open = 0;
+        for (int i = 0; i < Q; ++i) {
+          std::size_t sc;
+          bool op;
+          const int j = resolve(x, y, z, i, sc, op);
+          pc.off[i] = std::ptrdiff_t(std::size_t(j) * stride_) + (std::ptrdiff_t(sc) - std::ptrdiff_t(cell(x, y, z)));
+          if (op) pc.open |= 1u << i;
+        }
+      }
 }
 
 template <class T>
 void Lattice<T>::fill_equilibrium(double drho, const Vec3& u) {
   for (int i = 0; i < Q; ++i) {
     T v = equilibrium<T>(i, T(drho), T(u.x), T(u.y), T(u.z));
-    T* p = cur_ + std::size_t(i) * ncell_;
-    T* q = nxt_ + std::size_t(i) * ncell_;
+    T* p = cur_ + std::size_t(i) * stride_;
+    T* q = nxt_ + std::size_t(i) * stride_;
 #pragma omp parallel for schedule(static) if (ncell_ >= kParallelCells)
     for (std::size_t c = 0; c < ncell_; ++c) p[c] = q[c] = v;
   }
@@ -107,31 +189,24 @@ void Lattice<T>::zou_he(T* g, unsigned unknown, bool at_min) const {
 template <class T>
 void Lattice<T>::gather(int x, int y, int z, T* g) const {
   const std::size_t c = cell(x, y, z);
-  if (x > 0 && y > 0 && z > 0 && x < spec_.nx - 1 && y < spec_.ny - 1 && z < spec_.nz - 1) {
-    const std::ptrdiff_t sx = 1, sy = spec_.nx, sz = std::ptrdiff_t(spec_.nx) * spec_.ny;
-    for (int i = 0; i < Q; ++i) g[i] = cur_[std::size_t(i) * ncell_ + c - (EX[i] * sx + EY[i] * sy + EZ[i] * sz)];
-    return;
-  }
-  unsigned unknown = 0;
-  for (int i = 0; i < Q; ++i) {
-    std::size_t sc;
-    bool op;
-    int j = resolve(x, y, z, i, sc, op);
-    g[i] = cur_[std::size_t(j) * ncell_ + sc];
-    if (op) unknown |= 1u << i;
-  }
-  if (unknown) zou_he(g, unknown, y == 0);
+  const PullClass& pc = pull_class(x, y, z);
+  for (int i = 0; i < Q; ++i) g[i] = cur_[std::ptrdiff_t(c) + pc.off[i]];
+  if (pc.open) zou_he(g, pc.open, y == 0);
 }
 
 template <class T>
 template <Collision C, bool F>
-void Lattice<T>::edge_cell(int x, int y, int z) {
-  T g[Q];
-  gather(x, y, z, g);
-  relax<T, C, F>(g, T(rates_.omega_plus), T(rates_.omega_minus), T(spec_.body_force.x), T(spec_.body_force.y),
-                 T(spec_.body_force.z));
-  const std::size_t c = cell(x, y, z);
-  for (int i = 0; i < Q; ++i) nxt_[std::size_t(i) * ncell_ + c] = g[i];
+void Lattice<T>::scalar_run(std::size_t c0, int n, const PullClass& pc, bool at_min) {
+  const T wp = T(rates_.omega_plus), wm = T(rates_.omega_minus);
+  const T fx = T(spec_.body_force.x), fy = T(spec_.body_force.y), fz = T(spec_.body_force.z);
+  for (int k = 0; k < n; ++k) {
+    const std::ptrdiff_t c = std::ptrdiff_t(c0) + k;
+    T g[Q];
+    for (int i = 0; i < Q; ++i) g[i] = cur_[c + pc.off[i]];
+    if (pc.open) zou_he(g, pc.open, at_min);
+    relax<T, C, F>(g, wp, wm, fx, fy, fz);
+    for (int i = 0; i < Q; ++i) nxt_[std::size_t(i) * stride_ + std::size_t(c)] = g[i];
+  }
 }
 
 template <class T>
@@ -140,45 +215,41 @@ void Lattice<T>::sweep() {
   const T wp = T(rates_.omega_plus), wm = T(rates_.omega_minus);
   const T fx = T(spec_.body_force.x), fy = T(spec_.body_force.y), fz = T(spec_.body_force.z);
   const int nx = spec_.nx, ny = spec_.ny, nz = spec_.nz;
-#pragma omp parallel for collapse(2) schedule(static) if (ncell_ >= kParallelCells)
-  for (int z = 0; z < nz; ++z)
-    for (int y = 0; y < ny; ++y) {
-      // Row (y, z): the source of each direction is one pointer for all interior x.
-      const T* src[Q];
-      T* dst[Q];
-      unsigned unknown = 0;
-      const std::size_t base = cell(1, y, z);
-      for (int i = 0; i < Q; ++i) {
-        std::size_t sc;
-        bool op;
-        int j = resolve(1, y, z, i, sc, op);
-        src[i] = cur_ + std::size_t(j) * ncell_ + sc;
-        dst[i] = nxt_ + std::size_t(i) * ncell_ + base;
-        if (op) unknown |= 1u << i;
-      }
-      const int n = nx - 2;
-      if (!unknown) {
-#pragma omp simd
-        for (int k = 0; k < n; ++k) {
-          T g[Q];
-#pragma GCC unroll 19
-          for (int i = 0; i < Q; ++i) g[i] = src[i][k];
-          relax<T, C, F>(g, wp, wm, fx, fy, fz);
-#pragma GCC unroll 19
-          for (int i = 0; i < Q; ++i) dst[i][k] = g[i];
+  const bool nt = nt_stores_;
+  const T* __restrict cur = cur_;
+  T* __restrict nxt = nxt_;
+  const std::size_t stride = stride_;
+#pragma omp parallel if (ncell_ >= kParallelCells)
+  {
+    alignas(64) T buf[Q * kChunk];
+#pragma omp for collapse(2) schedule(static)
+    for (int z = 0; z < nz; ++z)
+      for (int y = 0; y < ny; ++y) {
+        const std::size_t row = cell(0, y, z);
+        const PullClass& mid = pull_class(1, y, z);
+        scalar_run<C, F>(row, 1, pull_class(0, y, z), y == 0);
+        scalar_run<C, F>(row + nx - 1, 1, pull_class(nx - 1, y, z), y == 0);
+        if (mid.open) {  // Zou-He row
+          scalar_run<C, F>(row + 1, nx - 2, mid, y == 0);
+          continue;
         }
-      } else {
-        for (int k = 0; k < n; ++k) {
-          T g[Q];
-          for (int i = 0; i < Q; ++i) g[i] = src[i][k];
-          zou_he(g, unknown, y == 0);
-          relax<T, C, F>(g, wp, wm, fx, fy, fz);
-          for (int i = 0; i < Q; ++i) dst[i][k] = g[i];
+        const std::size_t cb = row + 1, ce = row + nx - 1;
+        if (!nt) {
+          simd_run<T, C, F>(cur + cb, nxt + cb, stride, int(ce - cb), mid.off, wp, wm, fx, fy, fz);
+          continue;
+        }
+        // Chunks end on 64-byte lines of the destination (the same line phase for every i).
+        constexpr std::size_t line = 64 / sizeof(T);
+        for (std::size_t c = cb; c < ce;) {
+          const std::size_t e = std::min(ce, (c / line) * line + kChunk);
+          const int m = int(e - c);
+          simd_run<T, C, F>(cur + c, buf, kChunk, m, mid.off, wp, wm, fx, fy, fz);
+          for (int i = 0; i < Q; ++i) stream_copy(nxt + std::size_t(i) * stride + c, buf + i * kChunk, m);
+          c = e;
         }
       }
-      edge_cell<C, F>(0, y, z);
-      edge_cell<C, F>(nx - 1, y, z);
-    }
+    store_fence();
+  }
 }
 
 template <class T>

@@ -1,7 +1,7 @@
 // D3Q19 lattice: structure of arrays, two copies (A/B), fused pull stream-collide, OpenMP.
 //
-// Storage: population i of cell c at data[i * ncell + c], c = (z * ny + y) * nx + x (the
-// GasField3D order); node (x, y, z) sits at ((x + 1/2) dx, (y + 1/2) dx, (z + 1/2) dx), so a
+// Storage: population i of cell c at data[i * stride + c], c = (z * ny + y) * nx + x (the
+// GasField3D order), stride = ncell rounded up to 64 bytes, each copy 64-byte aligned; node (x, y, z) sits at ((x + 1/2) dx, (y + 1/2) dx, (z + 1/2) dx), so a
 // halfway bounce-back wall lies exactly on the box face. The stored values are post-collision
 // deviations g_i = f_i - w_i (rho0 = 1). One step: for every node pull g_i from x - e_i
 // (boundaries below), collide, write; then swap the copies.
@@ -18,10 +18,20 @@
 //               with u_x = u_z = 0. Where a population comes through both a no-slip face and an open
 //               face (edge nodes), the no-slip face wins.
 // Body force: Guo forcing (collide.h), uniform, in lattice units (momentum per cell per step).
+//
+// Speed: every node falls in one of 27 classes (min face / interior / max face per axis); within a
+// class the source of population i is always the same direction at the same relative offset
+// (periodic wrap, free-slip mirror and bounce-back are all translation invariant), so one table
+// of 19 offsets per class drives the sweep. Each row (y, z) runs its interior x range through one
+// branch-free `omp simd` loop (one base pointer, 19 constant offsets); only the two x-edge nodes
+// and the Zou-He rows take the scalar path. Interior stores go through a small per-thread buffer
+// and non-temporal (streaming) stores where AVX-512 is available: the next copy is not read
+// during the sweep, so skipping the write-allocate saves a third of the memory traffic.
 #pragma once
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "common/vec3.h"
@@ -54,6 +64,7 @@ class Lattice {
   int ny() const { return spec_.ny; }
   int nz() const { return spec_.nz; }
   std::size_t cells() const { return ncell_; }
+  std::size_t stride() const { return stride_; }  // elements between populations i and i + 1
   std::size_t cell(int x, int y, int z) const { return (std::size_t(z) * spec_.ny + y) * spec_.nx + x; }
   RelaxRates rates() const { return rates_; }
 
@@ -80,11 +91,26 @@ class Lattice {
   double plane_flux_y(int y) const;
   double total_mass_deviation() const;  // sum of all g (conserved by periodic/no-slip lattices)
 
-  const T* post(int i) const { return cur_ + std::size_t(i) * ncell_; }
-  T* next(int i) { return nxt_ + std::size_t(i) * ncell_; }
+  const T* post(int i) const { return cur_ + std::size_t(i) * stride_; }
+  T* next(int i) { return nxt_ + std::size_t(i) * stride_; }
   long long steps_done() const { return steps_; }
+  // Non-temporal stores in the sweep (default on where compiled with AVX-512; results identical).
+  void set_streaming_stores(bool on) { nt_stores_ = on; }
 
  private:
+  // Pull table of one node class: population i of cell c comes from cur_[c + off[i]]; bit i of
+  // `open` marks a population that enters through an open face (Zou-He replaces it).
+  struct PullClass {
+    std::ptrdiff_t off[Q];
+    unsigned open = 0;
+  };
+  static int axis_class(int v, int n) { return v == 0 ? 0 : (v == n - 1 ? 2 : 1); }
+  const PullClass& pull_class(int x, int y, int z) const {
+    return cls_[axis_class(x, spec_.nx) + 3 * axis_class(y, spec_.ny) + 9 * axis_class(z, spec_.nz)];
+  }
+  struct FreeDeleter {
+    void operator()(T* p) const;
+  };
   // Source of population i at node (x, y, z): direction j, cell, and whether it enters through an
   // open face (then the value is a bounce-back placeholder that Zou-He replaces).
   int resolve(int x, int y, int z, int i, std::size_t& src_cell, bool& open) const;
@@ -92,12 +118,14 @@ class Lattice {
   template <Collision C, bool F>
   void sweep();
   template <Collision C, bool F>
-  void edge_cell(int x, int y, int z);
+  void scalar_run(std::size_t c0, int n, const PullClass& pc, bool at_min);
 
   LatticeSpec spec_;
-  std::size_t ncell_ = 0;
+  std::size_t ncell_ = 0, stride_ = 0;
   RelaxRates rates_;
-  std::vector<T> a_, b_;
+  std::unique_ptr<T[], FreeDeleter> mem_;
+  PullClass cls_[27];
+  bool nt_stores_ = true;
   T* cur_ = nullptr;
   T* nxt_ = nullptr;
   Vec3 u_in_;
