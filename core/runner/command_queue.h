@@ -20,16 +20,17 @@ struct Command {
   std::string path, text;  // SetParameter: "a.b.c" and its JSON value
   std::uint64_t seq = 0;   // assigned by CommandQueue::push
 
-  static Command pause() { return {Kind::Pause}; }
-  static Command resume() { return {Kind::Resume}; }
-  static Command step(int n = 1) { Command c{Kind::Step}; c.steps = n; return c; }
-  static Command reset() { return {Kind::Reset}; }
-  static Command set_inlet_velocity(double u) { Command c{Kind::SetInletVelocity}; c.value = u; return c; }
-  static Command clear_inlet_velocity() { return {Kind::ClearInletVelocity}; }
+  static Command of(Kind k) { Command c; c.kind = k; return c; }
+  static Command pause() { return of(Kind::Pause); }
+  static Command resume() { return of(Kind::Resume); }
+  static Command step(int n = 1) { Command c = of(Kind::Step); c.steps = n; return c; }
+  static Command reset() { return of(Kind::Reset); }
+  static Command set_inlet_velocity(double u) { Command c = of(Kind::SetInletVelocity); c.value = u; return c; }
+  static Command clear_inlet_velocity() { return of(Kind::ClearInletVelocity); }
   static Command set_parameter(std::string p, std::string v) {
-    Command c{Kind::SetParameter}; c.path = std::move(p); c.text = std::move(v); return c;
+    Command c = of(Kind::SetParameter); c.path = std::move(p); c.text = std::move(v); return c;
   }
-  static Command stop() { return {Kind::Stop}; }
+  static Command stop() { return of(Kind::Stop); }
 };
 
 class CommandQueue {

@@ -1,16 +1,58 @@
 #include "runner/solver_runner.h"
 
 #include <exception>
+#include <future>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
 
 #include "common/errors.h"
 
 namespace bedlab::runner {
 
 SolverRunner::SolverRunner(StepperFactory factory, RunnerOptions options)
-    : factory_(std::move(factory)), opt_(options), stepper_(factory_()), history_(options.history_capacity) {
+    : factory_(std::move(factory)), opt_(options), history_(options.history_capacity) {
   running_ = opt_.start_running;
-  publish();  // latest() is never null
-  thread_ = std::thread([this] { loop(); });
+  // Every stepper call, construction included, happens on the solver thread (OpenMP thread
+  // counts and the engine's per-thread scratch stay consistent); a factory error is rethrown.
+  std::promise<void> built;
+  auto ready = built.get_future();
+  thread_ = std::thread([this, &built] {
+    configure_thread();
+    try {
+      stepper_ = factory_();
+      publish();  // latest() is never null
+    } catch (...) {
+      built.set_exception(std::current_exception());
+      return;
+    }
+    built.set_value();
+    loop();
+  });
+  try {
+    ready.get();
+  } catch (...) {
+    thread_.join();
+    throw;
+  }
+}
+
+void SolverRunner::configure_thread() {
+#ifdef _OPENMP
+  if (opt_.solver_threads > 0) omp_set_num_threads(opt_.solver_threads);
+#endif
+#ifdef __linux__
+  if (opt_.nice_increment > 0) {  // per-thread on Linux: this thread and the OpenMP team it starts
+    const auto tid = static_cast<id_t>(syscall(SYS_gettid));
+    setpriority(PRIO_PROCESS, tid, getpriority(PRIO_PROCESS, tid) + opt_.nice_increment);
+  }
+#endif
 }
 
 SolverRunner::~SolverRunner() {

@@ -42,11 +42,18 @@ struct RunnerOptions {
   double max_sim_speed = 0;               // > 0: sleep to stay below this many sim s per wall s
   bool start_running = false;
   std::size_t history_capacity = 20000;
+  // > 0: OpenMP threads for the solver's kernels (set inside the solver thread; a GUI leaves a
+  // core for drawing). 0: the OpenMP default.
+  int solver_threads = 0;
+  // > 0: raise the solver thread's nice value by this much (Linux), so a GUI sharing the cores
+  // keeps drawing at its rate and the solver takes the time left over.
+  int nice_increment = 0;
 };
 
 class SolverRunner {
  public:
-  // Builds the first stepper here (InputError surfaces to the caller), then starts the thread.
+  // Starts the solver thread, which builds the first stepper; a factory error (InputError for
+  // a bad scene) is rethrown here.
   explicit SolverRunner(StepperFactory factory, RunnerOptions options = {});
   ~SolverRunner();  // stops and joins the solver thread
   SolverRunner(const SolverRunner&) = delete;
@@ -73,6 +80,7 @@ class SolverRunner {
   long long steps_now() const { return steps_now_.load(std::memory_order_relaxed); }
 
  private:
+  void configure_thread();
   void loop();
   void apply(const Command& c);
   void do_step();
@@ -81,7 +89,7 @@ class SolverRunner {
 
   StepperFactory factory_;
   RunnerOptions opt_;
-  std::unique_ptr<Stepper> stepper_;  // touched by the solver thread only (after start)
+  std::unique_ptr<Stepper> stepper_;  // touched by the solver thread only
   CommandQueue queue_;
   LatestValue<Published> slot_;
   DiagnosticsLog history_;
@@ -93,7 +101,7 @@ class SolverRunner {
   using Clock = std::chrono::steady_clock;
   Clock::time_point last_publish_{}, speed_wall_{}, throttle_wall_{};
   double speed_sim_ = 0, throttle_sim_ = 0;
-  std::thread thread_;  // last: starts after everything above is built
+  std::thread thread_;  // last: started in the constructor body
 };
 
 }  // namespace bedlab::runner

@@ -176,3 +176,31 @@ TEST(DiagnosticsLog, DropsTheOldestHalfWhenFull) {
   ASSERT_EQ(tail.size(), 2u);
   EXPECT_DOUBLE_EQ(tail[0].time_s, 23.0);
 }
+
+TEST(Runner, FactoryErrorsReachTheCaller) {
+  auto bad = []() -> std::unique_ptr<runner::Stepper> { throw InputError("particles.count", "must be > 0"); };
+  EXPECT_THROW({ SolverRunner r(bad); }, InputError);
+}
+
+TEST(Runner, EveryStepperCallHappensOnOneThread) {
+  // The stepper is built, stepped and reset on the solver thread, never on the caller's.
+  struct ThreadCheck : fakes::FakeStepper {
+    explicit ThreadCheck(std::atomic<int>* bad) : FakeStepper(4, 1e-4, std::chrono::microseconds(0)), bad_(bad),
+                                                   home_(std::this_thread::get_id()) {}
+    void step() override { if (std::this_thread::get_id() != home_) ++*bad_; FakeStepper::step(); }
+    std::atomic<int>* bad_;
+    std::thread::id home_;
+  };
+  std::atomic<int> bad{0};
+  std::atomic<int> built_on_caller{0};
+  const auto caller = std::this_thread::get_id();
+  SolverRunner r([&]() -> std::unique_ptr<runner::Stepper> {
+    if (std::this_thread::get_id() == caller) ++built_on_caller;
+    return std::make_unique<ThreadCheck>(&bad);
+  });
+  ASSERT_TRUE(r.wait_applied(r.step(3), 5s));
+  ASSERT_TRUE(r.wait_applied(r.reset(), 5s));
+  ASSERT_TRUE(r.wait_applied(r.step(3), 5s));
+  EXPECT_EQ(built_on_caller.load(), 0);
+  EXPECT_EQ(bad.load(), 0);
+}

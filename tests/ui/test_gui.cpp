@@ -89,7 +89,7 @@ TEST(Gui, SliderPlayAndMouseDriveTheRunningSolver) {
     ASSERT_NE(ren, nullptr);
     ren->GetActiveCamera()->GetPosition(before);
     drag(win, c, c + QPoint(120, 40));
-    QTest::qWaitFor([&] { return w.metrics().frames() > frames + 1; }, 5000);
+    EXPECT_TRUE(QTest::qWaitFor([&] { return w.metrics().frames() > frames + 1; }, 5000));
     ren->GetActiveCamera()->GetPosition(after);
     const double moved = std::abs(after[0] - before[0]) + std::abs(after[1] - before[1]) + std::abs(after[2] - before[2]);
     EXPECT_GT(moved, 1e-6);

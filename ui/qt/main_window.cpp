@@ -6,12 +6,15 @@
 #include <QKeySequence>
 #include <QLabel>
 #include <QMessageBox>
+#include <QPushButton>
+#include <QSlider>
 #include <QShortcut>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTimer>
 
 #include <algorithm>
+#include <thread>
 
 #include <vtkGenericOpenGLRenderWindow.h>
 
@@ -135,6 +138,9 @@ void MainWindow::start_live(runner::StepperFactory factory, const QString& title
   replay_timer_->stop();
   runner::RunnerOptions o;
   o.publish_interval_s = 1.0 / 120;
+  // Leave a core for drawing (llvmpipe renders on the CPU): the solver gets the others.
+  o.solver_threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
+  o.nice_increment = 10;
   runner_ = std::make_unique<runner::SolverRunner>(std::move(factory), o);
   title_ = title;
   setWindowTitle("bedlab — " + title);

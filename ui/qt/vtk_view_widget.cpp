@@ -62,6 +62,8 @@ VtkViewWidget::VtkViewWidget(QWidget* parent, bool interactive) : QOpenGLWidget(
   setMinimumSize(200, 150);
 }
 
+vtkGenericOpenGLRenderWindow* VtkViewWidget::render_window() { return window_; }
+
 VtkViewWidget::~VtkViewWidget() {
   makeCurrent();
   window_->Finalize();

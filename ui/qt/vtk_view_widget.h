@@ -21,7 +21,7 @@ class VtkViewWidget : public QOpenGLWidget {
  public:
   explicit VtkViewWidget(QWidget* parent = nullptr, bool interactive = true);
   ~VtkViewWidget() override;
-  vtkGenericOpenGLRenderWindow* render_window() { return window_; }
+  vtkGenericOpenGLRenderWindow* render_window();
   // Called at the start of every paintGL, with the GL context current (update the scene here).
   void set_before_render(std::function<void()> f) { before_render_ = std::move(f); }
   // Wall time of the last paintGL, ms (VTK render + blit).

@@ -99,7 +99,11 @@ void ParticleLayer::update(const Frame& f, const std::vector<std::size_t>& which
     fill_lut(lut_, is_signed(o.colour_by) ? ColourMap::CoolWarm : ColourMap::Viridis, cr.lo, cr.hi);
   }
   lut_->Modified();
-  style_scalar_bar(bar_, label(o.colour_by), 0.82, 0.2, text_scale);
+  if (label(o.colour_by) != bar_title_ || text_scale != bar_scale_) {  // restyle on change only
+    bar_title_ = label(o.colour_by);
+    bar_scale_ = text_scale;
+    style_scalar_bar(bar_, bar_title_, 0.82, 0.2, text_scale);
+  }
   const bool stripes = o.colour_by == ColourBy::IdStripes;
   bar_->SetUseCustomLabels(stripes);
   if (stripes) {  // one label per band, at the band's centre

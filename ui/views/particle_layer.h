@@ -1,6 +1,8 @@
 // Particles as sphere splats (vtkPointGaussianMapper + a sphere splat shader, radius array =
 // true radius), coloured by a chosen quantity, with a scalar bar.
 #pragma once
+#include <string>
+
 #include <vtkNew.h>
 
 #include "engine/frame.h"
@@ -42,6 +44,8 @@ class ParticleLayer {
   vtkNew<vtkScalarBarActor> bar_;
   vtkNew<vtkDoubleArray> stripe_labels_;
   std::size_t drawn_ = 0;
+  std::string bar_title_;
+  double bar_scale_ = 0;
 };
 
 // The fragment code for a shaded sphere inside each splat (discards outside radius 1).

@@ -68,7 +68,11 @@ void SliceLayer::update(const GasSlice* s, const ViewOptions& o, double depth_of
   fill_lut(lut_, is_signed(o.slice_field) ? ColourMap::CoolWarm : ColourMap::Viridis, cr.lo, cr.hi);
   lut_->Modified();
   actor_->GetProperty()->Modified();
-  style_scalar_bar(bar_, label(o.slice_field), 0.82, 0.2, text_scale);
+  if (label(o.slice_field) != bar_title_ || text_scale != bar_scale_) {
+    bar_title_ = label(o.slice_field);
+    bar_scale_ = text_scale;
+    style_scalar_bar(bar_, bar_title_, 0.82, 0.2, text_scale);
+  }
 }
 
 }  // namespace bedlab::views

@@ -1,6 +1,8 @@
 // A gas slice (Frame::slice or one resampled from Frame::field) drawn as an image placed on
 // its plane in world coordinates, coloured by a gas quantity, with its own scalar bar.
 #pragma once
+#include <string>
+
 #include <vtkNew.h>
 
 #include "engine/frame.h"
@@ -36,6 +38,8 @@ class SliceLayer {
   vtkNew<vtkLookupTable> lut_;
   vtkNew<vtkScalarBarActor> bar_;
   bool visible_ = false;
+  std::string bar_title_;
+  double bar_scale_ = 0;
 };
 
 }  // namespace bedlab::views

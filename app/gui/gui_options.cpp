@@ -1,0 +1,71 @@
+#include "gui_options.h"
+
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+
+#include "common/errors.h"
+
+namespace bedlab::gui {
+namespace {
+double number(const QString& s, const char* flag, double lo, double hi) {
+  bool ok = false;
+  const double v = s.toDouble(&ok);
+  if (!ok || !(v >= lo && v <= hi))
+    throw InputError(flag, "'" + s.toStdString() + "' is not a number in [" + std::to_string(lo) + ", " +
+                               std::to_string(hi) + "]");
+  return v;
+}
+}  // namespace
+
+QStringList scene_files() {
+  QDir d(BEDLAB_SCENES_DIR);
+  QStringList out;
+  for (const QFileInfo& f : d.entryInfoList({"*.json"}, QDir::Files, QDir::Name)) out << f.absoluteFilePath();
+  return out;
+}
+
+GuiOptions parse_gui_options(const QStringList& args) {
+  QCommandLineParser p;
+  p.setApplicationDescription("bedlab: fluidised-bed simulator GUI");
+  p.addHelpOption();
+  p.addOption({"scene", "Scene file or name in resources/scenes (default demo-settle).", "S"});
+  p.addOption({"set", "Scene override a.b.c=value (repeatable).", "A=V"});
+  p.addOption({"particles", "Override particles.count.", "N"});
+  p.addOption({"open", "Replay a saved HDF5 run.", "FILE.h5"});
+  p.addOption({"play", "Start running at once."});
+  p.addOption({"u", "Initial inlet velocity (m/s), as if the slider were moved.", "U"});
+  p.addOption({"screenshot", "Save the window as PNG (at --quit-after, else after 2 s) and quit.", "FILE"});
+  p.addOption({"quit-after", "Quit after this many wall seconds.", "SECONDS"});
+  p.addOption({"measure-fps", "Play for SECONDS, print view fps and slider-to-frame latency, quit.", "SECONDS"});
+  p.addOption({"measure-paused", "With --measure-fps: keep the solver paused (drawing cost alone)."});
+  p.addOption({"self-test", "Play, move the U slider, check the solver's U and the picture, quit (exit 0 = pass)."});
+  p.addOption({"size", "Window size WxH (default 1280x800).", "WxH"});
+  p.process(args);
+
+  GuiOptions o;
+  QString scene = p.isSet("scene") ? p.value("scene") : "demo-settle";
+  if (!QFileInfo::exists(scene)) scene = QString(BEDLAB_SCENES_DIR) + "/" + scene + (scene.endsWith(".json") ? "" : ".json");
+  if (!QFileInfo::exists(scene)) throw InputError("--scene", "no scene file " + scene.toStdString());
+  o.scene = QFileInfo(scene).absoluteFilePath();
+  for (const QString& s : p.values("set")) o.overrides.push_back(s.toStdString());
+  if (p.isSet("particles"))
+    o.overrides.push_back("particles.count=" + std::to_string(long(number(p.value("particles"), "--particles", 1, 1e7))));
+  o.replay = p.value("open");
+  o.play = p.isSet("play");
+  if (p.isSet("u")) o.u = number(p.value("u"), "--u", 0, 20);
+  o.screenshot = p.value("screenshot");
+  if (p.isSet("quit-after")) o.quit_after_s = number(p.value("quit-after"), "--quit-after", 0, 1e6);
+  if (p.isSet("measure-fps")) o.measure_s = number(p.value("measure-fps"), "--measure-fps", 1, 3600);
+  o.self_test = p.isSet("self-test");
+  o.measure_paused = p.isSet("measure-paused");
+  if (p.isSet("size")) {
+    const QStringList wh = p.value("size").split('x');
+    if (wh.size() != 2) throw InputError("--size", "expected WxH, e.g. 1280x800");
+    o.width = int(number(wh[0], "--size", 320, 8192));
+    o.height = int(number(wh[1], "--size", 240, 8192));
+  }
+  return o;
+}
+
+}  // namespace bedlab::gui

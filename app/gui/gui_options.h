@@ -1,0 +1,30 @@
+// Command line of the bedlab GUI.
+#pragma once
+#include <QString>
+#include <QStringList>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bedlab::gui {
+
+struct GuiOptions {
+  QString scene;                    // path to a scene JSON (resolved from a name too)
+  std::vector<std::string> overrides;  // --set a.b=c, --particles N
+  QString replay;                   // --open FILE.h5
+  bool play = false;
+  std::optional<double> u;
+  QString screenshot;
+  double quit_after_s = -1;
+  double measure_s = -1;            // --measure-fps SECONDS
+  bool self_test = false;
+  bool measure_paused = false;      // --measure-paused: the same with the solver paused
+  int width = 1280, height = 800;
+};
+
+// The scene files offered in the picker (resources/scenes/*.json), sorted.
+QStringList scene_files();
+// Parses argv (after QApplication); throws InputError naming the flag.
+GuiOptions parse_gui_options(const QStringList& args);
+
+}  // namespace bedlab::gui

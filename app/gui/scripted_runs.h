@@ -1,0 +1,18 @@
+// Scripted GUI sessions: screenshot-and-quit, --measure-fps, --self-test.
+#pragma once
+#include <QString>
+
+namespace bedlab::gui {
+
+class MainWindow;
+
+// Saves the window to `file` (if not empty) after `after_s` seconds, then quits.
+void schedule_screenshot_and_quit(MainWindow& w, const QString& file, double after_s);
+// Plays for `seconds` while redrawing continuously; moves the U slider twice a second;
+// prints view fps, draw time and slider-to-frame latency; quits (exit code 0).
+void schedule_measurement(MainWindow& w, double seconds, bool solver_paused = false);
+// Plays, moves the U slider, checks the running solver took the new U and that the window
+// picture is not blank; prints the result and quits with 0 (pass) or 1 (fail).
+void schedule_self_test(MainWindow& w, const QString& screenshot);
+
+}  // namespace bedlab::gui
