@@ -19,6 +19,29 @@ class GasSolverT final : public GasSolver {
     psm_collide(lat_, nodes_, parts, psm_, force, torque);
     lat_.finish_step();
   }
+  void probe_forces(const std::vector<ParticleState>& parts, const Vec3& u_in, std::vector<Vec3>& force,
+                    std::vector<Vec3>& torque) override {
+    // psm_collide reads the current populations (gather) and writes only next() at solid nodes;
+    // next() is fully rewritten by the following stream_collide(), so nothing the lattice will
+    // read is touched.
+    lat_.set_inlet_velocity(u_in);
+    mapper_.map(lat_.spec(), parts, fraction_, nodes_);
+    psm_collide(lat_, nodes_, parts, psm_, force, torque);
+  }
+  Vec3 mean_velocity() const override {
+    const LatticeSpec& s = lat_.spec();
+    double ux = 0, uy = 0, uz = 0;
+#pragma omp parallel for collapse(2) reduction(+ : ux, uy, uz) schedule(static) if (lat_.cells() >= kParallelCells)
+    for (int z = 0; z < s.nz; ++z)
+      for (int y = 0; y < s.ny; ++y)
+        for (int x = 0; x < s.nx; ++x) {
+          Moments<double> m = lat_.macroscopic(x, y, z);
+          ux += m.ux; uy += m.uy; uz += m.uz;
+        }
+    const double n = double(lat_.cells());
+    return {ux / n, uy / n, uz / n};
+  }
+  long long steps_done() const override { return lat_.steps_done(); }
   Moments<double> macroscopic(int x, int y, int z) const override { return lat_.macroscopic(x, y, z); }
   const SolidNodes& solids() const override { return nodes_; }
   const LatticeSpec& spec() const override { return lat_.spec(); }

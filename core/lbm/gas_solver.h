@@ -18,6 +18,14 @@ class GasSolver {
   // One LBM step with the particles at `parts`; force/torque on each (lattice units).
   virtual void advance(const std::vector<ParticleState>& parts, const Vec3& inlet_velocity,
                        std::vector<Vec3>& force, std::vector<Vec3>& torque) = 0;
+  // The force/torque the next advance() would return for particles at `parts`, without advancing
+  // the lattice (maps the particles and runs the partially-saturated exchange on the current
+  // populations; the lattice state that later steps read is unchanged).
+  virtual void probe_forces(const std::vector<ParticleState>& parts, const Vec3& inlet_velocity,
+                            std::vector<Vec3>& force, std::vector<Vec3>& torque) = 0;
+  // Mean gas velocity over all nodes (lattice units, Guo-shifted), and the number of steps done.
+  virtual Vec3 mean_velocity() const = 0;
+  virtual long long steps_done() const = 0;
   virtual Moments<double> macroscopic(int x, int y, int z) const = 0;
   virtual const SolidNodes& solids() const = 0;
   virtual const LatticeSpec& spec() const = 0;

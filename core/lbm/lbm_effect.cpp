@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "common/errors.h"
@@ -37,7 +38,8 @@ UnitInputs unit_inputs(const Scene& sc, const LbmParams& p, double dem_dt) {
 
 class LbmEffect final : public Effect {
  public:
-  LbmEffect(const Scene& sc, LbmParams p) : p_(p), mach_dt_(mach_limited_dt_s(unit_inputs(sc, p, 1))) {}
+  LbmEffect(const Scene& sc, LbmParams p)
+      : p_(p), mach_dt_(mach_limited_dt_s(unit_inputs(sc, p, 1))), w_diameter_(sc.particles.diameter_m) {}
   std::string name() const override { return "gas:lbm"; }
   double max_stable_dt_s() const override { return mach_dt_; }
 
@@ -51,6 +53,7 @@ class LbmEffect final : public Effect {
     s.nx = n[0]; s.ny = n[1]; s.nz = n[2];
     const Bc wall = p_.free_slip_walls ? Bc::FreeSlip : Bc::NoSlip;
     for (int f = 0; f < 6; ++f) {
+      if (sc.walls.face[f] == "periodic") { s.bc[f] = Bc::Periodic; continue; }
       const bool open = sc.walls.face[f] == "open";
       if (!open) { s.bc[f] = wall; continue; }
       if (f == 2) s.bc[f] = Bc::VelocityInlet;
@@ -63,15 +66,28 @@ class LbmEffect final : public Effect {
     s.collision = p_.collision;
     s.tau = u_.tau;
     s.trt_magic = p_.trt_magic;
+    // Body force: f_lat = f_SI dx^3 / force_to_si (force per cell per step, rho0 = 1).
+    s.body_force = p_.body_force_Pa_per_m * (u_.dx_m * u_.dx_m * u_.dx_m / u_.force_to_si());
+    all_periodic_ = true;
+    for (int f = 0; f < 6; ++f) all_periodic_ = all_periodic_ && s.bc[f] == Bc::Periodic;
     solver_ = make_gas_solver(s, p_.single_precision, p_.fraction, p_.psm);
     area_ = sc.box_m.x * sc.box_m.z;
     first_step_ = w.step;
+    held_f_.clear();
+    held_t_.clear();
   }
 
   void add_forces(World& w) override {
     Particles& P = w.particles;
     const std::size_t n = P.n_local;
-    if ((w.step - first_step_) % u_.dem_steps_per_lbm_step == 0 || held_f_.size() != n) lbm_step(w);
+    if (w.initial_force_pass) {
+      // F(t0): forces of the current gas state on the particles where they are now; the lattice
+      // does not advance. The first regular step (same w.step) then takes the first LBM step.
+      first_step_ = w.step;
+      lbm_step(w, false);
+    } else if ((w.step - first_step_) % u_.dem_steps_per_lbm_step == 0 || held_f_.size() != n) {
+      lbm_step(w, true);
+    }
     for (std::size_t i = 0; i < n; ++i) {
       P.force[i] += held_f_[i];
       P.torque[i] += held_t_[i];
@@ -83,6 +99,9 @@ class LbmEffect final : public Effect {
     w.diagnostics["lbm_mach"] = u_.mach();
     w.diagnostics["lbm_dem_steps_per_lbm_step"] = u_.dem_steps_per_lbm_step;
     w.diagnostics["lbm_solid_nodes"] = double(solver_->solids().size());
+    w.diagnostics["solid_fraction"] = solid_fraction_;
+    if (drag_K_) w.diagnostics["drag_K"] = *drag_K_;
+    if (drag_K_) w.diagnostics["superficial_velocity_m_per_s"] = superficial_m_per_s_;
   }
 
   void fill_frame(Frame& fr) const override {
@@ -143,14 +162,17 @@ class LbmEffect final : public Effect {
   }
 
  private:
-  void lbm_step(World& w) {
+  void lbm_step(World& w, bool advance) {
     const Particles& P = w.particles;
     const std::size_t n = P.n_local;
     const double inv_dx = 1 / u_.dx_m, vl = u_.dt_s / u_.dx_m;
     parts_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
       parts_[i] = {P.pos[i] * inv_dx, P.vel[i] * vl, P.omega[i] * u_.dt_s, P.radius[i] * inv_dx};
-    solver_->advance(parts_, {0, w.inlet_velocity_m_per_s * vl, 0}, f_lat_, t_lat_);
+    const Vec3 u_in{0, w.inlet_velocity_m_per_s * vl, 0};
+    if (advance) solver_->advance(parts_, u_in, f_lat_, t_lat_);
+    else solver_->probe_forces(parts_, u_in, f_lat_, t_lat_);
+    update_fraction_and_drag();
     held_f_.resize(n);
     held_t_.resize(n);
     const double fs = u_.force_to_si(), ts = u_.torque_to_si();
@@ -168,8 +190,39 @@ class LbmEffect final : public Effect {
       throw NumericalError("gas:lbm: gas velocity is not finite at the box centre at t = " + std::to_string(w.time_s) + " s");
   }
 
+  // Solid fraction of the lattice (sum of eps over all nodes / nodes) and, in a fully periodic box
+  // driven by a body force g, the dimensionless drag K = F / (6 pi mu a U) per particle (the
+  // Zick & Homsy 1982 definition): F = hydrodynamic force + g sum B (the body force acting through
+  // the solid term; = g V_box / n at steady state), a the nominal radius, U the superficial velocity
+  // (mean of u over all nodes, particles at rest) along g.
+  void update_fraction_and_drag() {
+    const SolidNodes& nodes = solver_->solids();
+    const LatticeSpec& s = solver_->spec();
+    double eps = 0, bsum = 0;
+    for (const SolidNode& nd : nodes.nodes)
+      for (int q = 0; q < nd.count; ++q) {
+        eps += nd.eps[q];
+        bsum += psm_weight(nd.eps[q], s.tau, p_.psm.weighting);
+      }
+    const double ncell = double(s.nx) * s.ny * s.nz;
+    solid_fraction_ = eps / ncell;
+    const double g = norm(s.body_force);
+    if (!all_periodic_ || g <= 0 || f_lat_.empty()) return;
+    const Vec3 e = s.body_force * (1 / g);
+    Vec3 fsum;
+    for (const Vec3& f : f_lat_) fsum += f;
+    const Vec3 um = solver_->mean_velocity();
+    const double U = dot(um, e), F = (dot(fsum, e) + g * bsum) / double(f_lat_.size());
+    const double a = 0.5 * w_diameter_ / u_.dx_m;
+    superficial_m_per_s_ = U * u_.velocity_to_si();
+    drag_K_ = std::abs(U) > 0 ? F / (6 * 3.14159265358979323846 * u_.nu_lattice * a * U) : 0.0;
+  }
+
   LbmParams p_;
   double mach_dt_;
+  bool all_periodic_ = false;
+  double solid_fraction_ = 0, superficial_m_per_s_ = 0, w_diameter_ = 0;
+  std::optional<double> drag_K_;
   Units u_;
   std::unique_ptr<GasSolver> solver_;
   std::vector<ParticleState> parts_;

@@ -12,6 +12,8 @@
 //   max_lattice_velocity   (0, 0.3], default 0.1
 //   expected_max_velocity_m_per_s  (0, 100], default 3 x the largest inlet velocity (>= 0.05)
 //   field_max_cells        [1000, 1e8], default 2e6  GasField3D is downsampled below this
+//   body_force_Pa_per_m    [x, y, z], each in [-1e6, 1e6], default 0: a uniform driving pressure
+//                          gradient (force per gas volume) on every node, e.g. the periodic drag array
 #pragma once
 #include <string>
 
@@ -34,6 +36,7 @@ struct LbmParams {
   double max_lattice_velocity = 0.1;
   double expected_max_velocity_m_per_s = 0;
   long long field_max_cells = 2000000;
+  Vec3 body_force_Pa_per_m;
 };
 
 // `inlet_max_m_per_s` sets the default expected_max_velocity_m_per_s.

@@ -3,6 +3,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 namespace bedlab::lbm {
 
 double psm_weight(double eps, double tau, Weighting w) {
@@ -41,9 +43,16 @@ void solid_pass(Lattice<T>& lat, const SolidNodes& nodes, const std::vector<Part
   const long long nn = (long long)nodes.size();
   T* dst[Q];
   for (int i = 0; i < Q; ++i) dst[i] = lat.next(i);
-#pragma omp parallel if (nn >= 4096)
+  // Per-thread force/torque sums, added in thread order afterwards (deterministic for a given
+  // thread count; static schedule).
+  const int nthreads = nn >= 4096 ? std::max(1, omp_get_max_threads()) : 1;
+  std::vector<std::vector<Vec3>> fth(nthreads), tth(nthreads);
+#pragma omp parallel num_threads(nthreads) if (nthreads > 1)
   {
-    std::vector<Vec3> fl(np), tl(np);
+    std::vector<Vec3>& fl = fth[omp_get_thread_num()];
+    std::vector<Vec3>& tl = tth[omp_get_thread_num()];
+    fl.assign(np, Vec3{});
+    tl.assign(np, Vec3{});
 #pragma omp for schedule(static)
     for (long long k = 0; k < nn; ++k) {
       const SolidNode& nd = nodes.nodes[k];
@@ -88,12 +97,12 @@ void solid_pass(Lattice<T>& lat, const SolidNodes& nodes, const std::vector<Part
       relax<T, C, F>(g, wp, wm, fx, fy, fz, T(1) - bsum);
       for (int i = 0; i < Q; ++i) dst[i][nd.cell] = g[i] + om[i];
     }
-#pragma omp critical
-    for (std::size_t p = 0; p < np; ++p) {
-      force[p] += fl[p];
-      torque[p] += tl[p];
-    }
   }
+  for (int t = 0; t < nthreads; ++t)
+    for (std::size_t p = 0; p < fth[t].size(); ++p) {
+      force[p] += fth[t][p];
+      torque[p] += tth[t][p];
+    }
 }
 
 }  // namespace

@@ -66,6 +66,14 @@ class SolidMapper {
 
  private:
   std::vector<std::int32_t> head_;  // node index per cell, -1 if none (kept all -1 between calls)
+  struct Entry {
+    std::size_t cell;
+    int x, y, z, pid;
+    float eps;
+  };
+  static void particle_entries(const ParticleState& ps, int p, const int n[3], const bool periodic[3],
+                               const SolidMapOptions& opt, std::vector<Entry>& out);
+  std::vector<std::vector<Entry>> lists_;  // per-thread (cell, eps) lists of the first phase
 };
 
 }  // namespace bedlab::lbm
