@@ -100,8 +100,10 @@ TEST(Gui, SliderPlayAndMouseDriveTheRunningSolver) {
   w.panel()->colour_picker()->setCurrentIndex(1);
   EXPECT_TRUE(QTest::qWaitFor([&] { return w.metrics().frames() > frames; }, 5000));
 
-  // Space pauses
-  QTest::keyClick(&w, Qt::Key_Space);
+  // Space pauses (shortcuts need the window active; there is no window manager under Xvfb)
+  w.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+  QTest::keyClick(w.view_widget(), Qt::Key_Space);
   EXPECT_TRUE(QTest::qWaitFor([&] { return !w.runner()->latest()->stats.running; }, 10000));
   EXPECT_FALSE(w.panel()->play_button()->isChecked());
 }

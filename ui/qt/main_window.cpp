@@ -253,10 +253,17 @@ void MainWindow::refresh_chart() {
       dp_series_.x.clear();
       dp_series_.y.clear();
     }
+    // Pressure drop when the run has gas; otherwise the bed height (a settling run).
     auto it = s.values.find("pressure_drop_Pa");
+    const bool dp = it != s.values.end();
+    if (!dp) it = s.values.find("bed_height_m");
     if (it == s.values.end()) continue;
+    if (dp != chart_is_dp_ || dp_series_.x.empty()) {
+      if (dp != chart_is_dp_) { dp_series_.x.clear(); dp_series_.y.clear(); }
+      chart_is_dp_ = dp;
+    }
     dp_series_.x.push_back(s.time_s);
-    dp_series_.y.push_back(it->second);
+    dp_series_.y.push_back(dp ? it->second : 1e3 * it->second);
   }
   if (dp_series_.x.size() > 4000) {  // keep the chart cheap: every other point of the old half
     views::Series thin{dp_series_.name, {}, {}, dp_series_.rgb, false};
@@ -266,7 +273,8 @@ void MainWindow::refresh_chart() {
     }
     dp_series_ = std::move(thin);
   }
-  chart_.set({dp_series_}, {"Pressure drop", "t (s)", "dP (Pa)"});
+  if (chart_is_dp_) chart_.set({dp_series_}, {"Pressure drop", "t (s)", "dP (Pa)"});
+  else chart_.set({dp_series_}, {"Bed height", "t (s)", "bed height (mm)"});
   chart_view_->update();
 }
 

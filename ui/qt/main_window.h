@@ -76,6 +76,7 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const Frame> shown_;
   std::shared_ptr<const runner::Published> shown_snap_, pending_snap_;
   bool continuous_ = false;
+  bool chart_is_dp_ = true;  // false: the chart shows the bed height (no gas)
   bool scene_dirty_ = false, camera_pending_ = false, slice_movable_ = true;
   views::CameraPreset camera_request_ = views::CameraPreset::Iso;
   std::uint64_t seen_serial_ = 0, history_cursor_ = 0, history_generation_ = 0;

@@ -54,6 +54,7 @@ BedScene::BedScene() {
     r->SetBackground(0.97, 0.97, 0.96);
     r->SetBackground2(0.82, 0.86, 0.90);
     r->GradientBackgroundOn();
+    r->SetBackgroundAlpha(1.0);  // opaque: Qt composes the widget's FBO with its alpha
   }
   ren2d_->GradientBackgroundOff();
   ren2d_->GetActiveCamera()->ParallelProjectionOn();

@@ -25,6 +25,7 @@ std::array<unsigned char, 3> series_colour(int i) {
 
 ChartScene::ChartScene() {
   renderer_->SetBackground(1, 1, 1);
+  renderer_->SetBackgroundAlpha(1.0);
   actor_->GetScene()->AddItem(chart_);
   renderer_->AddActor(actor_);
   use_project_font(chart_->GetTitleProperties(), 16, true);
