@@ -52,6 +52,9 @@ class Effect {
   virtual void fill_frame(Frame&) const {}
   // Largest dt this effect tolerates (s); the engine refuses a scene whose dt exceeds it.
   virtual double max_stable_dt_s() const { return 1e300; }
+  // Largest inlet velocity (m/s) this effect stays stable at (the LBM's lattice-velocity limit).
+  // The engine refuses schedules and live overrides above it.
+  virtual double max_inlet_velocity_m_per_s() const { return 1e300; }
   // Checkpoints: save what this effect needs to continue bitwise (keys prefixed "<name>/").
   // It may also drop caches here (e.g. force a neighbour-list rebuild on the next step) so that
   // the run going on from this point and a run resumed from the checkpoint take identical steps.

@@ -35,6 +35,15 @@ void Simulation::init() {
       throw InputError("run.dt_s", m.str());
     }
   }
+  double u_max = 0;
+  for (const auto& pl : scene_.gas.inlet.plateaus(scene_.run.duration_s)) u_max = std::max(u_max, pl.velocity_m_per_s);
+  for (const auto& e : effects_)
+    if (u_max > e->max_inlet_velocity_m_per_s()) {
+      std::ostringstream m;
+      m << "reaches U = " << u_max << " m/s, above the " << e->max_inlet_velocity_m_per_s() << " m/s that effect \""
+        << e->name() << "\" is stable at; allowed [0, " << e->max_inlet_velocity_m_per_s() << "] m/s";
+      throw InputError("gas.inlet", m.str());
+    }
   world_ = std::make_unique<World>(World{scene_, particles_});
   world_->dt_s = dt_;
   world_->inlet_velocity_m_per_s = inlet_velocity_m_per_s();
@@ -46,8 +55,13 @@ Simulation::~Simulation() = default;
 const std::map<std::string, double>& Simulation::diagnostics() const { return world_->diagnostics; }
 
 void Simulation::set_inlet_velocity(std::optional<double> u) {
-  if (u && (!std::isfinite(*u) || *u < 0 || *u > 20))
-    throw InputError("inlet_velocity_m_per_s", "must be in [0, 20] m/s");
+  double limit = 20;  // m/s: scene parser's bound
+  for (const auto& e : effects_) limit = std::min(limit, e->max_inlet_velocity_m_per_s());
+  if (u && (!std::isfinite(*u) || *u < 0 || *u > limit)) {
+    std::ostringstream m;
+    m << "= " << (u ? *u : 0) << " m/s is outside the allowed range [0, " << limit << "] m/s for this scene";
+    throw InputError("inlet_velocity_m_per_s", m.str());
+  }
   u_override_ = u;
 }
 

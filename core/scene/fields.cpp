@@ -81,7 +81,12 @@ long long Fields::integer(const std::string& key, long long lo, long long hi, st
   if (!j) return *def;
   if (!j->is_number_integer() && !(j->is_number_float() && std::floor(j->get<double>()) == j->get<double>()))
     fail(key, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + type_name(*j));
-  long long v = j->get<long long>();
+  // Range check in double first: a huge float (1e300) must not be converted to long long.
+  double dv = j->get<double>();
+  if (!std::isfinite(dv) || dv < static_cast<double>(lo) || dv > static_cast<double>(hi))
+    fail(key, "= " + format_number(dv) + " is outside the allowed range [" + std::to_string(lo) + ", " +
+                  std::to_string(hi) + "]");
+  long long v = j->is_number_integer() ? j->get<long long>() : static_cast<long long>(dv);
   if (v < lo || v > hi)
     fail(key, "= " + std::to_string(v) + " is outside the allowed range [" + std::to_string(lo) + ", " +
                   std::to_string(hi) + "]");

@@ -8,14 +8,13 @@
 namespace bedlab {
 
 namespace {
-// Sweep levels 0, s, 2s, ..., max, ..., s, 0 (the seed's Figure 1: 0 -> 0.45 -> 0 in 0.03 steps).
-std::vector<double> sweep_levels(double max, double step) {
-  std::vector<double> up;
-  int n = static_cast<int>(std::floor(max / step + 1e-9));
-  for (int k = 0; k <= n; ++k) up.push_back(k * step);
-  std::vector<double> all = up;
-  for (int k = n - 1; k >= 0; --k) all.push_back(up[k]);
-  return all;
+// Sweep levels 0, s, 2s, ..., n s (= max), ..., s, 0: the seed's Figure 1 (0 -> 0.45 -> 0 in 0.03 steps).
+// Level k of the 2n + 1 plateaus, computed directly (no table: at() runs every step).
+long long sweep_top(double max, double step) { return static_cast<long long>(std::floor(max / step + 1e-9)); }
+double sweep_level(long long k, long long n, double step) {
+  if (k <= n) return k * step;
+  if (k <= 2 * n) return (2 * n - k) * step;
+  return 0;
 }
 }  // namespace
 
@@ -27,15 +26,16 @@ double InletSchedule::at(double t) const {
       if (t >= times_s[k]) u = velocities_m_per_s[k];
     return u;
   }
-  auto lv = sweep_levels(sweep_max_m_per_s, sweep_step_m_per_s);
-  std::size_t k = static_cast<std::size_t>(std::max(0.0, std::floor(t / sweep_hold_s)));
-  return lv[std::min(k, lv.size() - 1)];
+  long long n = sweep_top(sweep_max_m_per_s, sweep_step_m_per_s);
+  double plateau = std::floor(std::max(0.0, t) / sweep_hold_s);
+  if (plateau > 2.0 * n) return 0;
+  return sweep_level(static_cast<long long>(plateau), n, sweep_step_m_per_s);
 }
 
 double InletSchedule::end_time_s() const {
   if (kind == "constant") return 0;
   if (kind == "steps") return times_s.back();
-  return sweep_levels(sweep_max_m_per_s, sweep_step_m_per_s).size() * sweep_hold_s;
+  return (2 * sweep_top(sweep_max_m_per_s, sweep_step_m_per_s) + 1) * sweep_hold_s;
 }
 
 std::vector<InletSchedule::Plateau> InletSchedule::plateaus(double run_end_s) const {
@@ -48,10 +48,10 @@ std::vector<InletSchedule::Plateau> InletSchedule::plateaus(double run_end_s) co
       if (times_s[k] < run_end_s) out.push_back({times_s[k], std::min(end, run_end_s), velocities_m_per_s[k]});
     }
   } else {
-    auto lv = sweep_levels(sweep_max_m_per_s, sweep_step_m_per_s);
-    for (std::size_t k = 0; k < lv.size(); ++k) {
+    long long n = sweep_top(sweep_max_m_per_s, sweep_step_m_per_s);
+    for (long long k = 0; k <= 2 * n; ++k) {
       double s = k * sweep_hold_s, e = (k + 1) * sweep_hold_s;
-      if (s < run_end_s) out.push_back({s, std::min(e, run_end_s), lv[k]});
+      if (s < run_end_s) out.push_back({s, std::min(e, run_end_s), sweep_level(k, n, sweep_step_m_per_s)});
     }
   }
   return out;
@@ -73,8 +73,9 @@ InletSchedule parse_inlet_schedule(Fields& f) {
       if (s.times_s[k] <= s.times_s[k - 1]) f.fail("times_s", "must be strictly increasing");
   } else {
     s.sweep_max_m_per_s = f.number("max_velocity_m_per_s", 0, kMaxU, 0.45, true);
-    s.sweep_step_m_per_s = f.number("step_m_per_s", 0, s.sweep_max_m_per_s, 0.03, true);
-    s.sweep_hold_s = f.number("hold_s", 0, 1e4, 0.1, true);
+    // At most 1000 levels each way and plateaus of at least 1 microsecond.
+    s.sweep_step_m_per_s = f.number("step_m_per_s", s.sweep_max_m_per_s / 1000, s.sweep_max_m_per_s, 0.03);
+    s.sweep_hold_s = f.number("hold_s", 1e-6, 1e4, 0.1);
   }
   f.finish();
   return s;

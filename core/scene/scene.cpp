@@ -98,7 +98,15 @@ double collision_time_s(const ParticleSpec& p) {
 double stable_dt_limit_s(const ParticleSpec& p) { return collision_time_s(p) / 5.0; }
 
 double time_step_s(const Scene& s) {
-  return s.run.dt_s > 0 ? s.run.dt_s : s.run.dt_fraction_of_collision_time * collision_time_s(s.particles);
+  if (s.run.dt_s > 0) return s.run.dt_s;
+  // Strong damping shortens the contact (the max(0, ...) cut-off ends it early), so a fixed
+  // fraction of t_c under-resolves low restitution: e = 0.05 at t_c/20 gives 0.033. Scale by
+  // min(1, 0.3 / eta), eta = -ln e / sqrt(pi^2 + ln^2 e) (the textbook damping ratio, an
+  // estimate of the exact one): e = 0.05 -> dt = t_c/46; e >= 0.4 unchanged.
+  double e = s.particles.material.restitution, le = std::log(e);
+  double eta = -le / std::sqrt(kPi * kPi + le * le);
+  double factor = eta > 0.3 ? 0.3 / eta : 1.0;
+  return s.run.dt_fraction_of_collision_time * collision_time_s(s.particles) * factor;
 }
 
 Scene parse_scene(const Json& j) {
@@ -159,9 +167,9 @@ Scene parse_scene(const Json& j) {
   if (!s.gas.cfd.is_object()) gas.fail("cfd", "must be a JSON object");
   if (!s.gas.lbm.is_object()) gas.fail("lbm", "must be a JSON object");
   gas.finish();
-  if (s.gas.model != "none" && s.walls.face[2] == "wall")
-    throw InputError("walls.y_min", "must be \"open\" (the gas inlet) or \"periodic\" when gas.model = \"" +
-                                        s.gas.model + "\"");
+  // With a gas model the bottom face is always the gas inlet and the top face the gas outlet
+  // (unless periodic); the wall kind there says what the particles do: "wall" = a distributor
+  // plate / mesh the particles rest on, "open" = particles leave the box.
 
   Fields run = root.object("run", true);
   s.run.duration_s = run.number("duration_s", 0, 1e6, std::nullopt, true);

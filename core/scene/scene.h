@@ -57,7 +57,8 @@ struct Packing {
 
 // Walls per face: "wall" (particles bounce, gas sees a wall), "open" (particles leave freely
 // / gas inlet or outlet) or "periodic" (in pairs: x_min with x_max...).
-// Order: x_min, x_max, y_min, y_max, z_min, z_max.
+// Order: x_min, x_max, y_min, y_max, z_min, z_max. With a gas model y_min is always the gas
+// inlet and y_max the outlet (unless periodic): "wall" there is a distributor / mesh for particles.
 struct Walls {
   std::array<std::string, 6> face{"wall", "wall", "wall", "wall", "wall", "wall"};
   static constexpr std::array<const char*, 6> kNames{"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
