@@ -54,6 +54,10 @@ class LbmEffect final : public Effect {
     const Bc wall = p_.free_slip_walls ? Bc::FreeSlip : Bc::NoSlip;
     for (int f = 0; f < 6; ++f) {
       if (sc.walls.face[f] == "periodic") { s.bc[f] = Bc::Periodic; continue; }
+      // The bottom is always the gas inlet and the top the outlet; their wall kind only says
+      // what the particles do there ("wall" = distributor plate / mesh, "open" = they leave).
+      if (f == 2) { s.bc[f] = Bc::VelocityInlet; continue; }
+      if (f == 3) { s.bc[f] = Bc::PressureOutlet; continue; }
       const bool open = sc.walls.face[f] == "open";
       if (!open) { s.bc[f] = wall; continue; }
       if (f == 2) s.bc[f] = Bc::VelocityInlet;
