@@ -163,6 +163,18 @@ void CfdGasEffect::fluid_step(World& w) {
 
 void CfdGasEffect::add_forces(World& w) {
   Particles& p = w.particles;
+  if (w.initial_force_pass) {
+    // F(t0) for the first half kick: the forces of the present gas state on the particles where
+    // they are now; the gas does not advance and the coupling counter does not move, so the
+    // first regular step takes the first fluid step.
+    clamped_ = coupling_.map(mapping_, params_.min_void_fraction, p, state_);
+    state_.eps_old = state_.eps;
+    coupling_.drag_sources(*drag_, p, state_);
+    sums_ = coupling_.particle_forces(*drag_, p, state_, forces_);
+    for (std::size_t i = 0; i < p.n_local; ++i) p.force[i] += forces_[i];
+    write_diagnostics(w);
+    return;
+  }
   if (calls_ % substeps_ == 0 || forces_.size() != p.n_local) fluid_step(w);
   for (std::size_t i = 0; i < p.n_local; ++i) p.force[i] += forces_[i];
   write_diagnostics(w);

@@ -57,25 +57,41 @@ void superficial_velocity(const GasState& s, std::array<std::vector<double>, 3>&
   }
 }
 
+namespace {
+// Steady half-cell momentum balance of cell c along axis a (model A, drag only):
+// -eps_c dp/da = B_c u_c - S_c with the interstitial u_c = phi / eps_c for superficial flux phi,
+// so the pressure falls by (h_a / 2) (B_c phi / eps_c - S_c) / eps_c over half the cell. The
+// same balance the momentum CV of a face integrates per half (momentum.cpp).
+double half_cell_drop(const GasState& s, int a, int c, double phi) {
+  const double e = s.eps[c];
+  return 0.5 * s.grid.h[a] * (s.drag_coef[c] * phi / e - s.drag_src[a][c]) / e;
+}
+}  // namespace
+
 double face_pressure(const GasState& s, int a, int f) {
   const Grid& g = s.grid;
   auto q = g.face_coords(a, f);
   const int m = q[a];
   if (a == 1 && m == g.n[1]) return 0.0;  // outlet
-  if (m == 0 && a == 1) {                  // inlet
-    const double p0 = s.p[g.cell(q)];
+  if (m == 0 && a == 1) {  // inlet: the bottom cell's gradient continued, with the drag of the
+    // lower half taken at the inlet flux U instead of the flux of the face above (p_0 + drop(U)
+    // plus half the inertial/viscous rest of the face-1 balance).
+    const int c0 = g.cell(q);
     auto qa = q;
     qa[1] = 1;
-    return 2 * p0 - face_pressure(s, 1, g.face(1, qa));
+    const int f1 = g.face(1, qa);
+    return 2 * s.p[c0] - face_pressure(s, 1, f1) + half_cell_drop(s, 1, c0, s.inlet_superficial_m_per_s) -
+           half_cell_drop(s, 1, c0, superficial_face_velocity(s, 1, f1));
   }
   if (m == g.n[a]) q[a] = m - 1;  // slip walls: the adjacent cell's pressure
   if (m == 0 || m == g.n[a]) return s.p[g.cell(q)];
   auto ql = q;
   ql[a] = m - 1;
   const int L = g.cell(ql), R = g.cell(q);
-  const double rl = s.drag_coef[L] / (s.eps[L] * s.eps[L]), rr = s.drag_coef[R] / (s.eps[R] * s.eps[R]);
-  const double w = (rl + rr > 0) ? rl / (rl + rr) : 0.5;
-  return s.p[L] + w * (s.p[R] - s.p[L]);
+  // Mean of the two one-sided half-cell estimates; exact where the face momentum balance is
+  // drag-dominated (pL - pR = drop_L + drop_R), the viscous/inertial rest split evenly.
+  const double phi = superficial_face_velocity(s, a, f);
+  return 0.5 * ((s.p[L] - half_cell_drop(s, a, L, phi)) + (s.p[R] + half_cell_drop(s, a, R, phi)));
 }
 
 void cell_pressure_gradient(const GasState& s, std::vector<Vec3>& grad) {

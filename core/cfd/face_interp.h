@@ -22,11 +22,12 @@ Vec3 interpolate_faces(const Grid& g, const std::array<std::vector<double>, 3>& 
 void superficial_velocity(const GasState& s, std::array<std::vector<double>, 3>& flux);
 double superficial_face_velocity(const GasState& s, int a, int f);
 
-// Pressure on face f of axis a. Inside, the face splits the drop between its two cells in
-// proportion to their drag resistance r = B / eps^2 (the two-half treatment of the momentum
-// drag, momentum.cpp), linear (mean) where neither cell holds particles. Slip walls: the cell
-// pressure (zero normal gradient); outlet: 0; inlet (y = 0): 2 p_0 - p(face above), i.e. the
-// bottom cell's gradient continued to the inlet plane.
+// Pressure on face f of axis a from the half-cell momentum balances of its cells (drag
+// coefficient B, particle source S, superficial flux of the face): inside, the mean of
+// p_L - drop_L and p_R + drop_R; inlet (y = 0): p_0 + drop of the bottom half-cell at the inlet
+// flux U (the bottom half-cell has no momentum CV of its own, so a linear extrapolation would
+// miss its drag where the gas turns sideways or the particles move). Slip walls: the cell
+// pressure (zero normal gradient); outlet: 0.
 double face_pressure(const GasState& s, int a, int f);
 // Cell pressure gradient (p(upper face) - p(lower face)) / h per axis, Pa/m.
 void cell_pressure_gradient(const GasState& s, std::vector<Vec3>& grad);
