@@ -6,6 +6,11 @@
 // 4 % below the particle-side fluid force (0.03 % in the packed bed). With the Table 1 depth
 // (9 rows, U = 0.45): 111.9 / 122.7 Pa against 138.5 Pa, bottom wall 11.8 Pa. Run it with
 // --gtest_also_run_disabled_tests; it prints the force budget.
+// Unchanged (36.94 / 38.67 Pa at U = 0.33) after the face/inlet pressures were made half-cell
+// momentum-consistent (test_hovering.cpp: dP = force to 0.03 % with lateral flow in the inlet
+// cell), so the bottom half-cell is not the cause. A settled random-fill bed (teach-bubbles,
+// U = 0.45) reaches 99 % of the weight; suspect the FCC start (bottom layer starts 0.11 mm
+// into the distributor, ordered lattice) or the bed staying packed (eps 0.463 at U = 0.33).
 // Reduced Table 1 bed so the test runs in minutes: full cross-section, 1920 particles in 3 cell
 // rows (eps = 0.427 FCC start), and springs 10x softer (k_n = 100 N/m, 3.2x larger dt): the
 // plateau is a force balance and does not depend on k_n. The DEM effects are built through
