@@ -39,9 +39,19 @@ UnitInputs unit_inputs(const Scene& sc, const LbmParams& p, double dem_dt) {
 class LbmEffect final : public Effect {
  public:
   LbmEffect(const Scene& sc, LbmParams p)
-      : p_(p), mach_dt_(mach_limited_dt_s(unit_inputs(sc, p, 1))), w_diameter_(sc.particles.diameter_m) {}
+      : p_(p), mach_dt_(mach_limited_dt_s(unit_inputs(sc, p, 1))), w_diameter_(sc.particles.diameter_m) {
+    // The lattice's dt is set for U_max = expected_max_velocity; a faster inlet breaks the Mach limit.
+    const double u = inlet_max(sc.gas.inlet);
+    if (u > p.expected_max_velocity_m_per_s)
+      throw InputError("gas.lbm.expected_max_velocity_m_per_s",
+                       "= " + format_number(p.expected_max_velocity_m_per_s) +
+                           " m/s is below the inlet velocity the schedule reaches (" + format_number(u) +
+                           " m/s); allowed [" + format_number(u) + ", 100] m/s");
+  }
   std::string name() const override { return "gas:lbm"; }
   double max_stable_dt_s() const override { return mach_dt_; }
+  // Live slider: the lattice keeps its Mach limit only up to the velocity it was set up for.
+  double max_inlet_velocity_m_per_s() const override { return p_.expected_max_velocity_m_per_s; }
 
   void setup(World& w) override {
     const Scene& sc = w.scene;

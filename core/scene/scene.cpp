@@ -102,10 +102,11 @@ double time_step_s(const Scene& s) {
   // Strong damping shortens the contact (the max(0, ...) cut-off ends it early), so a fixed
   // fraction of t_c under-resolves low restitution: e = 0.05 at t_c/20 gives 0.033. Scale by
   // min(1, 0.3 / eta), eta = -ln e / sqrt(pi^2 + ln^2 e) (the textbook damping ratio, an
-  // estimate of the exact one): e = 0.05 -> dt = t_c/46; e >= 0.4 unchanged.
+  // estimate of the exact one): e = 0.05 -> dt = t_c/46; e >= 0.4 unchanged. A fraction the
+  // scene sets explicitly is used as it is.
   double e = s.particles.material.restitution, le = std::log(e);
   double eta = -le / std::sqrt(kPi * kPi + le * le);
-  double factor = eta > 0.3 ? 0.3 / eta : 1.0;
+  double factor = (eta > 0.3 && !s.run.dt_fraction_given) ? 0.3 / eta : 1.0;
   return s.run.dt_fraction_of_collision_time * collision_time_s(s.particles) * factor;
 }
 
@@ -174,6 +175,7 @@ Scene parse_scene(const Json& j) {
   Fields run = root.object("run", true);
   s.run.duration_s = run.number("duration_s", 0, 1e6, std::nullopt, true);
   s.run.dt_s = run.number("dt_s", 0, 1, 0.0);
+  s.run.dt_fraction_given = run.has("dt_fraction_of_collision_time");
   s.run.dt_fraction_of_collision_time = run.number("dt_fraction_of_collision_time", 0, 0.2, 0.05, true);
   s.run.neighbour_skin_m = run.number("neighbour_skin_m", 0, 1, 0.0);
   s.run.threads = static_cast<int>(run.integer("threads", 0, 1024, 0));

@@ -88,6 +88,7 @@ struct RunSettings {
   double duration_s = 0.1;
   double dt_s = 0;                          // 0: dt = collision time * dt_fraction
   double dt_fraction_of_collision_time = 0.05;
+  bool dt_fraction_given = false;           // false: default fraction, scaled for strong damping
   double neighbour_skin_m = 0;              // 0: 0.15 * nominal diameter
   int threads = 0;                          // 0: all cores (OpenMP default)
 };

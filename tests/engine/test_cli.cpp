@@ -68,7 +68,10 @@ TEST(Cli, RunWritesSummarySnapshotsAndTimeSeries) {
   EXPECT_NEAR(s["sim_time_s"].get<double>(), 0.004, s["dt_s"].get<double>());
   for (const char* k : {"bed_height_m", "bed_void_fraction", "wall_time_s", "cost_per_effect", "effects", "scene"})
     EXPECT_TRUE(s.contains(k)) << k;
-  EXPECT_EQ(s["effects"].size(), 5u);
+  int built = 0;
+  for (const auto& e : s["effects"]) built += e["built"].get<bool>();
+  EXPECT_EQ(built, 5);  // gravity, friction, rotation, contacts, walls; no gas
+  EXPECT_GE(s["effects"].size(), 10u);  // every registered effect is listed, built or not, with why
   EXPECT_EQ(s["scene"]["particles"]["count"], 60);
   SnapshotReader snaps((dir / "out" / "snapshots.h5").string());
   EXPECT_EQ(snaps.count(), 5u);  // t = 0, 1, 2, 3, 4 ms

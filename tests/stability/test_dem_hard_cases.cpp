@@ -44,7 +44,7 @@ void check_restitution(double e, double dt_fraction, double tol) {
   const double v = 0.2;
   {  // pair
     Json j = dem_scene({0.01, 0.01, 0.01}, 2, e, 0.0, false);
-    j["run"]["dt_fraction_of_collision_time"] = dt_fraction;
+    if (dt_fraction > 0) j["run"]["dt_fraction_of_collision_time"] = dt_fraction;  // <= 0: the default dt
     Simulation sim(parse_scene(j), place({{0.004, 0.005, 0.005}, {0.006, 0.005, 0.005}}));
     Particles& p = sim.particles();
     p.vel[0] = {v, 0, 0};
@@ -63,7 +63,7 @@ void check_restitution(double e, double dt_fraction, double tol) {
   }
   {  // wall (x_min), same law with m_ij = m
     Json j = dem_scene({0.01, 0.01, 0.01}, 1, e, 0.0, false);
-    j["run"]["dt_fraction_of_collision_time"] = dt_fraction;
+    if (dt_fraction > 0) j["run"]["dt_fraction_of_collision_time"] = dt_fraction;  // <= 0: the default dt
     Simulation sim(parse_scene(j), place({{0.002, 0.005, 0.005}}));
     Particles& p = sim.particles();
     p.vel[0] = {-v, 0, 0};
@@ -84,7 +84,11 @@ TEST(StabilityDem, Restitution1p0) { check_restitution(1.0, 0.05, 1e-3); }
 // undamped collision time only; the normal dashpot's time 1 / (2 eta_n omega) is not resolved
 // at low e). Measured pair e at dt/t_c = 0.05, 0.02, 0.01: 0.0327, 0.0500, 0.0494. Enable when the
 // default dt (or a refusal) accounts for the damping.
-TEST(StabilityDem, DISABLED_Restitution0p05AtDefaultDt) { check_restitution(0.05, 0.05, 0.05); }
+// The default dt is scaled down for strong damping (scene.cpp time_step_s): the pair restitution
+// went from 0.0327 to 0.0415 (dt = t_c/46), still outside 5 %. With strong damping the force jumps
+// to 2 eta sqrt(m k) v at contact onset, so the error depends on where in a step the contact
+// starts (0.0500 at t_c/50, 0.0494 at t_c/100, 0.0462 at t_c/115). Open: needs sub-step onset.
+TEST(StabilityDem, DISABLED_Restitution0p05AtDefaultDt) { check_restitution(0.05, -1, 0.05); }
 
 // Friction 0 and 1: a sphere resting on the floor, launched at v0 = 0.1 m/s without spin.
 // mu = 0: no tangential code path, v_x stays v0 exactly (1e-12) and omega = 0.

@@ -127,9 +127,7 @@ TEST(StabilityLbm, LatticeVelocityAboveLimitIsRefused) {
 // lattice velocity at 1.0 (Ma = 1.7; tau - 1/2 ~ 0.1, Re_g ~ 9 at the design u_lat, so the
 // scene passes every check of units.cpp). Expected: refused on
 // gas.lbm.expected_max_velocity_m_per_s (it must be >= the schedule's largest U), or bounded.
-// Got: accepted, then NumericalError "gas:lbm: fluid force on particle 0 is not finite at
-// t = 0.003487 s" (14 LBM steps). BUG (core/lbm/lbm_effect.cpp / lbm_params.cpp: the inlet
-// schedule is not checked against expected_max_velocity_m_per_s). Enable when fixed.
+// Was: accepted, then NumericalError at t = 0.003487 s; fixed: LbmEffect refuses the schedule.
 Json above_expected_json(double U_scene) {
   Json j = lbm_json({0.004, 0.008, 0.004}, 1, U_scene,
                     {{"cells_per_diameter", 4}, {"collision", "trt"}, {"max_lattice_velocity", 0.3},
@@ -144,7 +142,7 @@ void run_refused_or_bounded(Simulation& sim) {
   EXPECT_TRUE(std::isfinite(vmax));
   EXPECT_LE(vmax, 3.0) << "accepted, but the gas is not bounded";
 }
-TEST(StabilityLbm, DISABLED_InletAboveExpectedMaxVelocityIsRefusedOrBounded) {
+TEST(StabilityLbm, InletAboveExpectedMaxVelocityIsRefusedOrBounded) {
   Scene s = parse_scene(above_expected_json(1.0));
   try {
     Simulation sim(s, place({{0.002, 0.004, 0.002}}));
@@ -158,9 +156,9 @@ TEST(StabilityLbm, DISABLED_InletAboveExpectedMaxVelocityIsRefusedOrBounded) {
 // The same through the live override (GUI slider, Simulation::set_inlet_velocity accepts
 // [0, 20] m/s whatever the gas model): a scene at U = 0.1 m/s (expected max 0.3) driven at 1 m/s.
 // Expected: set_inlet_velocity refuses (InputError naming the limit) or the run stays bounded.
-// Got: accepted, then NumericalError (same cause as above). BUG (core/engine/simulation.cpp
-// set_inlet_velocity + core/lbm: no check of the override against the lattice's velocity limit).
-TEST(StabilityLbm, DISABLED_LiveInletOverrideAboveLatticeLimitIsRefusedOrBounded) {
+// Was: accepted, then NumericalError; fixed: set_inlet_velocity checks each effect's
+// max_inlet_velocity_m_per_s (the LBM's expected_max_velocity).
+TEST(StabilityLbm, LiveInletOverrideAboveLatticeLimitIsRefusedOrBounded) {
   Scene s = parse_scene(above_expected_json(0.1));
   Simulation sim(s, place({{0.002, 0.004, 0.002}}));
   try {
