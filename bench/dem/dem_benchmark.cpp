@@ -38,7 +38,7 @@ long long builds(const dem::DemDriver& d) {
   return 0;
 }
 
-nlohmann::json timed(dem::DemDriver& d, long steps) {
+nlohmann::ordered_json timed(dem::DemDriver& d, long steps) {
   const long long b0 = builds(d);
   const auto t0 = std::chrono::steady_clock::now();
   d.run(steps);
@@ -53,7 +53,7 @@ std::string run_dem_benchmark(int threads, long steps) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   dem::DemDriver d(dem_peers_scene());
-  nlohmann::json out;
+  nlohmann::ordered_json out;
   out["threads"] = threads;
   out["steps"] = steps;
   out["particles"] = d.particles().size();

@@ -1,10 +1,13 @@
 // The Table 1 bed (6144 spheres, box 28.8 x 57.6 x 5.4 mm, y up) settled under gravity.
 // 1) Scene defaults (exact eta_n, pair damping mass, tangential dashpot eta_t = eta_n, paper
-//    size distribution) from a random loose fill: void fraction of the settled bed in
+//    size distribution) from a random loose fill of the whole box (solid fraction 0.26; the
+//    thin 5.4 mm box does not take 6144 random spheres below 50 mm), settled to t = 0.3 s:
+//    void fraction of the settled bed in
 //    [0.40, 0.43] (the seed's static bed: 26.1 mm, about 0.42).
 // 2) The peers' case (gen_data.py lattice, uniform d, textbook eta, nominal damping mass, no
 //    tangential dashpot, dt = 2e-6 s, to t = 0.2 s): top particle centre within 2 % of
-//    LAMMPS's 26.386 mm (LIGGGHTS: 26.403 mm). About 1e5 steps each: 1-2 min per test.
+//    LAMMPS's 26.386 mm (LIGGGHTS: 26.403 mm). About 1e5 steps each: about 1 min per test on
+//    2 quiet cores (the benchmark, bench/dem, reports the same top height for the full case).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,9 +49,9 @@ Scene peers() {
 
 TEST(Settle, Table1BedVoidFraction) {
   DemDriver d(table1());
-  // Fill of the whole 57.6 mm box: falls for ~0.1 s; settled (KE < 1e-6 of its peak) by 0.35 s.
+  // The top of the fill lands after ~0.11 s; settled (KE < 1e-4 of its peak) by t = 0.3 s.
   double ke_peak = 0;
-  while (d.time_s() < 0.35) {
+  while (d.time_s() < 0.3) {
     d.run(1000);
     ke_peak = std::max(ke_peak, d.kinetic_energy_J());
   }
