@@ -130,7 +130,8 @@ void ContactEffect::kernel(double dt) {
           continue;
         }
         const double dist = std::sqrt(r2);
-        const Vec3 nrm = d * (1.0 / dist);
+        // Coincident centres (|d| = 0): any normal will do; +x keeps the state finite.
+        const Vec3 nrm = dist > 0 ? d * (1.0 / dist) : Vec3{1, 0, 0};
         const double sm = PairMass ? psm[k] : sm_nom;
         const ContactResult res = contact_force<Fric, Rot, TDash>(
             c, nrm, cut - dist, ra, r[b], va - v[b], wa, Rot ? w[b] : zero, c.damp_n_per_sqrt_kg * sm,

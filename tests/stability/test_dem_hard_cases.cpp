@@ -178,10 +178,8 @@ TEST(StabilityDem, FastPairConservesMomentumAndDoesNotGainEnergy) {
 
 // Two particles with the same centre (100 % overlap): the contact normal is undefined.
 // Expected: handled (any normal; finite state) or refused when the particles are loaded.
-// Got: the contact kernel normalises d / |d| with |d| = 0 -> NaN force -> NumericalError from
-// the watchdog after the first step. BUG (core/dem/contact_effect.cpp, kernel: nrm = d / dist
-// with dist = 0); see docs/robustness.md. Enable when fixed.
-TEST(StabilityDem, DISABLED_CoincidentCentresStayFinite) {
+// Was: NaN from nrm = d / |d| with |d| = 0; fixed: the kernel takes +x as the normal then.
+TEST(StabilityDem, CoincidentCentresStayFinite) {
   Scene s = parse_scene(dem_scene({0.01, 0.01, 0.01}, 2, 0.9, 0.1, false));
   Simulation sim(s, place({{0.005, 0.005, 0.005}, {0.005, 0.005, 0.005}}));
   const double stored = 0.5 * kKn * kD * kD;
