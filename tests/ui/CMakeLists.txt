@@ -34,5 +34,15 @@ if(TARGET bedlab_qt AND XVFB_RUN)
              --particles 300 --play --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_screenshot.png --quit-after 3)
     set_tests_properties(gui.screenshot_and_quit PROPERTIES LABELS "ui;gui" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "screenshot: ")
+    # Replay: a real run written by bedlab-cli (fixture), opened in the GUI, snapshot shown and captured.
+    add_test(NAME gui.replay_fixture_run COMMAND $<TARGET_FILE:bedlab-cli> run
+             ${CMAKE_CURRENT_SOURCE_DIR}/../../resources/scenes/demo-settle.json --set run.duration_s=0.004
+             --set output.snapshot_every_s=0.001 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/replay_run)
+    set_tests_properties(gui.replay_fixture_run PROPERTIES FIXTURES_SETUP replay_run LABELS "ui;gui")
+    add_test(NAME gui.replay_saved_run COMMAND ${xvfb} $<TARGET_FILE:bedlab>
+             --open ${CMAKE_CURRENT_BINARY_DIR}/replay_run/snapshots.h5
+             --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_replay.png --quit-after 3)
+    set_tests_properties(gui.replay_saved_run PROPERTIES FIXTURES_REQUIRED replay_run LABELS "ui;gui" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "screenshot: ")
   endif()
 endif()
