@@ -1,9 +1,12 @@
 #include "engine/initial_state.h"
 
+#include <cmath>
+
 #include "common/errors.h"
 #include "dem/bed_metrics.h"
 #include "dem/packing.h"
 #include "io/hdf5_snapshots.h"
+#include "lbm/convection.h"
 
 namespace bedlab {
 
@@ -46,6 +49,18 @@ std::map<std::string, double> particle_diagnostics(const Scene& scene, const Par
   d["bed_height_m"] = bed.bed_height_m;
   d["bed_void_fraction"] = bed.bed_void_fraction;
   d["bed_top_centre_m"] = bed.top_centre_m;
+  if (scene.gas.model != "none") {
+    // Bubbles vs convection (the seed's Figure 3): v_y in the centre third of the thickness (z)
+    // against the front/rear thirds, particles within the bed only. Instantaneous here; the
+    // summary's time average over the window gives the convection index of the run.
+    lbm::ConvectionProfile c(scene.box_m.z, 3, 0.0, bed.bed_height_m);
+    c.add(p);
+    if (std::isfinite(c.convection_index())) {
+      d["convection_centre_vy_m_per_s"] = c.centre_vy();
+      d["convection_walls_vy_m_per_s"] = c.walls_vy();
+      d["convection_index_m_per_s"] = c.convection_index();
+    }
+  }
   return d;
 }
 

@@ -7,6 +7,7 @@
 
 #include "engine/simulation.h"
 #include "engine_test_util.h"
+#include "engine/initial_state.h"
 #include "io/hdf5_snapshots.h"
 
 using namespace bedlab;
@@ -121,4 +122,30 @@ TEST(Simulation, LiveInletVelocityOverrideIsCheckedAndApplied) {
   EXPECT_DOUBLE_EQ(sim.inlet_velocity_m_per_s(), 0.0);
 }
 
+}  // namespace
+
+namespace {
+// Convection diagnostics of gas runs: centre-third v_y minus the front/rear thirds' mean.
+// Particles rising at 0.02 m/s in the centre third and falling at 0.01 m/s at both walls give
+// centre 0.02, walls -0.01, index 0.03 m/s (exact: one sample, particle-weighted).
+TEST(ParticleDiagnostics, ConvectionIndexSeparatesCentreFromWalls) {
+  Json j = test::small_scene();
+  j["gas"] = {{"model", "cfd"}};
+  Scene s = parse_scene(j);  // box z = 3 mm: thirds [0, 1), [1, 2), [2, 3] mm
+  Particles p;
+  p.resize(3);
+  const double z[3] = {0.5e-3, 1.5e-3, 2.5e-3}, vy[3] = {-0.01, 0.02, -0.01};
+  for (int i = 0; i < 3; ++i) {
+    p.set_sphere(i, 0.001, 1000);
+    p.pos[i] = {0.003, 0.001, z[i]};
+    p.vel[i] = {0, vy[i], 0};
+    p.id[i] = i;
+  }
+  auto d = particle_diagnostics(s, p);
+  EXPECT_NEAR(d.at("convection_centre_vy_m_per_s"), 0.02, 1e-15);
+  EXPECT_NEAR(d.at("convection_walls_vy_m_per_s"), -0.01, 1e-15);
+  EXPECT_NEAR(d.at("convection_index_m_per_s"), 0.03, 1e-15);
+  j["gas"] = {{"model", "none"}};  // settling scenes do not pay for it
+  EXPECT_EQ(particle_diagnostics(parse_scene(j), p).count("convection_index_m_per_s"), 0u);
+}
 }  // namespace
