@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "dem/kernel_variant.h"
 #include "dem/parallel.h"
 #include "scene/scene.h"
 
@@ -13,18 +14,8 @@ ContactEffect::ContactEffect(const Scene& s, bool friction, bool rotation)
     : params_(make_contact_params(s)), friction_(friction), rotation_(rotation && friction) {
   const bool tdash = params_.eta_t > 0 && params_.kt > 0;
   const bool pair = !params_.nominal_mass;
-  // Pick the instantiation once: no friction / rotation / dashpot / mass code when off.
-#define BEDLAB_PICK(F, R, T, P) \
-  if (friction_ == F && rotation_ == R && tdash == T && pair == P) kernel_ = &ContactEffect::kernel<F, R, T, P>;
-  BEDLAB_PICK(false, false, false, false) BEDLAB_PICK(false, false, false, true)
-  BEDLAB_PICK(false, false, true, false) BEDLAB_PICK(false, false, true, true)
-  BEDLAB_PICK(true, false, false, false) BEDLAB_PICK(true, false, false, true)
-  BEDLAB_PICK(true, false, true, false) BEDLAB_PICK(true, false, true, true)
-  BEDLAB_PICK(true, true, false, false) BEDLAB_PICK(true, true, false, true)
-  BEDLAB_PICK(true, true, true, false) BEDLAB_PICK(true, true, true, true)
-#undef BEDLAB_PICK
-  const double skin = s.run.neighbour_skin_m > 0 ? s.run.neighbour_skin_m : 0.15 * s.particles.diameter_m;
-  nl_.configure(s.box_m, skin);
+  kernel_ = pick_kernel<ContactEffect>(friction_, rotation_, tdash, pair);
+  nl_.configure(s.box_m, neighbour_skin_m(s));
 }
 
 void ContactEffect::setup(World& w) { rebuild(w.particles, kernel_threads(static_cast<long>(w.particles.size()))); }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "dem/kernel_variant.h"
 #include "dem/parallel.h"
 #include "scene/scene.h"
 
@@ -13,18 +14,10 @@ WallEffect::WallEffect(const Scene& s, bool friction, bool rotation)
     : params_(make_contact_params(s)), friction_(friction), rotation_(rotation && friction), box_(s.box_m) {
   for (int f = 0; f < 6; ++f)
     if (s.walls.face[f] == "wall") faces_.push_back(f);
-  skin_ = s.run.neighbour_skin_m > 0 ? s.run.neighbour_skin_m : 0.15 * s.particles.diameter_m;
+  skin_ = neighbour_skin_m(s);
   const bool tdash = params_.eta_t > 0 && params_.kt > 0;
   const bool pair = !params_.nominal_mass;
-#define BEDLAB_PICK(F, R, T, P) \
-  if (friction_ == F && rotation_ == R && tdash == T && pair == P) kernel_ = &WallEffect::kernel<F, R, T, P>;
-  BEDLAB_PICK(false, false, false, false) BEDLAB_PICK(false, false, false, true)
-  BEDLAB_PICK(false, false, true, false) BEDLAB_PICK(false, false, true, true)
-  BEDLAB_PICK(true, false, false, false) BEDLAB_PICK(true, false, false, true)
-  BEDLAB_PICK(true, false, true, false) BEDLAB_PICK(true, false, true, true)
-  BEDLAB_PICK(true, true, false, false) BEDLAB_PICK(true, true, false, true)
-  BEDLAB_PICK(true, true, true, false) BEDLAB_PICK(true, true, true, true)
-#undef BEDLAB_PICK
+  kernel_ = pick_kernel<WallEffect>(friction_, rotation_, tdash, pair);
 }
 
 double WallEffect::max_stable_dt_s() const {
