@@ -49,6 +49,13 @@ TEST(Cli, BadInputExitsTwoNamingTheField) {
   r = cli("run " + scene + " --threads lots");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
+  r = cli("run " + scene + " --png-every 0.01 --png-size 10x10");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--png-size"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[64, 8192]"), std::string::npos) << r.output;
+  r = cli("resume " + (dir / "no_such_run").string());  // no checkpoint there
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("checkpoint.h5"), std::string::npos) << r.output;
   r = cli("render " + scene);  // a JSON file is not an HDF5 snapshot file
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(cli("run --help").status, 0);
