@@ -12,14 +12,17 @@ namespace bedlab::cli {
 
 namespace {
 const char* kHelp =
-    "usage: bedlab-cli bench dem [--threads N] [--steps N]\n"
+    "usage: bedlab-cli bench dem [--threads N] [--steps N]   (or: bedlab-cli bench lbm --help)\n"
     "Times the Table 1 bed (6144 particles, the peers' lattice and contact settings):\n"
     "phase 'settling' = the first N steps (default 20000) from the loose lattice, phase 'settled' =\n"
     "N steps after 0.2 s of untimed settling. Without --threads: 1 and 2 threads.\n"
     "Prints one JSON line per thread count: {\"threads\":T,\"settling\":{\"particle_steps_per_s\":..},\"settled\":{..}}\n";
 }
 
+int cmd_bench_lbm(const ArgList& argv);  // cmd_bench_lbm.cpp
+
 int cmd_bench(const ArgList& argv) {
+  if (!argv.empty() && argv[0] == "lbm") return cmd_bench_lbm(argv);
   Args a(argv, {"--threads", "--steps"}, {"--help"});
   if (a.has("--help")) { std::fputs(kHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1 || a.positional()[0] != "dem")

@@ -14,7 +14,7 @@ class GasSolverT final : public GasSolver {
   void advance(const std::vector<ParticleState>& parts, const Vec3& u_in, std::vector<Vec3>& force,
                std::vector<Vec3>& torque) override {
     lat_.set_inlet_velocity(u_in);
-    mapper_.map(lat_.spec(), parts, fraction_, nodes_);
+    map(parts);
     lat_.stream_collide();
     psm_collide(lat_, nodes_, parts, psm_, force, torque);
     lat_.finish_step();
@@ -25,7 +25,7 @@ class GasSolverT final : public GasSolver {
     // next() is fully rewritten by the following stream_collide(), so nothing the lattice will
     // read is touched.
     lat_.set_inlet_velocity(u_in);
-    mapper_.map(lat_.spec(), parts, fraction_, nodes_);
+    map(parts);
     psm_collide(lat_, nodes_, parts, psm_, force, torque);
   }
   Vec3 mean_velocity() const override {
@@ -45,8 +45,28 @@ class GasSolverT final : public GasSolver {
   Moments<double> macroscopic(int x, int y, int z) const override { return lat_.macroscopic(x, y, z); }
   const SolidNodes& solids() const override { return nodes_; }
   const LatticeSpec& spec() const override { return lat_.spec(); }
+  void export_state(std::vector<double>& g, long long& steps) const override {
+    lat_.export_state(g);
+    steps = lat_.steps_done();
+  }
+  void import_state(const std::vector<double>& g, long long steps) override { lat_.import_state(g, steps); }
+  void remap(const std::vector<ParticleState>& parts) override { map(parts); }
 
  private:
+  // The solid fractions depend only on the centres and radii: when none changed since the last
+  // map (frozen or fixed particles) the map is reused; the result is identical.
+  void map(const std::vector<ParticleState>& parts) {
+    bool same = mapped_ && parts.size() == last_.size();
+    for (std::size_t i = 0; same && i < parts.size(); ++i)
+      same = parts[i].x.x == last_[i].x.x && parts[i].x.y == last_[i].x.y && parts[i].x.z == last_[i].x.z &&
+             parts[i].r == last_[i].r;
+    if (same) return;
+    mapper_.map(lat_.spec(), parts, fraction_, nodes_);
+    last_ = parts;
+    mapped_ = true;
+  }
+  bool mapped_ = false;
+  std::vector<ParticleState> last_;
   Lattice<T> lat_;
   SolidMapOptions fraction_;
   PsmOptions psm_;

@@ -29,6 +29,11 @@ class GasSolver {
   virtual Moments<double> macroscopic(int x, int y, int z) const = 0;
   virtual const SolidNodes& solids() const = 0;
   virtual const LatticeSpec& spec() const = 0;
+  // Checkpoint: populations + step count out / in (bitwise); remap() rebuilds the solid nodes for
+  // `parts` without touching the lattice (after a restore, with the particles of the last step).
+  virtual void export_state(std::vector<double>& g, long long& steps) const = 0;
+  virtual void import_state(const std::vector<double>& g, long long steps) = 0;
+  virtual void remap(const std::vector<ParticleState>& parts) = 0;
 };
 
 std::unique_ptr<GasSolver> make_gas_solver(const LatticeSpec& spec, bool single_precision,

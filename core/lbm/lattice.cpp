@@ -312,6 +312,23 @@ double Lattice<T>::total_mass_deviation() const {
   return s;
 }
 
+template <class T>
+void Lattice<T>::export_state(std::vector<double>& g) const {
+  g.resize(std::size_t(Q) * ncell_);
+  for (int i = 0; i < Q; ++i)
+    for (std::size_t c = 0; c < ncell_; ++c) g[std::size_t(i) * ncell_ + c] = double(post(i)[c]);
+}
+
+template <class T>
+void Lattice<T>::import_state(const std::vector<double>& g, long long steps) {
+  if (g.size() != std::size_t(Q) * ncell_)
+    throw std::invalid_argument("lattice state holds " + std::to_string(g.size()) + " values, expected " +
+                                std::to_string(std::size_t(Q) * ncell_));
+  for (int i = 0; i < Q; ++i)
+    for (std::size_t c = 0; c < ncell_; ++c) cur_[std::size_t(i) * stride_ + c] = T(g[std::size_t(i) * ncell_ + c]);
+  steps_ = steps;
+}
+
 template class Lattice<float>;
 template class Lattice<double>;
 

@@ -94,6 +94,10 @@ class Lattice {
   const T* post(int i) const { return cur_ + std::size_t(i) * stride_; }
   T* next(int i) { return nxt_ + std::size_t(i) * stride_; }
   long long steps_done() const { return steps_; }
+  // Checkpoint: the post-collision populations g_i of every cell (i-major, Q * cells() values,
+  // exact for float and double) and the step count; import restores them bitwise.
+  void export_state(std::vector<double>& g) const;
+  void import_state(const std::vector<double>& g, long long steps);  // throws std::invalid_argument on a size mismatch
   // Non-temporal stores in the sweep (default on where compiled with AVX-512; results identical).
   void set_streaming_stores(bool on) { nt_stores_ = on; }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "common/errors.h"
@@ -116,6 +117,61 @@ class LbmEffect final : public Effect {
     w.diagnostics["solid_fraction"] = solid_fraction_;
     if (drag_K_) w.diagnostics["drag_K"] = *drag_K_;
     if (drag_K_) w.diagnostics["superficial_velocity_m_per_s"] = superficial_m_per_s_;
+  }
+
+  // Checkpoint (keys "gas:lbm/..."): populations, lattice step count, the phase of the coupling
+  // interval, the held SI forces/torques, the particles of the last LBM step (their solid map is
+  // rebuilt from them on load) and the diagnostics derived at that step.
+  void save_state(EffectState& st) override {
+    if (!solver_) return;
+    long long steps = 0;
+    solver_->export_state(st["gas:lbm/populations"], steps);
+    st["gas:lbm/counters"] = {double(steps), double(first_step_), solid_fraction_, drag_K_ ? 1.0 : 0.0,
+                              drag_K_.value_or(0.0), superficial_m_per_s_};
+    auto& hf = st["gas:lbm/held_force_torque"];
+    hf.clear();
+    for (std::size_t i = 0; i < held_f_.size(); ++i)
+      for (const Vec3* v : {&held_f_[i], &held_t_[i]}) hf.insert(hf.end(), {v->x, v->y, v->z});
+    auto& lp = st["gas:lbm/last_particles"];
+    lp.clear();
+    for (const ParticleState& p : parts_)
+      lp.insert(lp.end(), {p.x.x, p.x.y, p.x.z, p.v.x, p.v.y, p.v.z, p.w.x, p.w.y, p.w.z, p.r});
+  }
+
+  void load_state(const EffectState& st) override {
+    auto get = [&](const char* k) -> const std::vector<double>& {
+      auto it = st.find(k);
+      if (it == st.end()) throw InputError("checkpoint", std::string("has no \"") + k + "\" (written by gas:lbm)");
+      return it->second;
+    };
+    const auto& c = get("gas:lbm/counters");
+    const auto& hf = get("gas:lbm/held_force_torque");
+    const auto& lp = get("gas:lbm/last_particles");
+    if (c.size() != 6 || hf.size() % 6 != 0 || lp.size() % 10 != 0)
+      throw InputError("checkpoint", "gas:lbm state has the wrong layout (counters 6, forces 6 per particle, particles 10)");
+    try {
+      solver_->import_state(get("gas:lbm/populations"), (long long)c[0]);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("checkpoint", std::string("gas:lbm lattice does not match the scene: ") + e.what());
+    }
+    first_step_ = (long long)c[1];
+    solid_fraction_ = c[2];
+    drag_K_.reset();
+    if (c[3] != 0) drag_K_ = c[4];
+    superficial_m_per_s_ = c[5];
+    const std::size_t n = hf.size() / 6;
+    held_f_.resize(n);
+    held_t_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      held_f_[i] = {hf[6 * i], hf[6 * i + 1], hf[6 * i + 2]};
+      held_t_[i] = {hf[6 * i + 3], hf[6 * i + 4], hf[6 * i + 5]};
+    }
+    parts_.resize(lp.size() / 10);
+    for (std::size_t i = 0; i < parts_.size(); ++i) {
+      const double* q = &lp[10 * i];
+      parts_[i] = {{q[0], q[1], q[2]}, {q[3], q[4], q[5]}, {q[6], q[7], q[8]}, q[9]};
+    }
+    solver_->remap(parts_);
   }
 
   void fill_frame(Frame& fr) const override {

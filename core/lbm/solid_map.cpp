@@ -17,8 +17,12 @@ double SolidNodes::volume(int pid) const {
 }
 
 double cube_fraction(double dx, double dy, double dz, double r, const SolidMapOptions& opt) {
-  const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
   constexpr double kHalfDiag = 0.8660254037844386;  // sqrt(3)/2
+  const double d2 = dx * dx + dy * dy + dz * dz;
+  // Cubes entirely outside / inside first, without the square root (most of a bounding box).
+  if (d2 >= (r + kHalfDiag) * (r + kHalfDiag)) return 0;
+  if (r > kHalfDiag && d2 <= (r - kHalfDiag) * (r - kHalfDiag)) return 1;
+  const double d = std::sqrt(d2);
   if (d >= r + kHalfDiag) return 0;
   if (d <= r - kHalfDiag) return 1;
   if (opt.method == FractionMethod::ClosedForm) {

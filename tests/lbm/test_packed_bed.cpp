@@ -1,0 +1,89 @@
+// Frozen packed bed through the gas:lbm effect (SI in, SI out): the fluid force on the particles
+// over the cross-section against Ergun (1952) and against the Beetstra et al. (2007) law that the
+// CFD-DEM model reproduces within 3 % on the same bed (tests/cfd/test_packed_bed.cpp), below U_mf.
+// Bed: the CFD test's frozen FCC packing at void fraction 0.427 (d = 0.9 mm, Table 1 particles),
+// reduced to a 2 x 6 x 2 stack of FCC unit cells (96 spheres) with x/z periodic (a bulk bed, no
+// side walls), Zou-He inlet below / outlet above, and the FCC cell a = 1.540 d spanning a whole
+// number of lattice nodes (N = 6.49 cells per diameter, a = 10 nodes).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "lbm/lbm_effect.h"
+#include "scene/scene.h"
+
+using namespace bedlab;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846, kD = 0.9e-3, kRho = 1.14, kMu = 1.8e-5;
+
+double ergun_dpdl(double eps, double U) {  // Ergun (1952), Pa/m
+  const double phi = 1 - eps;
+  return 150 * kMu * phi * phi * U / (eps * eps * eps * kD * kD) + 1.75 * phi * kRho * U * U / (eps * eps * eps * kD);
+}
+// Beetstra, van der Hoef & Kuipers (2007) eq. 11, uniform-bed gradient n F_d / eps (Pa/m).
+double beetstra_dpdl(double eps, double U) {
+  const double phi = 1 - eps, re = kRho * U * kD / kMu, vp = kPi * kD * kD * kD / 6;
+  const double F = 10 * phi / (eps * eps) + eps * eps * (1 + 1.5 * std::sqrt(phi)) +
+                   0.413 * re / (24 * eps * eps) * (1 / eps + 3 * phi * eps + 8.4 * std::pow(re, -0.343)) /
+                       (1 + std::pow(10, 3 * phi) * std::pow(re, -(1 + 4 * phi) / 2));
+  return phi / vp * 3 * kPi * kMu * kD * U * F / eps;
+}
+}  // namespace
+
+TEST(LbmPackedBed, FrozenFccBedForceMatchesErgunAndBeetstra) {
+  const double eps = 0.427, a = std::cbrt(4 * kPi * kD * kD * kD / 6 / (1 - eps));  // 4 spheres per a^3
+  const int cx = 2, cy = 6, cz = 2, below = 2, above = 3;
+  Scene sc;
+  sc.particles.diameter_m = kD;
+  sc.gas.density_kg_per_m3 = kRho;
+  sc.gas.viscosity_Pa_s = kMu;
+  sc.box_m = {cx * a, (below + cy + above) * a, cz * a};
+  sc.walls.face = {"open", "open", "wall", "wall", "open", "open"};
+  sc.gas.model = "lbm";
+  const double N = 10 * kD / a;
+  sc.gas.lbm = Json{{"cells_per_diameter", N}, {"expected_max_velocity_m_per_s", 0.6}, {"coupling_interval", 1}};
+  const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  Particles P;
+  P.resize(4 * cx * cy * cz);
+  std::size_t k = 0;
+  for (int j = 0; j < cy; ++j)
+    for (int kz = 0; kz < cz; ++kz)
+      for (int i = 0; i < cx; ++i)
+        for (const auto& b : basis) {
+          P.pos[k] = {(i + b[0] + 0.25) * a, (below + j + b[1] + 0.25) * a, (kz + b[2] + 0.25) * a};
+          P.set_sphere(k, kD, 1000);
+          P.inv_mass[k] = P.inv_inertia[k] = 0;
+          P.id[k] = std::int64_t(k);
+          ++k;
+        }
+  const double H = cy * a;  // bed height: whole FCC cells, so the bed's void fraction is exactly eps
+  std::printf("FCC bed: a = %.4f mm (%.2f d), N = %.3f cells/d, %zu spheres, H = %.2f mm, eps = %.3f\n", a * 1e3,
+              a / kD, N, P.size(), H * 1e3, eps);
+  std::printf("  U [m/s]  F/A [Pa]  Ergun [Pa]  /Ergun   Beetstra [Pa]  /Beetstra  LBM steps\n");
+  for (double U : {0.05, 0.1, 0.2}) {
+    auto eff = lbm::gas_entry().make(sc, {});
+    World w{sc, P};
+    w.dt_s = eff->max_stable_dt_s();
+    w.inlet_velocity_m_per_s = U;
+    eff->setup(w);
+    double dp = 0, last = 0;
+    long long s = 0;
+    for (; s < 20000; ++s) {
+      w.step = s;
+      for (auto& f : P.force) f = {};
+      for (auto& t : P.torque) t = {};
+      eff->add_forces(w);
+      if (s % 200 == 199) {
+        dp = w.diagnostics.at("pressure_drop_Pa");
+        if (s > 1000 && std::abs(dp - last) < 1e-4 * std::abs(dp)) break;
+        last = dp;
+      }
+    }
+    const double erg = ergun_dpdl(eps, U) * H, bee = beetstra_dpdl(eps, U) * H;
+    std::printf("  %5.2f  %9.3f  %9.3f  %7.3f  %9.3f      %7.3f    %lld\n", U, dp, erg, dp / erg, bee, dp / bee, s + 1);
+    EXPECT_NEAR(dp / erg, 1, 0.15) << "U = " << U;
+    EXPECT_NEAR(dp / bee, 1, 0.15) << "U = " << U;
+  }
+}
