@@ -181,6 +181,60 @@ void CfdGasEffect::add_forces(World& w) {
   ++calls_;
 }
 
+void CfdGasEffect::save_state(EffectState& st) {
+  for (int a = 0; a < 3; ++a) st["gas:cfd/velocity_" + std::to_string(a)] = state_.vel[a];
+  st["gas:cfd/pressure"] = state_.p;
+  st["gas:cfd/void_fraction"] = state_.eps;
+  auto& hf = st["gas:cfd/held_forces"];
+  hf.clear();
+  for (const Vec3& f : forces_) hf.insert(hf.end(), {f.x, f.y, f.z});
+  st["gas:cfd/counters"] = {double(calls_),
+                            double(substeps_),
+                            double(clamped_),
+                            double(report_.iterations),
+                            report_.converged ? 1.0 : 0.0,
+                            report_.residual_predicted,
+                            report_.residual_corrected,
+                            sums_.drag.x, sums_.drag.y, sums_.drag.z,
+                            sums_.pressure.x, sums_.pressure.y, sums_.pressure.z,
+                            sums_.buoyancy.x, sums_.buoyancy.y, sums_.buoyancy.z,
+                            sums_.solid_volume, double(sums_.coupled),
+                            state_.inlet_superficial_m_per_s};
+}
+
+void CfdGasEffect::load_state(const EffectState& st) {
+  auto get = [&](const std::string& k, std::size_t size) -> const std::vector<double>& {
+    auto it = st.find(k);
+    if (it == st.end()) throw InputError("checkpoint", "has no \"" + k + "\" (written by gas:cfd)");
+    if (size && it->second.size() != size)
+      throw InputError("checkpoint", "\"" + k + "\" has " + std::to_string(it->second.size()) + " values, the scene's grid needs " +
+                                         std::to_string(size));
+    return it->second;
+  };
+  for (int a = 0; a < 3; ++a) state_.vel[a] = get("gas:cfd/velocity_" + std::to_string(a), grid_.faces(a));
+  state_.p = get("gas:cfd/pressure", grid_.cells());
+  state_.eps = get("gas:cfd/void_fraction", grid_.cells());
+  state_.eps_old = state_.eps;
+  const auto& hf = get("gas:cfd/held_forces", 3 * forces_.size());
+  for (std::size_t i = 0; i < forces_.size(); ++i) forces_[i] = Vec3{hf[3 * i], hf[3 * i + 1], hf[3 * i + 2]};
+  const auto& c = get("gas:cfd/counters", 19);
+  if (static_cast<int>(c[1]) != substeps_)
+    throw InputError("checkpoint", "gas:cfd was saved with " + std::to_string(static_cast<int>(c[1])) +
+                                       " DEM sub-steps per fluid step, this scene gives " + std::to_string(substeps_));
+  calls_ = static_cast<long long>(c[0]);
+  clamped_ = static_cast<int>(c[2]);
+  report_.iterations = static_cast<int>(c[3]);
+  report_.converged = c[4] != 0;
+  report_.residual_predicted = c[5];
+  report_.residual_corrected = c[6];
+  sums_.drag = Vec3{c[7], c[8], c[9]};
+  sums_.pressure = Vec3{c[10], c[11], c[12]};
+  sums_.buoyancy = Vec3{c[13], c[14], c[15]};
+  sums_.solid_volume = c[16];
+  sums_.coupled = static_cast<int>(c[17]);
+  state_.inlet_superficial_m_per_s = c[18];
+}
+
 double CfdGasEffect::pressure_drop_Pa() const {
   const Grid& g = grid_;
   double sum = 0;

@@ -46,6 +46,11 @@ class CfdGasEffect : public Effect {
   void fill_frame(Frame& f) const override;
   // With gas.cfd.fluid_dt_s set, the DEM step must not exceed it.
   double max_stable_dt_s() const override;
+  // Checkpoint (keys "gas:cfd/..."): face velocities, cell pressure, the void fraction of the
+  // last fluid step (next step's eps_old), the held particle forces, the coupling-interval
+  // phase and the last step's diagnostics; a resumed run continues bitwise.
+  void save_state(EffectState& st) override;
+  void load_state(const EffectState& st) override;
 
   const GasState& state() const { return state_; }
   const CfdParams& params() const { return params_; }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "engine/bubble_metric.h"
 #include "dem/bed_metrics.h"
 #include "dem/packing.h"
 #include "io/hdf5_snapshots.h"
@@ -49,6 +50,10 @@ std::map<std::string, double> particle_diagnostics(const Scene& scene, const Par
   d["bed_height_m"] = bed.bed_height_m;
   d["bed_void_fraction"] = bed.bed_void_fraction;
   d["bed_top_centre_m"] = bed.top_centre_m;
+  // Void layers spanning the thickness under the bed surface (engine/bubble_metric.h).
+  BubbleMetric bub = bubble_metric(p, scene.box_m, scene.particles.diameter_m, bed.bed_height_m);
+  d["bubble_present"] = bub.present ? 1.0 : 0.0;
+  d["bubble_area_fraction"] = bub.area_fraction;
   if (scene.gas.model != "none") {
     // Bubbles vs convection (the seed's Figure 3): v_y in the centre third of the thickness (z)
     // against the front/rear thirds, particles within the bed only. Instantaneous here; the

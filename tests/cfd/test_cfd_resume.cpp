@@ -1,0 +1,80 @@
+// Checkpoint/resume of the CFD gas (CfdGasEffect::save_state/load_state): a run that saves its
+// state at step N1 (not a multiple of the DEM sub-steps, so the held forces and the
+// coupling phase matter) and goes on for N2 steps must equal, bit for bit, a new Simulation
+// restored from that state and stepped N2 times. Independent reference: the uninterrupted run
+// itself (exact equality, tolerance 0). Friction is off so the DEM has no tangential contact
+// history (that part belongs to the DEM checkpoint); the gas is fluidising the bed (U = 0.45).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "engine/simulation.h"
+#include "scene/scene.h"
+
+namespace bedlab {
+namespace {
+
+Json small_bed() {
+  return Json{{"version", 1},
+              {"name", "cfd-resume"},
+              {"domain", {{"size_m", {0.0144, 0.0288, 0.0054}}}},
+              {"walls", {{"y_min", "wall"}, {"y_max", "wall"}}},
+              {"particles",
+               {{"count", 400},
+                {"diameter_m", 0.0009},
+                {"density_kg_per_m3", 1000},
+                {"size_distribution", {{"kind", "paper"}, {"min_factor", 0.95}, {"max_factor", 1.05}}},
+                {"material", {{"kn_N_per_m", 100}, {"kt_N_per_m", 50}, {"restitution", 0.9}, {"friction", 0.1}}}}},
+              {"packing", {{"kind", "random_fill"}, {"seed", 5}, {"fill_height_m", 0.012}}},
+              {"effects", {{"friction", false}, {"rotation", false}}},
+              {"gas",
+               {{"model", "cfd"},
+                {"drag", "beetstra"},
+                {"inlet", {{"kind", "constant"}, {"velocity_m_per_s", 0.45}}},
+                {"cfd", {{"dem_substeps", 7}}}}},
+              {"run", {{"duration_s", 1.0}, {"dt_fraction_of_collision_time", 0.05}}}};
+}
+
+bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+TEST(CfdResume, RestoredGasContinuesBitwise) {
+  const int n1 = 1003, n2 = 1500;  // 1003 = 143 * 7 + 2: saved in the middle of a fluid step
+  Simulation a(parse_scene(small_bed()));
+  for (int n = 0; n < n1; ++n) a.step();
+  const Particles saved = a.particles();
+  const double t = a.time_s();
+  const long long step = a.step_count();
+  const EffectState state = a.save_state();
+  ASSERT_TRUE(state.count("gas:cfd/held_forces"));
+  for (int n = 0; n < n2; ++n) a.step();
+
+  Simulation b(parse_scene(small_bed()));
+  b.restore_checkpoint(saved, t, step, state);
+  for (int n = 0; n < n2; ++n) b.step();
+
+  EXPECT_EQ(a.step_count(), b.step_count());
+  EXPECT_TRUE(same_bits(a.particles().pos, b.particles().pos));
+  EXPECT_TRUE(same_bits(a.particles().vel, b.particles().vel));
+  const auto& da = a.diagnostics();
+  const auto& db = b.diagnostics();
+  for (const char* k : {"pressure_drop_Pa", "fluid_force_per_area_Pa", "mean_void_fraction"})
+    EXPECT_EQ(da.at(k), db.at(k)) << k;
+  // The run did something: the bed moved under the gas.
+  double vmax = 0;
+  for (const Vec3& v : a.particles().vel) vmax = std::max(vmax, std::abs(v.y));
+  EXPECT_GT(vmax, 1e-3);
+}
+
+TEST(CfdResume, CheckpointOfAnotherGridIsRefused) {
+  Simulation a(parse_scene(small_bed()));
+  a.step();
+  EffectState state = a.save_state();
+  state["gas:cfd/pressure"].push_back(0.0);
+  Simulation b(parse_scene(small_bed()));
+  EXPECT_THROW(b.restore_checkpoint(a.particles(), a.time_s(), a.step_count(), state), InputError);
+}
+
+}  // namespace
+}  // namespace bedlab
