@@ -18,6 +18,7 @@ const char* kUsage =
     "  scene explain SCENE    list the effects built for the scene, why, and their cost per step\n"
     "  bench dem [--threads N] [--steps N]   DEM particle-steps/s on the Table 1 bed\n"
     "  render FILE.h5 [--time T] [--out PNG] render a saved snapshot headless\n"
+    "  study accuracy [--quick] [--out DIR]  error vs wall time of every accuracy knob\n"
     "Each command takes --help.\n";
 }
 
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     if (cmd == "scene") return cli::cmd_scene(rest);
     if (cmd == "bench") return cli::cmd_bench(rest);
     if (cmd == "render") return cli::cmd_render(rest);
+    if (cmd == "study") return cli::cmd_study(rest);
     std::fprintf(stderr, "bedlab-cli: unknown command \"%s\"\n%s", cmd.c_str(), kUsage);
     return kExitBadInput;
   } catch (const InputError& e) {

@@ -1,0 +1,161 @@
+// LBM-DEM accuracy knobs: cells per diameter, float vs double, BGK vs TRT, solid-fraction method
+// and sampling depth, coupling interval (DEM steps per LBM step).
+// Reference problems (independent numbers):
+//  - periodic simple-cubic array (one fixed sphere in a periodic cube, body-force driven, Stokes
+//    regime, the periodic-array scene): K = F / (6 pi mu a U) vs Zick & Homsy (1982) through the
+//    Sangani & Acrivos (1982) series  K = 1 / (1 - 1.7601 c + c^3 - 1.5593 c^6 + 3.9799 c^8
+//    - 3.0734 c^10), c = phi^(1/3) (matches Zick & Homsy's table to 0.1 % at phi = 0.125);
+//  - frozen packed bed (FCC, eps = 0.427, 96 spheres, periodic sides, inlet U = 0.05 m/s): particle
+//    force / area vs Ergun (1952) dP over the bed. (A simple-cubic bed of touching spheres was tried
+//    first: its straight open channels gave 8-23 % of Ergun at N = 4-8, so it is not used.)
+#include <chrono>
+#include <cmath>
+
+#include "common/ergun.h"
+#include "engine/simulation.h"
+#include "scene/scene.h"
+#include "study_types.h"
+
+namespace bedlab::cli::study {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846, kD = 0.9e-3, kMu = 1.8e-5, kRhoG = 1.14;
+
+double sangani_acrivos_K(double phi) {
+  const double c = std::cbrt(phi);
+  return 1 / (1 - 1.7601 * c + phi - 1.5593 * phi * phi + 3.9799 * std::pow(c, 8) - 3.0734 * std::pow(c, 10));
+}
+
+Json base_scene(const std::string& name, Vec3 box, bool periodic_y, Json lbm, int count) {
+  const char* side = "periodic";
+  Json walls = {{"x_min", side}, {"x_max", side}, {"z_min", side}, {"z_max", side},
+                {"y_min", periodic_y ? "periodic" : "wall"}, {"y_max", periodic_y ? "periodic" : "open"}};
+  return {{"version", 1},
+          {"name", name},
+          {"domain", {{"size_m", {box.x, box.y, box.z}}}},
+          {"walls", walls},
+          {"gravity_m_per_s2", {0, 0, 0}},
+          {"particles", {{"count", count}, {"diameter_m", kD}, {"density_kg_per_m3", 1000},
+                         {"size_distribution", {{"kind", "mono"}}}}},
+          {"effects", {{"gravity", false}, {"contacts", false}, {"friction", false}, {"rotation", false},
+                       {"walls", false}, {"dem", false}}},
+          {"gas", {{"model", "lbm"}, {"density_kg_per_m3", kRhoG}, {"viscosity_Pa_s", kMu},
+                   {"inlet", {{"kind", "constant"}, {"velocity_m_per_s", periodic_y ? 0.0 : 0.02}}}, {"lbm", lbm}}},
+          {"run", {{"duration_s", 1.0}, {"dt_s", 8e-6}}},
+          {"output", {{"hdf5", false}}}};
+}
+
+Particles frozen(const std::vector<Vec3>& at) {
+  Particles p;
+  p.resize(at.size());
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    p.set_sphere(i, kD, 1000);
+    p.id[i] = static_cast<std::int64_t>(i);
+    p.pos[i] = at[i];
+  }
+  return p;
+}
+
+// Steps until `key` changes by less than `tol` (relative) over `every_s` of simulated time.
+double run_to_steady(Simulation& sim, const std::string& key, double every_s, double tol, double min_s, double max_s) {
+  double last = 0, now = 0;
+  for (double t = every_s; t <= max_s + 1e-12; t += every_s) {
+    sim.advance_to(t);
+    now = sim.diagnostics().at(key);
+    if (t >= min_s && std::abs(now - last) <= tol * std::abs(now)) break;
+    last = now;
+  }
+  return now;
+}
+
+struct DragCase {
+  std::string knob, setting;
+  double value;
+  double N;
+  Json extra;  // added to gas.lbm
+};
+
+Point drag_point(const DragCase& c, const Options& o, std::vector<Point>& out) {
+  using clock = std::chrono::steady_clock;
+  const int n = static_cast<int>(std::lround(1.625 * c.N));  // phi ~ 0.12 as the shipped scene
+  const double L = n * kD / c.N, phi = kPi / 6 * std::pow(c.N / n, 3);
+  Json lbm = {{"cells_per_diameter", c.N}, {"expected_max_velocity_m_per_s", 0.3}, {"body_force_Pa_per_m", {0.2, 0, 0}}};
+  for (auto& [k, v] : c.extra.items()) lbm[k] = v;
+  Scene sc = parse_scene(base_scene("study-periodic-array", {L, L, L}, true, lbm, 1));
+  auto t0 = clock::now();
+  Simulation sim(sc, frozen({{L / 2, L / 2, L / 2}}));
+  const double K = run_to_steady(sim, "drag_K", 1e-3, 2e-4, 5e-3, 0.12);
+  Point p{"LBM-DEM", "periodic SC array, phi " + std::to_string(phi).substr(0, 5), c.knob, c.setting, c.value,
+          "drag K vs Zick & Homsy", K, sangani_acrivos_K(phi)};
+  p.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
+  p.steps = sim.step_count();
+  p.sim_time_s = sim.time_s();
+  p.note = std::to_string(n) + "^3 nodes, " + std::to_string(int(sim.diagnostics().at("lbm_dem_steps_per_lbm_step"))) +
+           " DEM steps per LBM step, tau " + std::to_string(sim.diagnostics().at("lbm_tau")).substr(0, 6);
+  finish_point(p, o, out);
+  return p;
+}
+
+// Frozen FCC bed at eps = 0.427 (the CFD packed-bed test's packing, as tests/lbm/test_packed_bed):
+// 2 x 6 x 2 FCC cells of edge a = 1.540 d (96 spheres), 2 cells of gas below and 3 above, x/z
+// periodic. a spans m whole lattice nodes, so N = m d / a.
+void bed_point(int m, const Options& o, std::vector<Point>& out) {
+  using clock = std::chrono::steady_clock;
+  const double eps = 0.427, a = std::cbrt(4 * kPi * kD * kD * kD / 6 / (1 - eps)), U = 0.05;
+  const int cx = 2, cy = 6, cz = 2, below = 2, above = 3;
+  const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  std::vector<Vec3> at;
+  for (int j = 0; j < cy; ++j)
+    for (int k = 0; k < cz; ++k)
+      for (int i = 0; i < cx; ++i)
+        for (const auto& b : basis)
+          at.push_back({(i + b[0] + 0.25) * a, (below + j + b[1] + 0.25) * a, (k + b[2] + 0.25) * a});
+  const double N = m * kD / a;
+  Json lbm = {{"cells_per_diameter", N}};
+  Json j = base_scene("study-lbm-packed-bed", {cx * a, (below + cy + above) * a, cz * a}, false, lbm, int(at.size()));
+  j["gas"]["inlet"]["velocity_m_per_s"] = U;
+  Scene sc = parse_scene(j);
+  auto t0 = clock::now();
+  Simulation sim(sc, frozen(at));
+  const double dp = run_to_steady(sim, "pressure_drop_Pa", 5e-3, 1e-3, 0.05, 0.5);
+  char setting[16];
+  std::snprintf(setting, sizeof setting, "%.3g", N);
+  Point p{"LBM-DEM", "frozen FCC bed, eps 0.427, U 0.05 m/s", "cells per diameter", setting, N,
+          "bed force/area vs Ergun", dp, cy * a * ergun_pressure_gradient_Pa_per_m(U, eps, kD, kMu, kRhoG)};
+  p.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
+  p.steps = sim.step_count();
+  p.sim_time_s = sim.time_s();
+  p.note = "FCC cell = " + std::to_string(m) + " nodes, tau " + std::to_string(sim.diagnostics().at("lbm_tau")).substr(0, 6);
+  finish_point(p, o, out);
+}
+
+}  // namespace
+
+std::vector<Point> run_lbm(const Options& o) {
+  std::vector<Point> out;
+  std::vector<double> Ns = o.quick ? std::vector<double>{4, 8} : std::vector<double>{4, 6, 8, 12, 16};
+  for (double N : Ns) {
+    char s[16];
+    std::snprintf(s, sizeof s, "%g", N);
+    drag_point({"cells per diameter", s, N, N, Json::object()}, o, out);
+  }
+  const double N0 = 8;  // the other knobs around N = 8
+  drag_point({"precision", "float", 1, N0, {{"precision", "float"}}}, o, out);
+  drag_point({"precision", "double", 2, N0, {{"precision", "double"}}}, o, out);
+  drag_point({"collision", "bgk", 1, N0, {{"collision", "bgk"}}}, o, out);
+  drag_point({"collision", "trt", 2, N0, {{"collision", "trt"}}}, o, out);
+  drag_point({"solid fraction", "closed_form", 0, N0, {{"solid_fraction", "closed_form"}}}, o, out);
+  std::vector<int> depths = o.quick ? std::vector<int>{2, 4} : std::vector<int>{2, 4, 8};
+  for (int s : depths)
+    drag_point({"solid fraction", "sampling " + std::to_string(s), double(s), N0,
+                {{"solid_fraction", "sampling"}, {"sampling_depth", s}}}, o, out);
+  std::vector<int> intervals = o.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 2, 4, 8};
+  for (int k : intervals)
+    drag_point({"coupling interval", std::to_string(k), double(k), N0,
+                {{"coupling_interval", k}, {"max_lattice_velocity", 0.3}}}, o, out);
+  std::vector<int> bed_nodes = o.quick ? std::vector<int>{6, 10} : std::vector<int>{6, 8, 10, 12, 16, 20};
+  for (int m : bed_nodes) bed_point(m, o, out);  // N = 3.9 ... 13 cells per diameter
+  return out;
+}
+
+}  // namespace bedlab::cli::study

@@ -1,0 +1,12 @@
+# `bedlab-cli study accuracy --quick` through the real binary, the quality presets, and the
+# built-effect list of every shipped scene as `scene explain` prints it.
+add_executable(test_study test_study_cli.cpp test_presets.cpp test_scene_effects.cpp)
+target_link_libraries(test_study PRIVATE bedlab_core GTest::gtest_main)
+target_include_directories(test_study PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+target_compile_definitions(test_study PRIVATE BEDLAB_CLI="$<TARGET_FILE:bedlab-cli>"
+                           BEDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
+if(TARGET bedlab_headless)
+  target_compile_definitions(test_study PRIVATE BEDLAB_HAVE_HEADLESS=1)
+endif()
+add_dependencies(test_study bedlab-cli)
+gtest_discover_tests(test_study PROPERTIES LABELS "study" TIMEOUT 900)
