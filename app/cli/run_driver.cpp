@@ -21,27 +21,38 @@ namespace bedlab::cli {
 namespace {
 namespace fs = std::filesystem;
 
-// Rows of an earlier timeseries.csv up to time t (resume), as samples.
-std::vector<Sample> read_samples_until(const fs::path& csv, double t_max) {
-  std::vector<Sample> out;
-  std::ifstream in(csv);
+// What a resumed run keeps of an earlier timeseries.csv: its header, the rows up to the
+// checkpoint time and the byte length of header + those rows (the file is cut there and
+// appended to, so rows written after the checkpoint by the killed run are neither lost before
+// it nor duplicated after it).
+struct KeptRows {
+  std::vector<std::string> columns;  // empty: no usable file
+  std::vector<Sample> samples;
+  std::uintmax_t bytes = 0;
+};
+
+KeptRows read_rows_until(const fs::path& csv, double t_max) {
+  KeptRows out;
+  std::ifstream in(csv, std::ios::binary);
   std::string line;
-  if (!std::getline(in, line)) return out;
-  std::vector<std::string> cols;
+  if (!std::getline(in, line) || in.eof()) return out;  // no complete header line
   std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
+  for (std::string c; std::getline(hs, c, ',');) out.columns.push_back(c);
+  out.bytes = static_cast<std::uintmax_t>(in.tellg());
   while (std::getline(in, line)) {
+    if (in.eof()) break;  // no line break: a row torn by the kill
     std::stringstream rs(line);
     Sample s;
     std::size_t k = 0;
-    for (std::string v; std::getline(rs, v, ',') && k < cols.size(); ++k) {
+    for (std::string v; std::getline(rs, v, ',') && k < out.columns.size(); ++k) {
       double x = std::strtod(v.c_str(), nullptr);
-      if (cols[k] == "time_s") s.time_s = x;
-      else if (cols[k] == "inlet_velocity_m_per_s") s.inlet_velocity_m_per_s = x;
-      else if (!std::isnan(x)) s.values[cols[k]] = x;
+      if (out.columns[k] == "time_s") s.time_s = x;
+      else if (out.columns[k] == "inlet_velocity_m_per_s") s.inlet_velocity_m_per_s = x;
+      else if (!std::isnan(x)) s.values[out.columns[k]] = x;
     }
-    if (k != cols.size() || s.time_s > t_max + 1e-12) break;  // a torn last row or past the checkpoint
-    out.push_back(std::move(s));
+    if (k != out.columns.size() || s.time_s > t_max) break;  // a torn row or past the checkpoint
+    out.samples.push_back(std::move(s));
+    out.bytes = static_cast<std::uintmax_t>(in.tellg());
   }
   return out;
 }
@@ -72,9 +83,17 @@ int drive(Simulation& sim, const DriveOptions& o) {
     }
     csv->row(row);
   };
-  if (o.resumed)
-    for (auto& s : read_samples_until(o.out / "timeseries.csv", sim.time_s())) rec.add(std::move(s));
-  for (const auto& s : rec.samples()) csv_row(s);  // rewrite the kept rows, then stream on
+  if (o.resumed) {
+    const fs::path path = o.out / "timeseries.csv";
+    KeptRows kept = read_rows_until(path, sim.time_s() + eps);
+    for (auto& s : kept.samples) rec.add(std::move(s));
+    if (!kept.columns.empty()) {  // cut after the last kept row and stream on from there
+      fs::resize_file(path, kept.bytes);
+      csv = std::make_unique<CsvWriter>(path.string(), kept.columns, CsvWriter::Append{});
+    }
+  }
+  if (!csv)
+    for (const auto& s : rec.samples()) csv_row(s);
 
   Json meta = {{"dt_s", dt}, {"threads", omp_get_max_threads()}};
   std::unique_ptr<SnapshotWriter> h5;
@@ -83,6 +102,7 @@ int drive(Simulation& sim, const DriveOptions& o) {
     opt.append = o.resumed;
     opt.drop_after_time_s = sim.time_s() + eps;
     h5 = std::make_unique<SnapshotWriter>((o.out / "snapshots.h5").string(), scene.source, meta, opt);
+    if (!h5->note().empty()) std::fprintf(stderr, "bedlab-cli: resume: %s\n", h5->note().c_str());
   }
   std::unique_ptr<PngOutput> pngs;
   if (o.png_every_s > 0) pngs = std::make_unique<PngOutput>(o.out / "png", o.png);

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "common/errors.h"
+
 #include "dem/kernel_variant.h"
 #include "dem/parallel.h"
 #include "scene/scene.h"
@@ -18,11 +20,18 @@ ContactEffect::ContactEffect(const Scene& s, bool friction, bool rotation)
   nl_.configure(s.box_m, neighbour_skin_m(s));
 }
 
-void ContactEffect::setup(World& w) { rebuild(w.particles, kernel_threads(static_cast<long>(w.particles.size()))); }
+void ContactEffect::setup(World& w) {
+  restore_pending_ = false;  // a new state: whatever load_state() held is stale
+  rebuild(w.particles, kernel_threads(static_cast<long>(w.particles.size())));
+}
 
 void ContactEffect::rebuild(const Particles& p, int threads) {
-  threads_ = threads;
   nl_.build(p, threads);
+  setup_buffers(p, threads);
+}
+
+void ContactEffect::setup_buffers(const Particles& p, int threads) {
+  threads_ = threads;
   const std::size_t n = nl_.size();
   rs_.resize(n);
   ims_.resize(n);
@@ -57,9 +66,47 @@ void ContactEffect::rebuild(const Particles& p, int threads) {
   }
 }
 
+namespace {
+std::vector<double> flatten(const std::vector<Vec3>& x) {
+  std::vector<double> out(3 * x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (int c = 0; c < 3; ++c) out[3 * i + c] = x[i][c];
+  return out;
+}
+}  // namespace
+
+void ContactEffect::save_state(EffectState& s) {
+  if (restore_pending_) {  // saved again before any step: what was loaded is still the state
+    s["contacts/build_positions"] = flatten(restore_pos_);
+    s["contacts/history"] = restore_history_;
+    return;
+  }
+  s["contacts/build_positions"] = flatten(nl_.build_positions());
+  s["contacts/history"] = nl_.history_records();
+}
+
+void ContactEffect::load_state(const EffectState& s) {
+  auto pos = s.find("contacts/build_positions"), hist = s.find("contacts/history");
+  if (pos == s.end() || hist == s.end()) return;  // an older checkpoint: list from the current positions, no history
+  if (pos->second.size() % 3 != 0)
+    throw NumericalError("contacts/build_positions holds " + std::to_string(pos->second.size()) + " values, not n x 3");
+  restore_pos_.resize(pos->second.size() / 3);
+  for (std::size_t i = 0; i < restore_pos_.size(); ++i)
+    restore_pos_[i] = {pos->second[3 * i], pos->second[3 * i + 1], pos->second[3 * i + 2]};
+  restore_history_ = hist->second;
+  restore_pending_ = true;
+}
+
 void ContactEffect::add_forces(World& w) {
   Particles& p = w.particles;
   const int threads = kernel_threads(static_cast<long>(p.size()));
+  if (restore_pending_) {  // the list the checkpointed run had, with its contact history
+    restore_pending_ = false;
+    nl_.restore(p, restore_pos_, restore_history_, threads);
+    setup_buffers(p, threads);
+    restore_pos_.clear();
+    restore_history_.clear();
+  }
   if (threads != threads_ || nl_.needs_rebuild(p)) rebuild(p, threads);
   const long n = static_cast<long>(nl_.size());
   const int* perm = nl_.perm.data();

@@ -18,6 +18,12 @@ class ContactEffect : public Effect {
   void add_forces(World& w) override;
   // Collision time of the lightest pair / 5 (see ContactParams::max_stable_dt_s).
   double max_stable_dt_s() const override { return params_.max_stable_dt_s(); }
+  // Checkpoint: "contacts/build_positions" (the positions the neighbour list was built at, n x 3)
+  // and "contacts/history" (NeighborList::history_records()). A resumed run rebuilds the very
+  // same list (pairs, order, thread chunks, rebuild schedule) before its first step, so it sums
+  // the same pairs in the same order as the run that went on (bitwise, fixed thread count).
+  void save_state(EffectState& s) override;
+  void load_state(const EffectState& s) override;
 
   const NeighborList& neighbors() const { return nl_; }
   const ContactParams& params() const { return params_; }
@@ -30,12 +36,16 @@ class ContactEffect : public Effect {
 
  private:
   void rebuild(const Particles& p, int threads);
+  void setup_buffers(const Particles& p, int threads);  // after nl_ was (re)built
   using Kernel = void (ContactEffect::*)(double);
   ContactParams params_;
   bool friction_, rotation_;
   Kernel kernel_ = nullptr;
   NeighborList nl_;
   int threads_ = 0;
+  std::vector<Vec3> restore_pos_;       // load_state: list to rebuild at the next add_forces
+  std::vector<double> restore_history_;
+  bool restore_pending_ = false;
   // Sorted-space copies (slot k = particle perm[k]).
   std::vector<Vec3> xs_, vs_, ws_;
   std::vector<double> rs_, ims_;

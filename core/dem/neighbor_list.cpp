@@ -23,9 +23,10 @@ void CellGrid::setup(const Vec3& box, double min_cell) {
 }
 
 int CellGrid::cell_index(const Vec3& x, int& ix, int& iy, int& iz) const {
-  auto clampi = [](double v, int n) {
-    int i = static_cast<int>(std::floor(v));
-    return i < 0 ? 0 : (i >= n ? n - 1 : i);
+  auto clampi = [](double v, int n) {  // clamp in double first: casting a huge or NaN value is UB
+    if (!(v >= 0)) return 0;
+    if (v >= n) return n - 1;
+    return static_cast<int>(v);
   };
   ix = clampi(x.x / hx, nx);
   iy = clampi(x.y / hy, ny);
@@ -57,11 +58,32 @@ bool NeighborList::needs_rebuild(const Particles& p) const {
   return moved != 0;
 }
 
-void NeighborList::build(const Particles& p, int threads) {
+void NeighborList::build(const Particles& p, int threads) { build_from(p, p.pos, threads, history_entries()); }
+
+void NeighborList::restore(const Particles& p, const std::vector<Vec3>& build_pos, const std::vector<double>& r,
+                           int threads) {
+  if (build_pos.size() != p.size())
+    throw NumericalError("neighbour list: " + std::to_string(build_pos.size()) + " build positions for " +
+                         std::to_string(p.size()) + " particles");
+  if (r.size() % 5 != 0) throw NumericalError("contact history: " + std::to_string(r.size()) + " values is not a multiple of 5");
+  std::vector<HistoryEntry> in;
+  in.reserve(r.size() / 5);
+  constexpr double kMaxId = 9007199254740992.0;  // 2^53: ids above are not exact as doubles
+  for (std::size_t k = 0; k < r.size(); k += 5) {
+    const double lo = r[k], hi = r[k + 1];
+    if (!(lo >= 0 && hi > lo && hi < kMaxId) || lo != std::floor(lo) || hi != std::floor(hi))
+      throw NumericalError("contact history record " + std::to_string(k / 5) + " has bad particle ids");
+    HistoryEntry e{static_cast<std::int64_t>(lo), static_cast<std::int64_t>(hi), {r[k + 2], r[k + 3], r[k + 4]}};
+    if (!in.empty() && std::tie(in.back().lo, in.back().hi) >= std::tie(e.lo, e.hi))
+      throw NumericalError("contact history records are not sorted by particle ids");
+    in.push_back(e);
+  }
+  build_from(p, build_pos, threads, std::move(in));
+}
+
+void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, int threads, std::vector<HistoryEntry> old) {
   const int n = static_cast<int>(p.size());
   threads = std::max(1, threads);
-  std::vector<int> old_start = std::move(row_start), old_nbr = std::move(nbr);
-  std::vector<Vec3> old_shear = std::move(shear);
 
   double rmax = 0;
   for (int i = 0; i < n; ++i) rmax = std::max(rmax, p.radius[i]);
@@ -74,7 +96,7 @@ void NeighborList::build(const Particles& p, int threads) {
   cell_start_.assign(nc + 1, 0);
   int ix, iy, iz;
   for (int i = 0; i < n; ++i) {
-    cell_of_[i] = g.cell_index(p.pos[i], ix, iy, iz);
+    cell_of_[i] = g.cell_index(X[i], ix, iy, iz);
     ++cell_start_[cell_of_[i] + 1];
   }
   for (int c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
@@ -86,7 +108,7 @@ void NeighborList::build(const Particles& p, int threads) {
   std::vector<Vec3> xs(n);
   std::vector<double> rs(n);
   for (int a = 0; a < n; ++a) {
-    xs[a] = p.pos[perm[a]];
+    xs[a] = X[perm[a]];
     rs[a] = p.radius[perm[a]];
   }
 
@@ -138,38 +160,46 @@ void NeighborList::build(const Particles& p, int threads) {
 
   std::vector<std::int64_t> ids(n);
   for (int a = 0; a < n; ++a) ids[a] = p.id[perm[a]];
-  if (!old_shear.empty()) carry_history(old_start, old_nbr, old_shear, ids);
+  carry_history(std::move(old), ids);
   sorted_ids_ = std::move(ids);
-  pos_at_build_ = p.pos;
+  pos_at_build_ = X;
   ++builds_;
 }
 
-void NeighborList::carry_history(const std::vector<int>& old_start, const std::vector<int>& old_nbr,
-                                 const std::vector<Vec3>& old_shear, const std::vector<std::int64_t>& ids) {
-  // Old history keyed by (lower id, higher id), oriented lower -> higher. Old ids are those of
-  // the old build (sorted_ids_), so a changed particle array cannot mix pairs up.
-  struct Entry {
-    std::int64_t lo, hi;
-    Vec3 s;
-  };
-  std::vector<Entry> old;
-  const int n_old = static_cast<int>(old_start.size()) - 1;
+std::vector<NeighborList::HistoryEntry> NeighborList::history_entries() const {
+  // Keyed by (lower id, higher id), oriented lower -> higher. The ids are those of the last
+  // build (sorted_ids_), so a changed particle array cannot mix pairs up.
+  std::vector<HistoryEntry> old;
+  const int n_old = static_cast<int>(row_start.size()) - 1;
   for (int a = 0; a < n_old; ++a)
-    for (int k = old_start[a]; k < old_start[a + 1]; ++k) {
-      const Vec3& s = old_shear[k];
+    for (int k = row_start[a]; k < row_start[a + 1]; ++k) {
+      const Vec3& s = shear[k];
       if (s.x == 0 && s.y == 0 && s.z == 0) continue;
-      const std::int64_t ia = sorted_ids_[a], ib = sorted_ids_[old_nbr[k]];
-      old.push_back(ia < ib ? Entry{ia, ib, s} : Entry{ib, ia, -s});
+      const std::int64_t ia = sorted_ids_[a], ib = sorted_ids_[nbr[k]];
+      old.push_back(ia < ib ? HistoryEntry{ia, ib, s} : HistoryEntry{ib, ia, -s});
     }
+  std::sort(old.begin(), old.end(),
+            [](const HistoryEntry& u, const HistoryEntry& v) { return std::tie(u.lo, u.hi) < std::tie(v.lo, v.hi); });
+  return old;
+}
+
+std::vector<double> NeighborList::history_records() const {
+  std::vector<double> out;
+  for (const HistoryEntry& e : history_entries()) {
+    out.insert(out.end(), {static_cast<double>(e.lo), static_cast<double>(e.hi), e.s.x, e.s.y, e.s.z});
+  }
+  return out;
+}
+
+void NeighborList::carry_history(std::vector<HistoryEntry> old, const std::vector<std::int64_t>& ids) {
   if (old.empty()) return;
   const int n = static_cast<int>(perm.size());
-  auto less = [](const Entry& u, const Entry& v) { return std::tie(u.lo, u.hi) < std::tie(v.lo, v.hi); };
-  std::sort(old.begin(), old.end(), less);
+  auto less = [](const HistoryEntry& u, const HistoryEntry& v) { return std::tie(u.lo, u.hi) < std::tie(v.lo, v.hi); };
 #pragma omp parallel for schedule(static) if (parallel(n))
   for (int a = 0; a < n; ++a)
     for (int k = row_start[a]; k < row_start[a + 1]; ++k) {
       const std::int64_t ia = ids[a], ib = ids[nbr[k]];
-      const Entry key{std::min(ia, ib), std::max(ia, ib), {}};
+      const HistoryEntry key{std::min(ia, ib), std::max(ia, ib), {}};
       auto it = std::lower_bound(old.begin(), old.end(), key, less);
       if (it != old.end() && it->lo == key.lo && it->hi == key.hi) shear[k] = ia < ib ? it->s : -it->s;
     }

@@ -32,6 +32,17 @@ class NeighborList {
   std::size_t pair_count() const { return nbr.size(); }
   long long builds() const { return builds_; }
 
+  // Contact history for a checkpoint: one record (id_lo, id_hi, s_x, s_y, s_z) per pair with a
+  // nonzero delta_t, oriented from the lower to the higher particle id, sorted by (id_lo, id_hi).
+  // Ids are stored as doubles (exact below 2^53).
+  std::vector<double> history_records() const;
+  // Positions the list was built at (the rebuild test measures displacements from them).
+  const std::vector<Vec3>& build_positions() const { return pos_at_build_; }
+  // Checkpoint restore: build the list exactly as build() did at `build_pos` (same pairs, order
+  // and chunks) and give its pairs the history in `records` (see history_records()). Throws
+  // NumericalError for malformed input (sizes, non-integer or unordered ids).
+  void restore(const Particles& p, const std::vector<Vec3>& build_pos, const std::vector<double>& records, int threads);
+
   std::vector<int> perm;        // sorted slot -> particle index
   std::vector<int> row_start;   // CSR: pairs of row a are [row_start[a], row_start[a+1])
   std::vector<int> nbr;         // partner b (> a) of each pair, sorted space
@@ -39,8 +50,14 @@ class NeighborList {
   std::vector<int> chunk;       // rows of thread t: [chunk[t], chunk[t+1])
 
  private:
-  void carry_history(const std::vector<int>& old_start, const std::vector<int>& old_nbr,
-                     const std::vector<Vec3>& old_shear, const std::vector<std::int64_t>& ids);
+  struct HistoryEntry {
+    std::int64_t lo, hi;
+    Vec3 s;  // oriented lo -> hi
+  };
+  // History of the current list, sorted by (lo, hi).
+  std::vector<HistoryEntry> history_entries() const;
+  void build_from(const Particles& p, const std::vector<Vec3>& X, int threads, std::vector<HistoryEntry> old);
+  void carry_history(std::vector<HistoryEntry> old, const std::vector<std::int64_t>& ids);
   Vec3 box_;
   double skin_ = 0;
   std::vector<Vec3> pos_at_build_;  // index space

@@ -3,6 +3,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
+
+#include "common/errors.h"
 
 #include "dem/kernel_variant.h"
 #include "dem/parallel.h"
@@ -31,14 +34,46 @@ double WallEffect::gap(const Particles& p, int i, int face) const {
   return (face % 2 == 0) ? x : box_[axis] - x;
 }
 
-void WallEffect::rebuild(const Particles& p) {
-  // History of the old candidates keyed by id * 8 + face.
+std::vector<std::pair<std::int64_t, Vec3>> WallEffect::history() const {
+  // History of the current candidates keyed by id * 8 + face.
   std::vector<std::pair<std::int64_t, Vec3>> old;
   for (std::size_t c = 0; c < cand_i_.size(); ++c) {
     const Vec3& s = shear_[c];
     if (s.x != 0 || s.y != 0 || s.z != 0) old.emplace_back(ids_at_build_[cand_i_[c]] * 8 + cand_face_[c], s);
   }
   std::sort(old.begin(), old.end(), [](const auto& u, const auto& v) { return u.first < v.first; });
+  return old;
+}
+
+void WallEffect::save_state(EffectState& s) {
+  std::vector<double> r;
+  for (const auto& [key, v] : history()) r.insert(r.end(), {static_cast<double>(key), v.x, v.y, v.z});
+  s["walls/history"] = std::move(r);
+}
+
+void WallEffect::load_state(const EffectState& s) {
+  // setup() has listed the candidates at the checkpoint's positions; every wall contact of that
+  // state is among them. The wall force of a particle does not depend on which non-touching
+  // candidates are listed (they add nothing), so only the history needs restoring.
+  auto it = s.find("walls/history");
+  if (it == s.end()) return;  // an older checkpoint: no history
+  const std::vector<double>& r = it->second;
+  if (r.size() % 4 != 0) throw NumericalError("walls/history: " + std::to_string(r.size()) + " values is not a multiple of 4");
+  std::vector<std::pair<std::int64_t, std::size_t>> keys;  // candidate key -> candidate
+  for (std::size_t c = 0; c < cand_i_.size(); ++c) keys.emplace_back(ids_at_build_[cand_i_[c]] * 8 + cand_face_[c], c);
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t k = 0; k < r.size(); k += 4) {
+    const auto key = static_cast<std::int64_t>(r[k]);
+    auto c = std::lower_bound(keys.begin(), keys.end(), std::make_pair(key, std::size_t{0}));
+    if (!(r[k] >= 0 && r[k] < 9007199254740992.0) || r[k] != std::floor(r[k]) || c == keys.end() || c->first != key)
+      throw NumericalError("walls/history record " + std::to_string(k / 4) + " (key " + std::to_string(r[k]) +
+                           ") matches no particle-wall candidate of the checkpointed state");
+    shear_[c->second] = {r[k + 1], r[k + 2], r[k + 3]};
+  }
+}
+
+void WallEffect::rebuild(const Particles& p) {
+  std::vector<std::pair<std::int64_t, Vec3>> old = history();
   cand_i_.clear();
   cand_face_.clear();
   const int n = static_cast<int>(p.size());

@@ -23,6 +23,10 @@ class WallEffect : public Effect {
   // 1/2 k_n delta^2 + 1/2 k_t |delta_t|^2 over the wall contacts (J).
   double elastic_energy_J(const Particles& p) const;
   std::size_t candidate_count() const { return cand_i_.size(); }
+  // Checkpoint: "walls/history" = records (id * 8 + face, s_x, s_y, s_z) of the nonzero
+  // tangential histories, sorted by key (restored onto the candidates setup() listed).
+  void save_state(EffectState& s) override;
+  void load_state(const EffectState& s) override;
 
   template <bool Fric, bool Rot, bool TDash, bool PairMass>
   void kernel(Particles& p, double dt);
@@ -44,6 +48,7 @@ class WallEffect : public Effect {
   std::vector<Vec3> pos_at_build_;
   std::vector<std::int64_t> ids_at_build_;
   int threads_ = 0;
+  std::vector<std::pair<std::int64_t, Vec3>> history() const;  // sorted by key
 };
 
 }  // namespace bedlab::dem

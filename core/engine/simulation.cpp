@@ -10,6 +10,11 @@
 
 namespace bedlab {
 
+namespace {
+// Checkpoint keys of the engine's own state: the effects' last diagnostics.
+constexpr const char* kDiagnosticsPrefix = "engine/diagnostics/";
+}  // namespace
+
 Simulation::Simulation(Scene scene) : scene_(std::move(scene)) {
   load_initial_particles(scene_, particles_);
   init();
@@ -109,12 +114,15 @@ void Simulation::check_finite() const {
   double sum = 0;
   for (std::size_t i = 0; i < p.n_local; ++i)
     sum += p.pos[i].x + p.pos[i].y + p.pos[i].z + p.vel[i].x + p.vel[i].y + p.vel[i].z;
+  if (rotation_)
+    for (std::size_t i = 0; i < p.n_local; ++i) sum += p.omega[i].x + p.omega[i].y + p.omega[i].z;
   if (std::isfinite(sum)) return;
   for (std::size_t i = 0; i < p.n_local; ++i) {
     const char* field = nullptr;
-    const Vec3 *x = &p.pos[i], *v = &p.vel[i];
+    const Vec3 *x = &p.pos[i], *v = &p.vel[i], *w = &p.omega[i];
     if (!std::isfinite(x->x + x->y + x->z)) field = "particle position";
     else if (!std::isfinite(v->x + v->y + v->z)) field = "particle velocity";
+    else if (!std::isfinite(w->x + w->y + w->z)) field = "particle angular velocity";
     if (field) {
       std::ostringstream m;
       m << "non-finite " << field << " of particle id " << p.id[i] << " at t = " << time_ << " s (step " << step_
@@ -142,12 +150,17 @@ void Simulation::restore_checkpoint(const Particles& p, double time_s, long long
     e->setup(*world_);
     e->load_state(state);
   }
+  // The diagnostics the effects last reported (a gas model updates some only when it advances).
+  world_->diagnostics.clear();
+  for (auto it = state.lower_bound(kDiagnosticsPrefix); it != state.end() && it->first.rfind(kDiagnosticsPrefix, 0) == 0; ++it)
+    if (it->second.size() == 1) world_->diagnostics[it->first.substr(std::string(kDiagnosticsPrefix).size())] = it->second[0];
   forces_valid_ = true;  // the checkpoint carries F(t)
 }
 
 EffectState Simulation::save_state() {
   EffectState s;
   for (auto& e : effects_) e->save_state(s);
+  for (const auto& [k, v] : world_->diagnostics) s[kDiagnosticsPrefix + k] = {v};
   return s;
 }
 

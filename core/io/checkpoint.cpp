@@ -36,6 +36,32 @@ std::vector<double>& scalar_field(Particles& p, int k) {
   return *f[k];
 }
 
+// Dataset names under /extra_state. Effect keys are "<effect>/<array>" and HDF5 reads '/' as a
+// path separator, so '%' and '/' are stored as "%25" and "%2F" (and a key "." as "%2E").
+std::string encode_key(const std::string& key) {
+  if (key == ".") return "%2E";
+  std::string out;
+  for (char c : key) {
+    if (c == '%') out += "%25";
+    else if (c == '/') out += "%2F";
+    else out += c;
+  }
+  return out;
+}
+std::string decode_key(const std::string& name) {
+  std::string out;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    if (name[i] == '%' && i + 2 < name.size()) {
+      const std::string code = name.substr(i + 1, 2);
+      if (code == "25") { out += '%'; i += 2; continue; }
+      if (code == "2F") { out += '/'; i += 2; continue; }
+      if (code == "2E") { out += '.'; i += 2; continue; }
+    }
+    out += name[i];
+  }
+  return out;
+}
+
 void refuse_non_finite(const Particles& p, double time_s) {
   auto bad = [&](const char* field, std::size_t i) {
     throw NumericalError("checkpoint refused at t = " + std::to_string(time_s) + " s: particle " + std::to_string(i) +
@@ -80,7 +106,7 @@ void write_state(const std::string& temp, const Particles& p, double time_s, std
   if (p.id.size() < n) throw std::invalid_argument("checkpoint: Particles::id is shorter than n_local");
   h5::write_dataset(file, "id", {n}, p.id.data());
   Handle g(h5::check(H5Gcreate2(file, "extra_state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create /extra_state"));
-  for (const auto& [key, values] : extra) h5::write_dataset(g, key, {values.size()}, values.data());
+  for (const auto& [key, values] : extra) h5::write_dataset(g, encode_key(key), {values.size()}, values.data());
   g.reset();
   h5::write_attr(file, "complete", std::int64_t{1});
   h5::close_file(file, "close the temp file");
@@ -91,8 +117,7 @@ void write_state(const std::string& temp, const Particles& p, double time_s, std
 void write_checkpoint(const std::string& path, const Particles& particles, double time_s, std::int64_t step,
                       const Json& scene, const ExtraState& extra_state) {
   for (const auto& kv : extra_state)
-    if (kv.first.empty() || kv.first.find('/') != std::string::npos || kv.first == ".")
-      throw std::invalid_argument("checkpoint: extra_state key '" + kv.first + "' must be non-empty without '/'");
+    if (kv.first.empty()) throw std::invalid_argument("checkpoint: an extra_state key is empty");
   if (!std::isfinite(time_s)) throw NumericalError("checkpoint refused: time is not finite");
   refuse_non_finite(particles, time_s);
   h5::H5Session session;
@@ -164,7 +189,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     c.particles.id = h5::read_ints(file, "id");
     if (c.particles.id.size() != n) throw InputError(path, "checkpoint dataset 'id' does not hold n_local values");
     Handle g(h5::check(H5Gopen2(file, "extra_state", H5P_DEFAULT), "open /extra_state"));
-    for (const std::string& key : h5::link_names(g)) c.extra_state[key] = h5::read_doubles(g, key);
+    for (const std::string& name : h5::link_names(g)) c.extra_state[decode_key(name)] = h5::read_doubles(g, name);
   } catch (const h5::H5Failure& e) {
     throw InputError(path, "corrupt checkpoint file: " + e.what);
   }

@@ -6,7 +6,8 @@
 // or a failed write at any moment leaves the previous checkpoint intact; a reader never sees
 // a partial one. Layout: root attrs format, format_version, bedlab_version, time_s, step,
 // n_local, scene_json, complete; datasets position, velocity, angular_velocity, force, torque
-// (n x 3), radius, mass, inv_mass, inv_inertia (n), id (n, int64); /extra_state/<key> (1-D).
+// (n x 3), radius, mass, inv_mass, inv_inertia (n), id (n, int64); /extra_state/<key> (1-D),
+// the key with '%' and '/' escaped as %25 and %2F (effect keys are "<effect>/<array>").
 #pragma once
 #include <cstdint>
 #include <map>
@@ -22,7 +23,7 @@ inline constexpr const char* kCheckpointFormat = "bedlab-checkpoint";
 inline constexpr std::int64_t kCheckpointFormatVersion = 1;
 
 // Arrays an effect saves to resume bitwise (contact history, gas fields...), by key.
-// Keys: non-empty, no '/'. The owning effect defines the meaning and the ordering.
+// Keys: non-empty (any characters). The owning effect defines the meaning and the ordering.
 using ExtraState = std::map<std::string, std::vector<double>>;
 
 struct Checkpoint {
@@ -36,7 +37,7 @@ struct Checkpoint {
 
 // Writes the local particles [0, n_local). Throws NumericalError if any particle value is
 // not finite (a checkpoint of a blown-up state must never replace the last good one),
-// std::invalid_argument for a bad extra_state key or inconsistent arrays, InputError naming
+// std::invalid_argument for an empty extra_state key or inconsistent arrays, InputError naming
 // the path for I/O failures. On any throw the file at `path` is unchanged.
 void write_checkpoint(const std::string& path, const Particles& particles, double time_s, std::int64_t step,
                       const Json& scene, const ExtraState& extra_state = {});

@@ -9,17 +9,39 @@
 
 namespace bedlab {
 
-CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns)
-    : path_(path), columns_(std::move(columns)) {
+void CsvWriter::check_columns() const {
   if (columns_.empty()) throw InputError(path_, "a CSV file needs at least one column");
   for (const auto& c : columns_)
     if (c.empty() || c.find_first_of(",\"\r\n") != std::string::npos)
       throw InputError(path_, "bad CSV column name '" + c + "' (non-empty, no comma, quote or line break)");
-  file_ = std::fopen(path_.c_str(), "w");
-  if (!file_) throw InputError(path_, std::string("cannot create CSV file: ") + std::strerror(errno));
+}
+
+std::string CsvWriter::header() const {
   std::string header;
   for (std::size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
-  put(header + "\n");
+  return header;
+}
+
+CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns)
+    : path_(path), columns_(std::move(columns)) {
+  check_columns();
+  file_ = std::fopen(path_.c_str(), "w");
+  if (!file_) throw InputError(path_, std::string("cannot create CSV file: ") + std::strerror(errno));
+  put(header() + "\n");
+}
+
+CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns, Append)
+    : path_(path), columns_(std::move(columns)) {
+  check_columns();
+  std::FILE* in = std::fopen(path_.c_str(), "r");
+  if (!in) throw InputError(path_, std::string("cannot open CSV file to continue it: ") + std::strerror(errno));
+  std::string first;
+  for (int c; (c = std::fgetc(in)) != EOF && c != '\n';) first += static_cast<char>(c);
+  std::fclose(in);
+  if (first != header())
+    throw InputError(path_, "CSV header '" + first + "' differs from the columns to append ('" + header() + "')");
+  file_ = std::fopen(path_.c_str(), "a");
+  if (!file_) throw InputError(path_, std::string("cannot append to CSV file: ") + std::strerror(errno));
 }
 
 CsvWriter::~CsvWriter() {

@@ -13,6 +13,10 @@ class CsvWriter {
   // Creates (truncates) `path` and writes the header. Column names must be non-empty and free
   // of commas, quotes and line breaks. Throws InputError naming the path or the bad column.
   CsvWriter(const std::string& path, std::vector<std::string> columns);
+  // Continue an existing file (resume): its header must equal `columns`; rows are appended.
+  // Throws InputError naming the path if the file is missing or its header differs.
+  struct Append {};
+  CsvWriter(const std::string& path, std::vector<std::string> columns, Append);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -27,6 +31,8 @@ class CsvWriter {
 
  private:
   void put(const std::string& line);
+  void check_columns() const;
+  std::string header() const;
   std::string path_;
   std::vector<std::string> columns_;
   std::FILE* file_ = nullptr;

@@ -49,6 +49,7 @@ SnapshotWriter::SnapshotWriter(std::string path, const Json& scene_json, const J
 SnapshotWriter::SnapshotWriter(std::string path, const Json& scene_json, const Json& run_metadata, Options options)
     : path_(std::move(path)), options_(options) {
   if (options_.append) {
+    if (SnapshotReader damaged(path_); damaged.salvaged()) rebuild_from(damaged);
     SnapshotReader existing(path_);  // validates format and version, indexes complete snapshots
     if (existing.salvaged())
       throw InputError(path_, "cannot append to a damaged snapshot file (" + existing.salvage_note() +
@@ -100,6 +101,29 @@ SnapshotWriter::SnapshotWriter(std::string path, const Json& scene_json, const J
     }
   }
   if (options_.xdmf) write_xdmf(xdmf_path(), std::filesystem::path(path_).filename().string(), index_);
+}
+
+void SnapshotWriter::rebuild_from(const SnapshotReader& damaged) {
+  // A run killed inside a write can leave the file truncated or its snapshot list torn; the
+  // reader then offers the snapshots that still checksum. Copy those (up to the drop time) into
+  // a fresh file and put it in place atomically: the particle arrays are the stored float64
+  // values, gas fields float32 as stored, so nothing that was readable is changed or lost.
+  const std::string temp = path_ + ".rebuild";
+  {
+    Options o;
+    o.xdmf = false;
+    SnapshotWriter fresh(temp, damaged.scene_json(), damaged.run_metadata(), o);
+    for (std::size_t i = 0; i < damaged.count(); ++i) {
+      const Frame f = damaged.frame(i);
+      if (f.time_s > options_.drop_after_time_s) continue;
+      fresh.write(damaged.particles(i, 1.0), f.time_s, f.step, f);  // density: unused here
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path_, ec);
+  if (ec) throw InputError(path_, "cannot replace the damaged snapshot file: " + ec.message());
+  note_ = "the snapshot file was damaged (" + damaged.salvage_note() + "); rebuilt from its " +
+          std::to_string(damaged.count()) + " readable snapshots";
 }
 
 std::string SnapshotWriter::xdmf_path() const { return options_.xdmf ? xdmf_path_for(path_) : std::string(); }

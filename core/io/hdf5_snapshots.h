@@ -45,6 +45,8 @@ inline constexpr const char* kBedlabVersion = BEDLAB_VERSION;
 inline constexpr const char* kBedlabVersion = "0.1";
 #endif
 
+class SnapshotReader;
+
 class SnapshotWriter {
  public:
   struct Options {
@@ -52,6 +54,7 @@ class SnapshotWriter {
     // snapshot file (resume), keeping its scene and metadata attributes.
     bool append = false;
     // append only: snapshots with time_s > this are removed first (a resumed run rewrites them).
+    // A damaged file (truncated or torn by a kill) is first rebuilt from its readable snapshots.
     double drop_after_time_s = std::numeric_limits<double>::infinity();
     bool xdmf = true;  // regenerate FILE.xmf after every write
   };
@@ -70,9 +73,14 @@ class SnapshotWriter {
   std::size_t count() const { return index_.size(); }
   const std::string& path() const { return path_; }
   std::string xdmf_path() const;  // FILE.xmf next to FILE.h5 ("" when Options::xdmf is off)
+  // append only: non-empty when the existing file was damaged (a run killed mid-write) and was
+  // rebuilt from its readable snapshots before appending; says what was dropped.
+  const std::string& note() const { return note_; }
 
  private:
   struct Arrays;
+  void rebuild_from(const SnapshotReader& damaged);
+  std::string note_;
   void append(const Frame& meta, const Arrays& arrays, const char* precision);
   std::string path_;
   Options options_;

@@ -13,6 +13,7 @@
 
 #include "io/atomic_file.h"
 #include "io/checkpoint.h"
+#include "io/h5_util.h"
 #include "io/hdf5_snapshots.h"
 #include "io_test_util.h"
 
@@ -61,6 +62,21 @@ TEST(Checkpoint, RoundTripIsBitwise) {
   EXPECT_EQ(c.extra_state, sample_extra(0.7));
   EXPECT_EQ(c.bedlab_version, kBedlabVersion);
   EXPECT_FALSE(fs::exists(io::temp_path_for(path)));
+}
+
+// Effect state keys are "<effect>/<array>"; '/' and '%' survive the round trip (escaped in the
+// HDF5 dataset name), an empty key is refused.
+TEST(Checkpoint, EffectStateKeysWithSlashesRoundTrip) {
+  test::TempDir dir;
+  const std::string path = dir.file("keys.h5");
+  const ExtraState extra = {{"contacts/history", {1, 2, 0.25, -0.5, 1e-9}},
+                            {"gas:cfd/p_Pa", {101325.0}},
+                            {"odd%2Fname/x", {3}},
+                            {".", {4}}};
+  write_checkpoint(path, test::sample_particles(4, 0.1), 1.0, 10, Json::object(), extra);
+  EXPECT_EQ(read_checkpoint(path).extra_state, extra);
+  EXPECT_THROW(write_checkpoint(path, test::sample_particles(4, 0.1), 1.0, 10, Json::object(), {{"", {1}}}),
+               std::invalid_argument);
 }
 
 TEST(Checkpoint, FailedWriteKeepsTheGoodCheckpoint) {
@@ -126,6 +142,28 @@ TEST(Checkpoint, ReadErrorsNameTheFileAndTheProblem) {
   write_checkpoint(dir.file("cut.h5"), test::sample_particles(500), 0, 0, Json::object());
   fs::resize_file(dir.file("cut.h5"), fs::file_size(dir.file("cut.h5")) / 2);
   expect_msg(dir.file("cut.h5"), "truncated");
+
+  // Another checkpoint format version (a newer bedlab): refused with both versions named.
+  write_checkpoint(dir.file("v2.h5"), test::sample_particles(5), 0, 0, Json::object());
+  {
+    h5::H5Session s;
+    h5::Handle f(H5Fopen(dir.file("v2.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    ASSERT_TRUE(f.valid());
+    h5::write_attr(f, "format_version", std::int64_t{2});
+  }
+  expect_msg(dir.file("v2.h5"), "checkpoint format version 2 is not supported (this build reads version 1)");
+
+  // One flipped bit inside the particle data: the Fletcher-32 checksum catches it; the state is
+  // never loaded with a wrong value.
+  const Particles p = test::sample_particles(500);
+  write_checkpoint(dir.file("flip.h5"), p, 0, 0, Json::object());
+  std::string bytes = test::slurp(dir.file("flip.h5"));
+  const double needle = p.vel[250].z;
+  const std::size_t at = bytes.find(std::string(reinterpret_cast<const char*>(&needle), sizeof needle));
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 3] ^= 0x10;
+  std::ofstream(dir.file("flip.h5"), std::ios::binary) << bytes;
+  expect_msg(dir.file("flip.h5"), "corrupt checkpoint file");
 }
 
 // The child writes checkpoints in a loop; step k holds sample_particles(n, k) and an extra

@@ -117,10 +117,21 @@ TEST(SnapshotErrors, TruncatedInTheLastSnapshotKeepsTheEarlierOnes) {
   ASSERT_EQ(r.count(), 2u) << r.salvage_note();
   expect_intact(r, 0, n);
   expect_intact(r, 1, n);
-  // A damaged file is never appended to: the run would build on a hole.
+  // A damaged file is never appended to in place (the run would build on a hole): resuming
+  // rebuilds it from the two snapshots that checksum, bit for bit, and appends to the rebuilt file.
   SnapshotWriter::Options opt;
   opt.append = true;
-  expect_input_error([&] { SnapshotWriter w(path, Json::object(), Json::object(), opt); }, path, "damaged");
+  {
+    SnapshotWriter w(path, Json::object(), Json::object(), opt);
+    EXPECT_NE(w.note().find("damaged"), std::string::npos) << w.note();
+    EXPECT_EQ(w.count(), 2u);
+    w.write(test::sample_frame(n, 0.03, 3));
+  }
+  SnapshotReader again(path);
+  EXPECT_FALSE(again.salvaged()) << again.salvage_note();
+  ASSERT_EQ(again.count(), 3u);
+  expect_intact(again, 0, n);
+  expect_intact(again, 1, n);
 }
 
 TEST(SnapshotErrors, TruncatedBeforeAnySnapshotIsAClearError) {
