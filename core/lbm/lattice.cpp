@@ -187,14 +187,6 @@ void Lattice<T>::zou_he(T* g, unsigned unknown, bool at_min) const {
 }
 
 template <class T>
-void Lattice<T>::gather(int x, int y, int z, T* g) const {
-  const std::size_t c = cell(x, y, z);
-  const PullClass& pc = pull_class(x, y, z);
-  for (int i = 0; i < Q; ++i) g[i] = cur_[std::ptrdiff_t(c) + pc.off[i]];
-  if (pc.open) zou_he(g, pc.open, y == 0);
-}
-
-template <class T>
 template <Collision C, bool F>
 void Lattice<T>::scalar_run(std::size_t c0, int n, const PullClass& pc, bool at_min) {
   const T wp = T(rates_.omega_plus), wm = T(rates_.omega_minus);

@@ -84,13 +84,20 @@ class Lattice {
 
   // Pre-collision populations of node (x, y, z) as the next step will see them (pull with all
   // boundary rules, Zou-He included), deviation form.
-  void gather(int x, int y, int z, T* g) const;
+  void gather(int x, int y, int z, T* g) const {
+    const std::size_t c = cell(x, y, z);
+    const PullClass& pc = pull_class(x, y, z);
+    for (int i = 0; i < Q; ++i) g[i] = cur_[std::ptrdiff_t(c) + pc.off[i]];
+    if (pc.open) zou_he(g, pc.open, y == 0);
+  }
   // drho and u (lattice units) of node (x, y, z), from gather() (so u includes the Guo shift).
   Moments<double> macroscopic(int x, int y, int z) const;
   // Mass crossing the plane between y and y + 1 in one step (exact, from the stored populations).
   double plane_flux_y(int y) const;
   double total_mass_deviation() const;  // sum of all g (conserved by periodic/no-slip lattices)
 
+  // Pull offsets (relative to cur_ + cell) of node (x, y, z)'s class; the interior class has no open face.
+  const std::ptrdiff_t* pull_offsets(int x, int y, int z) const { return pull_class(x, y, z).off; }
   const T* post(int i) const { return cur_ + std::size_t(i) * stride_; }
   T* next(int i) { return nxt_ + std::size_t(i) * stride_; }
   long long steps_done() const { return steps_; }

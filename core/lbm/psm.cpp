@@ -39,6 +39,94 @@ inline double wrap(double d, int n, bool periodic) {
 // and the momentum each particle takes, sum_i Omega_i^s e_i, needs only the node's moments
 // (j = sum g_i e_i before the Guo shift, u after it; sum_i e_i g^eq_i(u) = u, sum_i e_i f^eq_i(U_s) = U_s):
 //   NT: U_s + u - 2 j    seed: U_s - u - 2 j    SC2: U_s - j + (1 - omega)(j - u)    SC3: 2 U_s - 2 j
+// Per-node inputs of the population update (phase A) and the node moments it leaves for the
+// force sums (phase C), structure of arrays. A: Bn = sum B_s, Pn = sum B_s U_s (3),
+// Mn = sum B_s U_s U_s^T (xx yy zz xy xz yz); B -> U = u (Guo-shifted), J = sum g e.
+template <class T>
+struct NodeArrays {
+  std::vector<T> B, P[3], M[6], U[3], J[3];
+  void resize(std::size_t n) {
+    B.resize(n);
+    for (auto& v : P) v.resize(n);
+    for (auto& v : M) v.resize(n);
+    for (auto& v : U) v.resize(n);
+    for (auto& v : J) v.resize(n);
+  }
+};
+
+// One node's population update from its gathered g (used by the vector runs and the scalar
+// boundary path alike): writes g* + sum_s B_s Omega^s into out, the moments into u, j.
+template <class T, Collision C, bool F, SolidTerm K>
+inline __attribute__((always_inline)) void node_update(T* __restrict g, T* __restrict om, T B, const T* P, const T* M,
+                                                       T wp, T wm, T fx, T fy, T fz, T& ux, T& uy, T& uz, T& jx,
+                                                       T& jy, T& jz) {
+  const Moments<T> m = moments<T>(g, F ? fx : T(0), F ? fy : T(0), F ? fz : T(0));
+  ux = m.ux; uy = m.uy; uz = m.uz;
+  jx = F ? m.ux - T(0.5) * fx : m.ux;
+  jy = F ? m.uy - T(0.5) * fy : m.uy;
+  jz = F ? m.uz - T(0.5) * fz : m.uz;
+  const T trM = M[0] + M[1] + M[2];
+  const T usq = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;
+#pragma GCC unroll 19
+  for (int i = 0; i < Q; ++i) {
+    const int o = opp(i);
+    const T eP = T(EX[i]) * P[0] + T(EY[i]) * P[1] + T(EZ[i]) * P[2];
+    const T eMe = T(EX[i] * EX[i]) * M[0] + T(EY[i] * EY[i]) * M[1] + T(EZ[i] * EZ[i]) * M[2] +
+                  T(2 * EX[i] * EY[i]) * M[3] + T(2 * EX[i] * EZ[i]) * M[4] + T(2 * EY[i] * EZ[i]) * M[5];
+    const T S = T(W[i]) * (B * m.drho + T(3) * eP + T(4.5) * eMe - T(1.5) * trM);
+    const T eu = T(EX[i]) * m.ux + T(EY[i]) * m.uy + T(EZ[i]) * m.uz;
+    // g^eq_i(u) and g^eq_-i(u) share the even part: w (drho + 9/2 (e.u)^2 - 3/2 u^2) +- 3 w e.u.
+    const T even = T(W[i]) * (m.drho + T(4.5) * eu * eu - T(1.5) * usq), odd = T(W[i]) * T(3) * eu;
+    if constexpr (K == SolidTerm::NobleTorczynski) om[i] = B * (g[o] - g[i] - (even - odd)) + S;
+    else if constexpr (K == SolidTerm::SeedPrinted) om[i] = B * (g[o] - g[i] - (even + odd)) + S;
+    else if constexpr (K == SolidTerm::OwenSC2) om[i] = S - B * g[i] + B * (T(1) - wp) * (g[i] - (even + odd));
+    else {
+      const T So = T(W[i]) * (B * m.drho - T(3) * eP + T(4.5) * eMe - T(1.5) * trM);
+      om[i] = B * (g[o] - g[i]) + S - So;
+    }
+  }
+  relax<T, C, F>(g, wp, wm, fx, fy, fz, T(1) - B);
+#pragma GCC unroll 19
+  for (int i = 0; i < Q; ++i) g[i] += om[i];
+}
+
+// n consecutive interior cells c0 .. c0 + n - 1 (nodes k0 .. k0 + n - 1): contiguous loads with
+// the interior pull offsets, branch-free body for `omp simd` (arrays declared outside, see lattice.cpp).
+template <class T, Collision C, bool F, SolidTerm K>
+__attribute__((noinline)) void run_update(const T* __restrict src, T* __restrict dst, std::size_t stride, int n,
+                                          const std::ptrdiff_t* __restrict offs, NodeArrays<T>& A, std::size_t k0,
+                                          T wp, T wm, T fx, T fy, T fz) {
+  std::ptrdiff_t o[Q];
+#pragma GCC unroll 19
+  for (int i = 0; i < Q; ++i) o[i] = offs[i];
+  const T* __restrict Bv = A.B.data() + k0;
+  const T *__restrict P0 = A.P[0].data() + k0, *__restrict P1 = A.P[1].data() + k0, *__restrict P2 = A.P[2].data() + k0;
+  const T *__restrict M0 = A.M[0].data() + k0, *__restrict M1 = A.M[1].data() + k0, *__restrict M2 = A.M[2].data() + k0,
+          *__restrict M3 = A.M[3].data() + k0, *__restrict M4 = A.M[4].data() + k0, *__restrict M5 = A.M[5].data() + k0;
+  T *__restrict U0 = A.U[0].data() + k0, *__restrict U1 = A.U[1].data() + k0, *__restrict U2 = A.U[2].data() + k0;
+  T *__restrict J0 = A.J[0].data() + k0, *__restrict J1 = A.J[1].data() + k0, *__restrict J2 = A.J[2].data() + k0;
+  T g[Q], om[Q], P[3], M[6];
+#pragma omp simd
+  for (int q = 0; q < n; ++q) {
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) g[i] = src[q + o[i]];
+    P[0] = P0[q]; P[1] = P1[q]; P[2] = P2[q];
+    M[0] = M0[q]; M[1] = M1[q]; M[2] = M2[q]; M[3] = M3[q]; M[4] = M4[q]; M[5] = M5[q];
+    node_update<T, C, F, K>(g, om, Bv[q], P, M, wp, wm, fx, fy, fz, U0[q], U1[q], U2[q], J0[q], J1[q], J2[q]);
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) dst[i * stride + q] = g[i];
+  }
+}
+
+template <class T>
+NodeArrays<T>& scratch() {
+  static thread_local NodeArrays<T> a;
+  return a;
+}
+
+// Three phases, each parallel over the nodes (in cell order, see solid_map.h):
+//  A: per node B, P, M from its particles;  B: the population update (vector runs over consecutive
+//  interior cells, scalar elsewhere);  C: per particle force and torque from the node moments.
 template <class T, Collision C, bool F, SolidTerm K>
 void solid_pass(Lattice<T>& lat, const SolidNodes& nodes, const std::vector<ParticleState>& parts,
                 const PsmOptions& opt, std::vector<Vec3>& force, std::vector<Vec3>& torque) {
@@ -51,14 +139,69 @@ void solid_pass(Lattice<T>& lat, const SolidNodes& nodes, const std::vector<Part
   const long long nn = (long long)nodes.size();
   const double tau = sp.tau, wpd = lat.rates().omega_plus;
   const Weighting wt = opt.weighting;
-  T* dst[Q];
-  for (int i = 0; i < Q; ++i) dst[i] = lat.next(i);
-  // Per-thread force/torque sums, added in thread order afterwards (deterministic for a given
-  // thread count; static schedule).
+  const std::size_t stride = lat.stride();
+  T* dst0 = lat.next(0);
+  const T* src0 = lat.post(0);
+  NodeArrays<T>& A = scratch<T>();
+  A.resize(std::size_t(nn));
   const int nthreads = nn >= 4096 ? std::max(1, omp_get_max_threads()) : 1;
   std::vector<std::vector<Vec3>> fth(nthreads), tth(nthreads);
+  const std::ptrdiff_t* mid = lat.pull_offsets(1, 1, 1);
+  // Slot kinematics: displacement r from the particle centre (minimal image) and U_s = V + w x r.
+  auto slot = [&](const SolidNode& nd, int s, Vec3& r, Vec3& us, double& b) {
+    const ParticleState& ps = parts[nd.pid[s]];
+    const double pos[3] = {nd.x + 0.5, nd.y + 0.5, nd.z + 0.5};
+    for (int a = 0; a < 3; ++a) r[a] = wrap(pos[a] - ps.x[a], n3[a], per[a]);
+    us = ps.v + cross(ps.w, r);
+    b = psm_weight(nd.eps[s], tau, wt);
+  };
 #pragma omp parallel num_threads(nthreads) if (nthreads > 1)
   {
+#pragma omp for schedule(static)
+    for (long long k = 0; k < nn; ++k) {
+      const SolidNode& nd = nodes.nodes[k];
+      double bsum = 0, P[3] = {0, 0, 0}, M[6] = {0, 0, 0, 0, 0, 0};
+      for (int s = 0; s < nd.count; ++s) {
+        Vec3 r, us;
+        double b;
+        slot(nd, s, r, us, b);
+        bsum += b;
+        for (int a = 0; a < 3; ++a) P[a] += b * us[a];
+        M[0] += b * us.x * us.x; M[1] += b * us.y * us.y; M[2] += b * us.z * us.z;
+        M[3] += b * us.x * us.y; M[4] += b * us.x * us.z; M[5] += b * us.y * us.z;
+      }
+      A.B[k] = T(bsum);
+      for (int a = 0; a < 3; ++a) A.P[a][k] = T(P[a]);
+      for (int a = 0; a < 6; ++a) A.M[a][k] = T(M[a]);
+    }
+    // B: blocks of nodes; inside a block, maximal runs of consecutive interior cells go to the
+    // vector kernel. Nodes touching a face (other pull class, Zou-He) take the scalar path.
+    const long long nblk = (nn + 255) / 256;
+#pragma omp for schedule(static)
+    for (long long blk = 0; blk < nblk; ++blk) {
+      const long long kb = blk * 256, ke = std::min(nn, kb + 256);
+      for (long long k = kb; k < ke;) {
+        const SolidNode& nd = nodes.nodes[k];
+        const bool inner = nd.x > 0 && nd.x < n3[0] - 1 && nd.y > 0 && nd.y < n3[1] - 1 && nd.z > 0 && nd.z < n3[2] - 1;
+        if (inner) {
+          long long e = k + 1;
+          while (e < ke && nodes.nodes[e].cell == nd.cell + std::size_t(e - k) && nodes.nodes[e].x < n3[0] - 1) ++e;
+          run_update<T, C, F, K>(src0 + nd.cell, dst0 + nd.cell, stride, int(e - k), mid, A, std::size_t(k), wp, wm,
+                                 fx, fy, fz);
+          k = e;
+          continue;
+        }
+        T g[Q], om[Q], P[3], M[6];
+        lat.gather(nd.x, nd.y, nd.z, g);
+        for (int a = 0; a < 3; ++a) P[a] = A.P[a][k];
+        for (int a = 0; a < 6; ++a) M[a] = A.M[a][k];
+        node_update<T, C, F, K>(g, om, A.B[k], P, M, wp, wm, fx, fy, fz, A.U[0][k], A.U[1][k], A.U[2][k], A.J[0][k],
+                                A.J[1][k], A.J[2][k]);
+        for (int i = 0; i < Q; ++i) dst0[i * stride + nd.cell] = g[i];
+        ++k;
+      }
+    }
+    // C: force on particle s from each of its nodes: -B_s sum_i Omega_i^s e_i (formulas above).
     std::vector<Vec3>& fl = fth[omp_get_thread_num()];
     std::vector<Vec3>& tl = tth[omp_get_thread_num()];
     fl.assign(np, Vec3{});
@@ -66,25 +209,12 @@ void solid_pass(Lattice<T>& lat, const SolidNodes& nodes, const std::vector<Part
 #pragma omp for schedule(static)
     for (long long k = 0; k < nn; ++k) {
       const SolidNode& nd = nodes.nodes[k];
-      T g[Q];
-      lat.gather(nd.x, nd.y, nd.z, g);
-      const Moments<T> m = moments<T>(g, F ? fx : T(0), F ? fy : T(0), F ? fz : T(0));
-      const double u[3] = {double(m.ux), double(m.uy), double(m.uz)};
-      const double j[3] = {u[0] - (F ? 0.5 * double(fx) : 0), u[1] - (F ? 0.5 * double(fy) : 0),
-                           u[2] - (F ? 0.5 * double(fz) : 0)};
-      const double pos[3] = {nd.x + 0.5, nd.y + 0.5, nd.z + 0.5};
-      double bsum = 0, P[3] = {0, 0, 0}, M[6] = {0, 0, 0, 0, 0, 0};  // M: xx yy zz xy xz yz
+      const double u[3] = {double(A.U[0][k]), double(A.U[1][k]), double(A.U[2][k])};
+      const double j[3] = {double(A.J[0][k]), double(A.J[1][k]), double(A.J[2][k])};
       for (int s = 0; s < nd.count; ++s) {
-        const ParticleState& ps = parts[nd.pid[s]];
-        Vec3 r;
-        for (int a = 0; a < 3; ++a) r[a] = wrap(pos[a] - ps.x[a], n3[a], per[a]);
-        const Vec3 us = ps.v + cross(ps.w, r);
-        const double b = psm_weight(nd.eps[s], tau, wt);
-        bsum += b;
-        for (int a = 0; a < 3; ++a) P[a] += b * us[a];
-        M[0] += b * us.x * us.x; M[1] += b * us.y * us.y; M[2] += b * us.z * us.z;
-        M[3] += b * us.x * us.y; M[4] += b * us.x * us.z; M[5] += b * us.y * us.z;
-        Vec3 e;  // sum_i Omega_i^s e_i
+        Vec3 r, us, e;
+        double b;
+        slot(nd, s, r, us, b);
         for (int a = 0; a < 3; ++a) {
           if constexpr (K == SolidTerm::NobleTorczynski) e[a] = us[a] + u[a] - 2 * j[a];
           else if constexpr (K == SolidTerm::SeedPrinted) e[a] = us[a] - u[a] - 2 * j[a];
@@ -95,29 +225,6 @@ void solid_pass(Lattice<T>& lat, const SolidNodes& nodes, const std::vector<Part
         fl[nd.pid[s]] += fn;
         tl[nd.pid[s]] += cross(r, fn);
       }
-      const T B = T(bsum), trM = T(M[0] + M[1] + M[2]);
-      T om[Q], S[Q];
-#pragma GCC unroll 19
-      for (int i = 0; i < Q; ++i) {
-        const T eP = T(EX[i] * P[0] + EY[i] * P[1] + EZ[i] * P[2]);
-        const T eMe = T(EX[i] * EX[i] * M[0] + EY[i] * EY[i] * M[1] + EZ[i] * EZ[i] * M[2] +
-                        2 * (EX[i] * EY[i] * M[3] + EX[i] * EZ[i] * M[4] + EY[i] * EZ[i] * M[5]));
-        S[i] = T(W[i]) * (B * m.drho + T(3) * eP + T(4.5) * eMe - T(1.5) * trM);
-      }
-#pragma GCC unroll 19
-      for (int i = 0; i < Q; ++i) {
-        const int o = opp(i);
-        if constexpr (K == SolidTerm::NobleTorczynski)
-          om[i] = B * (g[o] - g[i] - equilibrium<T>(o, m.drho, m.ux, m.uy, m.uz)) + S[i];
-        else if constexpr (K == SolidTerm::SeedPrinted)
-          om[i] = B * (g[o] - g[i] - equilibrium<T>(i, m.drho, m.ux, m.uy, m.uz)) + S[i];
-        else if constexpr (K == SolidTerm::OwenSC2)
-          om[i] = S[i] - B * g[i] + B * (T(1) - wp) * (g[i] - equilibrium<T>(i, m.drho, m.ux, m.uy, m.uz));
-        else
-          om[i] = B * (g[o] - g[i]) + S[i] - S[o];
-      }
-      relax<T, C, F>(g, wp, wm, fx, fy, fz, T(1) - B);
-      for (int i = 0; i < Q; ++i) dst[i][nd.cell] = g[i] + om[i];
     }
   }
   for (int t = 0; t < nthreads; ++t)

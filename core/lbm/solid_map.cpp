@@ -130,11 +130,20 @@ void SolidMapper::map(const LatticeSpec& spec, const std::vector<ParticleState>&
         out.dropped_fraction += lost;
       }
     }
+  // Nodes in cell order (a scan of head_): the partially-saturated pass then reads and writes the
+  // lattice in long contiguous runs, as the fluid sweep does, instead of particle by particle.
+  sorted_.clear();
+  sorted_.reserve(out.nodes.size());
+  for (std::size_t c = 0; c < ncell; ++c)
+    if (head_[c] >= 0) {
+      sorted_.push_back(out.nodes[std::size_t(head_[c])]);
+      head_[c] = -1;
+    }
+  out.nodes.swap(sorted_);
   const long long nn = (long long)out.nodes.size();
 #pragma omp parallel for schedule(static) if (nn >= 65536)
   for (long long k = 0; k < nn; ++k) {
     SolidNode& nd = out.nodes[k];
-    head_[nd.cell] = -1;
     double s = 0;
     for (int q = 0; q < nd.count; ++q) s += nd.eps[q];
     if (s > 1)

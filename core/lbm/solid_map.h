@@ -11,7 +11,7 @@
 //                over the curved surface keeps the sphere volume (error O(w^4 / r^4) otherwise).
 //  sampling    - cubes that may cut the surface (| |x - X| - r | < sqrt(3)/2) are sampled with
 //                s^3 sub-cell midpoints (s = samples_per_axis); others are 0 or 1.
-// Several particles may share a node: each node keeps up to kSlots (particle, eps) pairs; a fifth
+// The nodes come out in cell order. Several particles may share a node: each node keeps up to kSlots (particle, eps) pairs; a fifth
 // particle replaces the smallest if larger (the lost fraction is counted in `dropped_fraction`). If the
 // fractions of a node sum above 1 (overlapping particles) they are scaled to sum to 1.
 #pragma once
@@ -74,6 +74,7 @@ class SolidMapper {
   static void particle_entries(const ParticleState& ps, int p, const int n[3], const bool periodic[3],
                                const SolidMapOptions& opt, std::vector<Entry>& out);
   std::vector<std::vector<Entry>> lists_;  // per-thread (cell, eps) lists of the first phase
+  std::vector<SolidNode> sorted_;          // scratch: the nodes in cell order
 };
 
 }  // namespace bedlab::lbm

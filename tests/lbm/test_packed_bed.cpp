@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "lbm/lbm_effect.h"
 #include "scene/scene.h"
@@ -42,8 +43,12 @@ TEST(LbmPackedBed, FrozenFccBedForceMatchesErgunAndBeetstra) {
   sc.box_m = {cx * a, (below + cy + above) * a, cz * a};
   sc.walls.face = {"open", "open", "wall", "wall", "open", "open"};
   sc.gas.model = "lbm";
-  const double N = 10 * kD / a;
+  const double na = std::getenv("PB_A") ? std::atof(std::getenv("PB_A")) : 10.0;
+  const double N = na * kD / a;
   sc.gas.lbm = Json{{"cells_per_diameter", N}, {"expected_max_velocity_m_per_s", 0.6}, {"coupling_interval", 1}};
+  if (const char* e = std::getenv("PB_UMAX")) sc.gas.lbm["expected_max_velocity_m_per_s"] = std::atof(e);
+  if (const char* e = std::getenv("PB_WEIGHT")) sc.gas.lbm["weighting"] = e;
+  if (const char* e = std::getenv("PB_COL")) sc.gas.lbm["collision"] = e;
   const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
   Particles P;
   P.resize(4 * cx * cy * cz);
@@ -63,6 +68,7 @@ TEST(LbmPackedBed, FrozenFccBedForceMatchesErgunAndBeetstra) {
               a / kD, N, P.size(), H * 1e3, eps);
   std::printf("  U [m/s]  F/A [Pa]  Ergun [Pa]  /Ergun   Beetstra [Pa]  /Beetstra  LBM steps\n");
   for (double U : {0.05, 0.1, 0.2}) {
+    if (std::getenv("PB_ONE") && U > 0.06) break;
     auto eff = lbm::gas_entry().make(sc, {});
     World w{sc, P};
     w.dt_s = eff->max_stable_dt_s();
@@ -82,6 +88,7 @@ TEST(LbmPackedBed, FrozenFccBedForceMatchesErgunAndBeetstra) {
       }
     }
     const double erg = ergun_dpdl(eps, U) * H, bee = beetstra_dpdl(eps, U) * H;
+    std::printf("  tau %.4f ", w.diagnostics.at("lbm_tau"));
     std::printf("  %5.2f  %9.3f  %9.3f  %7.3f  %9.3f      %7.3f    %lld\n", U, dp, erg, dp / erg, bee, dp / bee, s + 1);
     EXPECT_NEAR(dp / erg, 1, 0.15) << "U = " << U;
     EXPECT_NEAR(dp / bee, 1, 0.15) << "U = " << U;
