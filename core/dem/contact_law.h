@@ -19,6 +19,7 @@
 #include <string>
 
 #include "common/vec3.h"
+#include "scene/damping.h"
 
 namespace bedlab {
 struct Scene;
@@ -27,18 +28,11 @@ struct Material;
 
 namespace bedlab::dem {
 
-// eta = -ln e / sqrt(pi^2 + ln^2 e): exact for the linear dashpot WITHOUT the max(0, ...)
-// cut-off (force allowed to turn attractive). With the cut-off it yields a higher e.
-double eta_textbook(double restitution);
-// Restitution obtained with the seed's cut-off for damping factor eta, by integrating the
-// 1-DOF contact ODE  x'' = -(x + 2 eta x')  (time in 1/omega_0, x' = 1 at impact) with RK4 until
-// the force x + 2 eta x' reaches zero (or x = 0 for eta = 0); e = -x'(end). The particles then
-// separate force-free, so this is the rebound velocity ratio.
-double restitution_with_cutoff(double eta);
-// Inverse of restitution_with_cutoff (bisection; monotone decreasing in eta). e = 1 -> 0.
-double eta_exact(double restitution);
-// eta_n for a material: "exact" (default) or "textbook".
-double eta_normal(const Material& m);
+// eta_n from e (core/scene/damping.h), also under the dem namespace.
+using bedlab::eta_exact;
+using bedlab::eta_normal;
+using bedlab::eta_textbook;
+using bedlab::restitution_with_cutoff;
 
 // Everything the kernels need, derived once from the scene.
 struct ContactParams {
@@ -50,7 +44,8 @@ struct ContactParams {
   // Damping coefficient c = 2 eta sqrt(m k) = damp_*_per_sqrt_kg * sqrt(m).
   double damp_n_per_sqrt_kg = 0, damp_t_per_sqrt_kg = 0;
   double min_diameter_m = 0, max_diameter_m = 0;  // bounds the scene's size distribution allows
-  // Largest dt: undamped collision time pi sqrt(m_min/2 / k_n) of the lightest pair, / 5.
+  // Largest dt: undamped collision time pi sqrt(m_min/2 / k_n) of the lightest pair / 5, and at
+  // most m_ij / c_n of that pair (half the explicit dashpot's stability limit).
   double max_stable_dt_s() const;
 };
 ContactParams make_contact_params(const Scene& s);

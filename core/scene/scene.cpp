@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "scene/damping.h"
+
 namespace bedlab {
 
 namespace {
@@ -97,17 +99,30 @@ double collision_time_s(const ParticleSpec& p) {
 
 double stable_dt_limit_s(const ParticleSpec& p) { return collision_time_s(p) / 5.0; }
 
+double normal_damping_rate_per_s(const ParticleSpec& p) {
+  // c_n / m_ij = 2 eta_n omega_0 for the smallest pair (damping mass "pair"); with the nominal
+  // damping mass c_n is that of the nominal pair, so the rate of a smaller pair is higher by
+  // (d_nominal / d_min)^1.5.
+  const double dmin = p.sizes.kind == "mono" ? 1.0 : p.sizes.min_factor;
+  const double omega0 = kPi / collision_time_s(p);
+  const double nominal = p.material.damping_mass == "nominal" ? std::pow(dmin, -1.5) : 1.0;
+  return 2 * eta_normal(p.material) * omega0 * nominal;
+}
+
 double time_step_s(const Scene& s) {
   if (s.run.dt_s > 0) return s.run.dt_s;
-  // Strong damping shortens the contact (the max(0, ...) cut-off ends it early), so a fixed
-  // fraction of t_c under-resolves low restitution: e = 0.05 at t_c/20 gives 0.033. Scale by
-  // min(1, 0.3 / eta), eta = -ln e / sqrt(pi^2 + ln^2 e) (the textbook damping ratio, an
-  // estimate of the exact one): e = 0.05 -> dt = t_c/46; e >= 0.4 unchanged. A fraction the
-  // scene sets explicitly is used as it is.
-  double e = s.particles.material.restitution, le = std::log(e);
-  double eta = -le / std::sqrt(kPi * kPi + le * le);
-  double factor = (eta > 0.3 && !s.run.dt_fraction_given) ? 0.3 / eta : 1.0;
-  return s.run.dt_fraction_of_collision_time * collision_time_s(s.particles) * factor;
+  const double dt = s.run.dt_fraction_of_collision_time * collision_time_s(s.particles);
+  if (s.run.dt_fraction_given) return dt;  // a fraction the scene sets is used as it is
+  // The default also resolves the normal dashpot: dt <= kDampingStepFraction / (2 eta_n omega_0).
+  // Velocity Verlet evaluates the dashpot with the half-step velocity and the contact starts at
+  // an unresolved moment inside a step; both errors scale with 2 eta_n omega_0 dt, and the
+  // restitution obtained in a binary collision is off by up to ~0.9 x that (worst onset phase,
+  // measured by integrating the discrete map for e = 0.05 ... 0.9, see docs/robustness.md).
+  // At 0.04 the error stays below ~4 %. e = 0.05 (eta_n = 1.95 with the cut-off): dt = t_c/306;
+  // e >= 0.7 (eta_n <= 0.12): t_c/20 unchanged.
+  constexpr double kDampingStepFraction = 0.04;
+  const double rate = normal_damping_rate_per_s(s.particles);
+  return rate > 0 ? std::min(dt, kDampingStepFraction / rate) : dt;
 }
 
 Scene parse_scene(const Json& j) {

@@ -88,7 +88,7 @@ struct RunSettings {
   double duration_s = 0.1;
   double dt_s = 0;                          // 0: dt = collision time * dt_fraction
   double dt_fraction_of_collision_time = 0.05;
-  bool dt_fraction_given = false;           // false: default fraction, scaled for strong damping
+  bool dt_fraction_given = false;           // false: default fraction, capped for strong damping
   double neighbour_skin_m = 0;              // 0: 0.15 * nominal diameter
   int threads = 0;                          // 0: all cores (OpenMP default)
 };
@@ -128,6 +128,10 @@ void apply_override(Json& j, const std::string& assignment);
 double nominal_mass_kg(const ParticleSpec& p);
 double collision_time_s(const ParticleSpec& p);  // pi / omega for the nominal pair, undamped
 double stable_dt_limit_s(const ParticleSpec& p); // above this dt is refused (collision time / 5)
-double time_step_s(const Scene& s);              // the dt the run uses
+// The dt the run uses: run.dt_s if set, else run.dt_fraction_of_collision_time x t_c; when
+// that fraction is the default, also at most 0.04 / (2 eta_n omega_0) (resolves strong damping).
+double time_step_s(const Scene& s);
+// 2 eta_n omega_0 = c_n / m_ij of the fastest-damped pair (1/s); the dashpot's relaxation rate.
+double normal_damping_rate_per_s(const ParticleSpec& p);
 
 }  // namespace bedlab

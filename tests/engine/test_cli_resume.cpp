@@ -162,6 +162,7 @@ TEST(CliResume, WatchdogStopsNamingFieldParticleAndTimeAndKeepsTheCheckpoint) {
   ASSERT_GE(snaps_to_ckpt, 2u);
 
   r = cli("resume " + (dir / "run").string() + " --quiet --threads 1");
+  std::printf("resume of the broken state: exit %d, %s", r.status, r.output.c_str());
   EXPECT_EQ(r.status, 3) << r.output;
   EXPECT_NE(r.output.find("non-finite particle velocity"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("particle id " + std::to_string(ck.particles.id[17])), std::string::npos) << r.output;

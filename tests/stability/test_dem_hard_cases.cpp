@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "stability_util.h"
 
@@ -51,12 +52,14 @@ void check_restitution(double e, double dt_fraction, double tol) {
     p.vel[1] = {-v, 0, 0};
     sim.restore(p, 0, 0);
     const Vec3 m0 = momentum(sim.particles());
-    for (int k = 0; k < 20000 && !(sim.particles().pos[1].x - sim.particles().pos[0].x > kD + 1e-6 &&
+    for (int k = 0; k < 200000 && !(sim.particles().pos[1].x - sim.particles().pos[0].x > kD + 1e-6 &&
                                    sim.particles().vel[1].x > sim.particles().vel[0].x);
          ++k)
       sim.step();
     const Particles& q = sim.particles();
     const double measured = (q.vel[1].x - q.vel[0].x) / (2 * v);
+    std::printf("e = %g, dt = t_c/%.0f: pair rebound ratio %.5f\n", e, collision_time_s(sim.scene().particles) / sim.dt_s(),
+                measured);
     EXPECT_NEAR(measured, e, tol * e) << "pair, e = " << e << ", dt = " << dt_fraction << " t_c";
     EXPECT_LE(measured, 1.0 + 1e-3) << "pair gained energy";
     EXPECT_NEAR(momentum(q).x, m0.x, 1e-12 * sphere_mass() * v);
@@ -68,9 +71,11 @@ void check_restitution(double e, double dt_fraction, double tol) {
     Particles& p = sim.particles();
     p.vel[0] = {-v, 0, 0};
     sim.restore(p, 0, 0);
-    for (int k = 0; k < 20000 && !(sim.particles().vel[0].x > 0 && sim.particles().pos[0].x > 0.5 * kD); ++k)
+    for (int k = 0; k < 200000 && !(sim.particles().vel[0].x > 0 && sim.particles().pos[0].x > 0.5 * kD); ++k)
       sim.step();
     const double measured = sim.particles().vel[0].x / v;
+    std::printf("e = %g, dt = t_c/%.0f: wall rebound ratio %.5f\n", e, collision_time_s(sim.scene().particles) / sim.dt_s(),
+                measured);
     EXPECT_NEAR(measured, e, tol * e) << "wall, e = " << e << ", dt = " << dt_fraction << " t_c";
     EXPECT_LE(measured, 1.0 + 1e-3) << "wall contact gained energy";
   }
@@ -79,16 +84,31 @@ void check_restitution(double e, double dt_fraction, double tol) {
 // shorter than the collision time): within 5 % (measured: pair 0.0500, wall 0.0482).
 TEST(StabilityDem, Restitution0p05) { check_restitution(0.05, 0.02, 0.05); }
 TEST(StabilityDem, Restitution1p0) { check_restitution(1.0, 0.05, 1e-3); }
-// e = 0.05 at the scene's default dt = t_c / 20. Expected 0.05 within 5 %; got 0.0327 (pair) and
-// 0.0316 (wall): 35 % too low. BUG (core/scene time_step_s / core/dem: the default dt follows the
-// undamped collision time only; the normal dashpot's time 1 / (2 eta_n omega) is not resolved
-// at low e). Measured pair e at dt/t_c = 0.05, 0.02, 0.01: 0.0327, 0.0500, 0.0494. Enable when the
-// default dt (or a refusal) accounts for the damping.
-// The default dt is scaled down for strong damping (scene.cpp time_step_s): the pair restitution
-// went from 0.0327 to 0.0415 (dt = t_c/46), still outside 5 %. With strong damping the force jumps
-// to 2 eta sqrt(m k) v at contact onset, so the error depends on where in a step the contact
-// starts (0.0500 at t_c/50, 0.0494 at t_c/100, 0.0462 at t_c/115). Open: needs sub-step onset.
-TEST(StabilityDem, DISABLED_Restitution0p05AtDefaultDt) { check_restitution(0.05, -1, 0.05); }
+// e = 0.05 at the scene's default dt: expected 0.05 within 5 % (pair and wall).
+// Cause of the old failure (0.0327 at t_c/20, 0.0415 at t_c/46): with the cut-off, e = 0.05
+// needs eta_n = 1.95 (overdamped), the dashpot relaxes at 2 eta_n omega_0 = 12 / t_c, and velocity
+// Verlet evaluates it with the half-step velocity and from an onset inside a step: the restitution
+// error is up to ~0.9 x 2 eta_n omega_0 dt, depending on the onset phase (the old dt scale used
+// the textbook eta = 0.69 and so under-resolved it 2.8x). The default dt is now also capped at
+// 0.04 / (2 eta_n omega_0) (scene.cpp time_step_s): dt = t_c / 306 here, error <= ~4 %.
+TEST(StabilityDem, Restitution0p05AtDefaultDt) { check_restitution(0.05, -1, 0.05); }
+
+// A dt set explicitly far above the dashpot's time: e = 0.05 (c_n / m_ij = 12.2 / t_c) at
+// dt = t_c / 5 gives c_n dt / m_ij = 2.4, beyond the explicit dashpot's stability limit 2.
+// Expectation: refused, naming run.dt_s and the allowed limit m_ij / c_n = t_c / 12.2 (1 %).
+TEST(StabilityDem, StrongDampingAtLargeExplicitDtIsRefused) {
+  Json j = dem_scene({0.01, 0.01, 0.01}, 2, 0.05);
+  j["run"]["dt_fraction_of_collision_time"] = 0.2;
+  const Scene s = parse_scene(j);
+  const InputError err = expect_input_error([&] { Simulation sim(s, place({{0.004, 0.005, 0.005}, {0.006, 0.005, 0.005}})); });
+  EXPECT_EQ(err.field(), "run.dt_s");
+  const double t_c = collision_time_s(s.particles), limit = 1.0 / normal_damping_rate_per_s(s.particles);
+  EXPECT_NEAR(limit / t_c, 1.0 / (2 * 1.945 * kPi), 0.01 / (2 * 1.945 * kPi));
+  EXPECT_NE(std::string(err.what()).find("stable limit"), std::string::npos) << err.what();
+  // The default dt for the same material is accepted (t_c / 306).
+  j["run"].erase("dt_fraction_of_collision_time");
+  EXPECT_NO_THROW(Simulation(parse_scene(j), place({{0.004, 0.005, 0.005}, {0.006, 0.005, 0.005}})));
+}
 
 // Friction 0 and 1: a sphere resting on the floor, launched at v0 = 0.1 m/s without spin.
 // mu = 0: no tangential code path, v_x stays v0 exactly (1e-12) and omega = 0.
