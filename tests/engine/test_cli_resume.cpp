@@ -178,3 +178,33 @@ TEST(CliResume, WatchdogStopsNamingFieldParticleAndTimeAndKeepsTheCheckpoint) {
   EXPECT_NE(s["failure"].get<std::string>().find("particle velocity"), std::string::npos);
   fs::remove_all(dir);
 }
+
+// Resume from what cannot be trusted is refused with exit status 2 and a message naming the file
+// and the problem: a truncated checkpoint, and a checkpoint whose scene is of another version.
+TEST(CliResume, DamagedOrOtherVersionCheckpointIsRefusedClearly) {
+  auto dir = test::temp_dir("cli_resume_bad");
+  Json j = scene_json();
+  Particles p;
+  p.resize(4000);
+  for (int i = 0; i < 4000; ++i) {
+    p.set_sphere(i, 1e-3, 1000);
+    p.pos[i] = {1e-6 * i, 0.001, 0.0015};
+    p.id[i] = i;
+  }
+  fs::create_directories(dir / "cut");
+  write_checkpoint((dir / "cut" / "checkpoint.h5").string(), p, 0.01, 10, j);
+  fs::resize_file(dir / "cut" / "checkpoint.h5", fs::file_size(dir / "cut" / "checkpoint.h5") / 2);
+  auto r = cli("resume " + (dir / "cut").string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("checkpoint.h5"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+
+  j["version"] = 2;  // a scene written by another bedlab
+  fs::create_directories(dir / "v2");
+  write_checkpoint((dir / "v2" / "checkpoint.h5").string(), p, 0.01, 10, j);
+  r = cli("resume " + (dir / "v2").string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("version"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("another version"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
