@@ -115,6 +115,26 @@ TEST(Resume, DemWithFrictionIsBitwiseEqualToTheUninterruptedRun) {
   EXPECT_GT(differing(a.particles(), c.particles), 10);
 }
 
+// The threaded kernels (>= 2048 particles: per-thread force buffers, pair-balanced row chunks,
+// fixed-order reduction) with 2 OpenMP threads: resume with the same thread count is bitwise.
+TEST(Resume, TwoThreadsAreBitwiseEqualToTheUninterruptedRun) {
+  omp_set_num_threads(2);
+  const double T = 0.001;  // 400 steps
+  Json j = friction_scene(T);
+  j["domain"]["size_m"] = {0.03, 0.03, 0.006};
+  j["particles"]["count"] = 2100;
+  j["packing"]["initial_speed_m_per_s"] = 0.5;
+  j["run"]["threads"] = 2;
+  Simulation a(parse_scene(j));
+  a.advance_to(T);
+  const Resumed b = run_resumed(j, T / 2, T, true);
+  omp_set_num_threads(1);
+  std::printf("2 threads, 2100 particles: %zu pair and %zu wall contacts with history at T/2\n",
+              records(b.saved, "contacts/history", 5), records(b.saved, "walls/history", 4));
+  EXPECT_GT(records(b.saved, "contacts/history", 5), 10u);
+  EXPECT_EQ(differing(a.particles(), b.particles), 0) << "of 2100 particles differ after resume";
+}
+
 // Writing a checkpoint must not perturb the run that goes on (save_state has no side effect on
 // the trajectory): A with a save_state at T/2 equals A without one.
 TEST(Resume, SavingStateDoesNotPerturbTheRun) {
