@@ -20,9 +20,11 @@ const char* kHelp =
 }
 
 int cmd_bench_lbm(const ArgList& argv);  // cmd_bench_lbm.cpp
+int cmd_bench_cfd(const ArgList& argv);  // cmd_bench_cfd.cpp
 
 int cmd_bench(const ArgList& argv) {
   if (!argv.empty() && argv[0] == "lbm") return cmd_bench_lbm(argv);
+  if (!argv.empty() && argv[0] == "cfd") return cmd_bench_cfd(argv);
   Args a(argv, {"--threads", "--steps"}, {"--help"});
   if (a.has("--help")) { std::fputs(kHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1 || a.positional()[0] != "dem")

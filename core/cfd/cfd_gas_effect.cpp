@@ -137,6 +137,7 @@ void CfdGasEffect::setup(World& w) {
   state_.inlet_superficial_m_per_s = U;
   forces_.assign(p.n_local, Vec3{});
   calls_ = 0;
+  write_diagnostics(w);  // the t = 0 frame (before the first force pass) carries the gas keys too
 }
 
 void CfdGasEffect::fluid_step(World& w) {

@@ -4,7 +4,8 @@ add_executable(test_cfd test_drag_laws.cpp test_void_fraction.cpp test_cfd_param
 target_link_libraries(test_cfd PRIVATE bedlab_cfd GTest::gtest_main)
 gtest_discover_tests(test_cfd PROPERTIES LABELS "cfd")
 
-# The CFD-DEM coupling with the real DEM effects (fluidised plateau; disabled, see its header).
-add_executable(test_cfd_dem test_fluidised.cpp)
-target_link_libraries(test_cfd_dem PRIVATE bedlab_cfd bedlab_dem GTest::gtest_main)
+# The CFD-DEM coupling with the real DEM effects and the engine: fluidised plateau, reduced
+# sweep, checkpoint/resume of the gas, and the particle-based bubble metric.
+add_executable(test_cfd_dem test_fluidised.cpp test_sweep.cpp test_bubble_metric.cpp test_cfd_resume.cpp)
+target_link_libraries(test_cfd_dem PRIVATE bedlab_engine GTest::gtest_main)
 gtest_discover_tests(test_cfd_dem PROPERTIES LABELS "cfd" TIMEOUT 900)
