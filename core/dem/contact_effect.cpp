@@ -88,8 +88,10 @@ void ContactEffect::save_state(EffectState& s) {
 void ContactEffect::load_state(const EffectState& s) {
   auto pos = s.find("contacts/build_positions"), hist = s.find("contacts/history");
   if (pos == s.end() || hist == s.end()) return;  // an older checkpoint: list from the current positions, no history
-  if (pos->second.size() % 3 != 0)
-    throw NumericalError("contacts/build_positions holds " + std::to_string(pos->second.size()) + " values, not n x 3");
+  if (pos->second.size() != 3 * nl_.size())
+    throw InputError("checkpoint", "\"contacts/build_positions\" holds " + std::to_string(pos->second.size()) +
+                                       " values, the checkpoint's " + std::to_string(nl_.size()) + " particles need " +
+                                       std::to_string(3 * nl_.size()));
   restore_pos_.resize(pos->second.size() / 3);
   for (std::size_t i = 0; i < restore_pos_.size(); ++i)
     restore_pos_[i] = {pos->second[3 * i], pos->second[3 * i + 1], pos->second[3 * i + 2]};
