@@ -82,6 +82,7 @@ int cmd_study(const ArgList& argv) {
   if (auto doc = a.value("--doc")) {
     std::filesystem::path d(*doc);
     std::vector<std::string> rel;
+    if (!d.parent_path().empty()) std::filesystem::create_directories(d.parent_path());
     if (!charts.empty()) std::filesystem::create_directories(d.parent_path() / "accuracy");
     for (const auto& c : charts) {
       std::filesystem::copy_file(out / c, d.parent_path() / "accuracy" / c,

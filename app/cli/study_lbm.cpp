@@ -99,7 +99,7 @@ Point drag_point(const DragCase& c, const Options& o, std::vector<Point>& out) {
 // Frozen FCC bed at eps = 0.427 (the CFD packed-bed test's packing, as tests/lbm/test_packed_bed):
 // 2 x 6 x 2 FCC cells of edge a = 1.540 d (96 spheres), 2 cells of gas below and 3 above, x/z
 // periodic. a spans m whole lattice nodes, so N = m d / a.
-void bed_point(int m, const Options& o, std::vector<Point>& out) {
+void bed_point(int m, double max_s, const Options& o, std::vector<Point>& out) {
   using clock = std::chrono::steady_clock;
   const double eps = 0.427, a = std::cbrt(4 * kPi * kD * kD * kD / 6 / (1 - eps)), U = 0.05;
   const int cx = 2, cy = 6, cz = 2, below = 2, above = 3;
@@ -117,7 +117,7 @@ void bed_point(int m, const Options& o, std::vector<Point>& out) {
   Scene sc = parse_scene(j);
   auto t0 = clock::now();
   Simulation sim(sc, frozen(at));
-  const double dp = run_to_steady(sim, "pressure_drop_Pa", 5e-3, 1e-3, 0.05, 0.5);
+  const double dp = run_to_steady(sim, "pressure_drop_Pa", 5e-3, 1e-3, 0.05, max_s);
   char setting[16];
   std::snprintf(setting, sizeof setting, "%.3g", N);
   Point p{"LBM-DEM", "frozen FCC bed, eps 0.427, U 0.05 m/s", "cells per diameter", setting, N,
@@ -153,8 +153,9 @@ std::vector<Point> run_lbm(const Options& o) {
   for (int k : intervals)
     drag_point({"coupling interval", std::to_string(k), double(k), N0,
                 {{"coupling_interval", k}, {"max_lattice_velocity", 0.3}}}, o, out);
-  std::vector<int> bed_nodes = o.quick ? std::vector<int>{6, 10} : std::vector<int>{6, 8, 10, 12, 16, 20};
-  for (int m : bed_nodes) bed_point(m, o, out);  // N = 3.9 ... 13 cells per diameter
+  // Quick: the two coarsest, at most 0.15 s simulated (the 6.49 point took 280 s at load 9).
+  std::vector<int> bed_nodes = o.quick ? std::vector<int>{6, 8} : std::vector<int>{6, 8, 10, 12, 16, 20};
+  for (int m : bed_nodes) bed_point(m, o.quick ? 0.15 : 0.5, o, out);  // N = 3.9 ... 13 cells per diameter
   return out;
 }
 

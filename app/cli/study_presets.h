@@ -26,8 +26,8 @@ struct QualityPreset {
 
 inline const std::array<QualityPreset, 3>& quality_presets() {
   static const std::array<QualityPreset, 3> p{{
-      {"draft", 4, "float", "bgk", 5, "centre",
-       "cheapest rows: LBM N = 4 in float, CFD cells of 5 d with centre mapping"},
+      {"draft", 4, "float", "trt", 5, "centre",
+       "cheapest rows: LBM N = 4 in float (TRT: BGK refuses N = 4 at the paper scenes grid Reynolds number), CFD cells of 5 d with centre mapping"},
       {"standard", 6, "double", "bgk", 3, "divided",
        "the shipped defaults (LBM N = 6, CFD 3 d divided, the seed's setting)"},
       {"accurate", 8, "double", "trt", 2, "divided",

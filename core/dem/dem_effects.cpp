@@ -44,6 +44,7 @@ bool dem_off(const Scene& s, std::string& why) {
 
 bool friction_wanted(const Scene& s, std::string& why) {
   const Material& m = s.particles.material;
+  if (dem_off(s, why)) return false;  // frozen bed: no contact forces at all (study: scene explain)
   if (!s.effects.friction) { why = "effects.friction = false -> no tangential force code path"; return false; }
   if (!(m.friction > 0)) { why = "material.friction = 0 -> no tangential force code path"; return false; }
   if (!(m.kt_N_per_m > 0)) { why = "material.kt_N_per_m = 0 -> no tangential spring, no tangential force code path"; return false; }

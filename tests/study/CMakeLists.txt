@@ -10,3 +10,15 @@ if(TARGET bedlab_headless)
 endif()
 add_dependencies(test_study bedlab-cli)
 gtest_discover_tests(test_study PROPERTIES LABELS "study" TIMEOUT 900)
+
+# The GUI's quality presets and cost readout, driven under Xvfb (views builds only).
+find_program(XVFB_RUN xvfb-run)
+if(TARGET bedlab_qt AND XVFB_RUN)
+  find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
+  add_executable(test_gui_presets test_gui_presets.cpp)
+  target_link_libraries(test_gui_presets PRIVATE bedlab_qt Qt6::Test GTest::gtest)
+  target_compile_definitions(test_gui_presets PRIVATE BEDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
+  add_test(NAME study.gui_presets_under_xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_gui_presets>)
+  set_tests_properties(study.gui_presets_under_xvfb PROPERTIES LABELS "study;gui" TIMEOUT 300)
+endif()

@@ -86,6 +86,6 @@ TEST(QualityPresets, ResolutionRisesFromDraftToAccurate) {
   EXPECT_GT(s->cfd_cell_size_diameters, a->cfd_cell_size_diameters);
   EXPECT_EQ(cli::study::find_preset("ultra"), nullptr);
   Scene dem = parse_scene({{"version", 1}, {"domain", {{"size_m", {0.01, 0.01, 0.01}}}},
-                           {"particles", {{"count", 1}}}, {"run", {{"duration_s", 0.1}}}});
+                           {"particles", {{"count", 1}, {"diameter_m", 1e-3}}}, {"run", {{"duration_s", 0.1}}}});
   EXPECT_FALSE(cli::study::apply_preset(dem, *d));  // no gas model: nothing to change
 }

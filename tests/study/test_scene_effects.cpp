@@ -71,9 +71,11 @@ TEST(ShippedSceneEffects, ExplainReportsCostOfEveryBuiltEffect) {
   std::printf("%s", out.c_str());
   const auto cost = out.find("cost after 100 steps");
   ASSERT_NE(cost, std::string::npos) << out;
-  // Objects of their own (friction and rotation are kernel variants, not objects): a cost line each.
+  // Objects of their own (friction and rotation are kernel variants, the drag law is the gas
+  // model's closure, none of them an object): a cost line each.
+  EXPECT_NE(out.find("[built] drag:beetstra"), std::string::npos) << out;
   double percent = 0;
-  for (const char* e : {"gravity", "contacts", "walls", "gas:cfd", "drag:beetstra", "integration"}) {
+  for (const char* e : {"gravity", "contacts", "walls", "gas:cfd", "integration"}) {
     const auto at = out.find(std::string("  ") + e + " ", cost);
     ASSERT_NE(at, std::string::npos) << e << "\n" << out;
     double ms = -1, pc = -1;

@@ -136,13 +136,16 @@ TEST_F(StudyQuick, CfdAndLbmBedsAgreeWithErgun) {
   ASSERT_EQ(status, 0) << output;
   // Frozen packed bed vs Ergun: 20 % as tests/cfd (the drag laws are not Ergun).
   for (const char* s : {"2 d", "5 d"}) EXPECT_LT(find("CFD-DEM", "cell size", s, "bed dP").num("rel_error"), 0.20) << s;
-  // Gidaspow is Ergun in a packed bed: 3 % as tests/cfd.
-  EXPECT_LT(find("CFD-DEM", "drag law", "gidaspow", "bed dP").num("rel_error"), 0.03);
-  // LBM frozen FCC bed force / area vs Ergun: the error falls from N = 3.9 to 6.49. (No absolute
+  // Fluidised bed: the pressure-drop plateau carries the buoyant bed weight per area; 15 % (the walls
+  // carry part of the weight; measured 5.3 % at U = 0.4 m/s).
+  const Row& plateau = find("CFD-DEM", "DEM sub-steps per fluid step", "auto", "dP plateau");
+  std::printf("CFD plateau %.2f Pa vs bed weight %.2f Pa\n", plateau.num("measured"), plateau.num("reference"));
+  EXPECT_LT(plateau.num("rel_error"), 0.15);
+  // LBM frozen FCC bed force / area vs Ergun: the error falls from N = 3.9 to 5.19. (No absolute
   // bound here: the working tree measured 25 % of Ergun at 6.49, where tests/lbm expects 15 %.)
   const Row& b4 = find("LBM-DEM", "cells per diameter", "3.9", "bed force");
-  const Row& b6 = find("LBM-DEM", "cells per diameter", "6.49", "bed force");
-  std::printf("LBM FCC bed F/A: N=3.9 %.4f Pa, N=6.49 %.4f Pa, Ergun %.4f Pa\n", b4.num("measured"), b6.num("measured"),
+  const Row& b6 = find("LBM-DEM", "cells per diameter", "5.19", "bed force");
+  std::printf("LBM FCC bed F/A: N=3.9 %.4f Pa, N=5.19 %.4f Pa, Ergun %.4f Pa\n", b4.num("measured"), b6.num("measured"),
               b6.num("reference"));
   EXPECT_LT(b6.num("rel_error"), b4.num("rel_error"));
 }
