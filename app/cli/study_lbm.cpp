@@ -153,9 +153,10 @@ std::vector<Point> run_lbm(const Options& o) {
   for (int k : intervals)
     drag_point({"coupling interval", std::to_string(k), double(k), N0,
                 {{"coupling_interval", k}, {"max_lattice_velocity", 0.3}}}, o, out);
-  // Quick: the two coarsest, at most 0.15 s simulated (the 6.49 point took 280 s at load 9).
-  std::vector<int> bed_nodes = o.quick ? std::vector<int>{6, 8} : std::vector<int>{6, 8, 10, 12, 16, 20};
-  for (int m : bed_nodes) bed_point(m, o.quick ? 0.15 : 0.5, o, out);  // N = 3.9 ... 13 cells per diameter
+  // Quick: the two coarsest, at most 0.15 s simulated (the 6.49 point took 280 s at load 9);
+  // full: up to N = 7.8 (cost ~ N^4: N = 10.4 and 13 would take hours on the shared machine).
+  std::vector<int> bed_nodes = o.quick ? std::vector<int>{6, 8} : std::vector<int>{6, 8, 10, 12};
+  for (int m : bed_nodes) bed_point(m, o.quick ? 0.15 : 0.3, o, out);  // N = 3.9 ... 13 cells per diameter
   return out;
 }
 

@@ -27,11 +27,14 @@ struct QualityPreset {
 inline const std::array<QualityPreset, 3>& quality_presets() {
   static const std::array<QualityPreset, 3> p{{
       {"draft", 4, "float", "trt", 5, "centre",
-       "cheapest rows: LBM N = 4 in float (TRT: BGK refuses N = 4 at the paper scenes grid Reynolds number), CFD cells of 5 d with centre mapping"},
+       "cheapest rows: LBM N = 4 (drag K -22 %) in float (same K as double, less time); TRT because BGK refuses "
+       "N = 4 at the paper scenes' grid Reynolds number; CFD 5 d cells (fewest cells) with centre mapping"},
       {"standard", 6, "double", "bgk", 3, "divided",
-       "the shipped defaults (LBM N = 6, CFD 3 d divided, the seed's setting)"},
-      {"accurate", 8, "double", "trt", 2, "divided",
-       "LBM N = 8 with TRT (drag error per second among the fine rows; N = 12 needs 3.4x the memory), CFD 2 d divided"},
+       "the shipped defaults: LBM N = 6 BGK double; CFD 3 d cells with divided mapping (the seed's setting)"},
+      {"accurate", 8, "double", "bgk", 3, "divided",
+       "LBM N = 8 (drag K -6.7 % against -22 % at N = 4; BGK beat TRT at N = 8; N = 12 needs 3.4x the memory of "
+       "N = 8, 6 GB for the paper bed); CFD stays at 3 d divided: finer cells did not lower the packed-bed error "
+       "against Ergun in the study (12.8 % at 2 d against 2.5 % at 3 d)"},
   }};
   return p;
 }
@@ -67,7 +70,7 @@ inline std::string presets_markdown() {
       "| preset | LBM cells/d | LBM precision | LBM collision | CFD cell size | CFD mapping | chosen from |\n"
       "|---|---|---|---|---|---|---|\n";
   for (const auto& p : quality_presets()) {
-    char row[512];
+    char row[1024];
     std::snprintf(row, sizeof row, "| %s | %g | %s | %s | %g d | %s | %s |\n", p.name, p.lbm_cells_per_diameter,
                   p.lbm_precision, p.lbm_collision, p.cfd_cell_size_diameters, p.cfd_mapping, p.why);
     s += row;

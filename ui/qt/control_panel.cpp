@@ -11,6 +11,8 @@
 #include <QSlider>
 #include <QVBoxLayout>
 
+#include "../../app/cli/study_presets.h"
+
 namespace bedlab::gui {
 namespace {
 QPushButton* button(const QString& text, const QString& tip, QWidget* parent) {
@@ -47,6 +49,16 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(step_);
   buttons->addWidget(reset_);
   live->addLayout(buttons);
+  auto* quality = new QHBoxLayout;
+  quality->addWidget(new QLabel("Gas quality", live_box_));
+  preset_ = new QComboBox(live_box_);
+  preset_->setObjectName("qualityPreset");
+  preset_->addItem("scene's own", QString());
+  for (const auto& q : cli::study::quality_presets()) preset_->addItem(q.name, QString(q.name));
+  preset_->setToolTip("Quality preset of the gas model (settings from docs/accuracy-cost.md): restarts the gas on the "
+                      "current packing");
+  quality->addWidget(preset_, 1);
+  live->addLayout(quality);
   layout->addWidget(live_box_);
 
   replay_box_ = new QGroupBox("Replay", this);
@@ -97,6 +109,10 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(exp);
   layout->addStretch(1);
 
+  connect(preset_, &QComboBox::activated, this, [this](int i) {
+    const QString name = preset_->itemData(i).toString();
+    if (!name.isEmpty()) emit preset_chosen(name);
+  });
   connect(scenes_, &QComboBox::activated, this, [this](int i) { emit scene_chosen(scenes_->itemData(i).toString()); });
   connect(u_slider_, &QSlider::valueChanged, this, [this](int v) {
     const double u = u_max_ * v / kUTicks;
@@ -172,6 +188,11 @@ void ControlPanel::apply_to(views::ViewOptions& o, double slice_extent_m) const 
     o.slice_position_m = slice_extent_m * slice_pos_->value() / 100.0;
   else
     o.slice_position_m.reset();
+}
+
+void ControlPanel::set_presets_enabled(bool on) {
+  preset_->setEnabled(on);
+  if (!on) preset_->setCurrentIndex(0);
 }
 
 }  // namespace bedlab::gui

@@ -1,5 +1,6 @@
 // The GUI's control panel: scene preset, live U slider, play/pause/step/reset, speed readout,
-// colour-by, slice field and position, camera presets, replay scrubber, PNG export.
+// colour-by, slice field and position, camera presets, replay scrubber, PNG export, and the gas
+// model's quality preset (draft / standard / accurate, app/cli/study_presets.h).
 // Emits signals only; MainWindow connects them to the runner and the views.
 #pragma once
 #include <QWidget>
@@ -34,6 +35,9 @@ class ControlPanel : public QWidget {
   QPushButton* play_button() { return play_; }
   QSlider* scrubber() { return scrub_; }
   QComboBox* colour_picker() { return colour_; }
+  QComboBox* preset_picker() { return preset_; }
+  // Enabled only for a live scene with a gas model (presets change only the gas settings).
+  void set_presets_enabled(bool on);
 
  signals:
   void scene_chosen(const QString& path);
@@ -46,6 +50,7 @@ class ControlPanel : public QWidget {
   void camera_clicked(bedlab::views::CameraPreset p);
   void export_clicked();
   void scrub_changed(int index);
+  void preset_chosen(const QString& name);  // "draft", "standard", "accurate"
 
  public:
   // Current view choices (colour-by, slice field/position, clip, slice-in-3d).
@@ -53,6 +58,7 @@ class ControlPanel : public QWidget {
 
  private:
   QComboBox* scenes_;
+  QComboBox* preset_;
   QSlider* u_slider_;
   QLabel* u_label_;
   QPushButton *play_, *step_, *reset_;

@@ -18,6 +18,7 @@
 
 #include <vtkGenericOpenGLRenderWindow.h>
 
+#include "../../app/cli/study_presets.h"
 #include "qt/control_panel.h"
 #include "qt/replay_source.h"
 #include "qt/vtk_view_widget.h"
@@ -108,6 +109,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     camera_pending_ = true;
     view_->update();
   });
+  connect(panel_, &ControlPanel::preset_chosen, this, [this](const QString& name) { apply_quality_preset(name); });
   connect(panel_, &ControlPanel::export_clicked, this, &MainWindow::export_png);
   connect(panel_, &ControlPanel::scrub_changed, this, [this](int i) {
     if (replay_ && i >= 0 && std::size_t(i) < replay_->count()) show_frame(replay_->frame(std::size_t(i)));
@@ -154,7 +156,21 @@ void MainWindow::start_live(runner::StepperFactory factory, const QString& title
   history_generation_ = 0;
   seen_serial_ = 0;
   scene_.set_extra_text("");
+  live_scene_.reset();
+  preset_.clear();
+  panel_->set_presets_enabled(false);
   poll_runner();
+}
+
+std::uint64_t MainWindow::apply_quality_preset(const QString& name) {
+  const auto* p = cli::study::find_preset(name.toStdString());
+  if (!runner_ || !live_scene_ || !p) return 0;
+  Scene s = *live_scene_;
+  if (!cli::study::apply_preset(s, *p)) return 0;
+  const bool lbm = s.gas.model == "lbm";
+  const std::uint64_t seq = runner_->set_parameter(lbm ? "gas.lbm" : "gas.cfd", (lbm ? s.gas.lbm : s.gas.cfd).dump());
+  preset_ = name;
+  return seq;
 }
 
 void MainWindow::load_scene(const QString& path, const std::vector<std::string>& overrides) {
@@ -165,7 +181,11 @@ void MainWindow::load_scene(const QString& path, const std::vector<std::string>&
     u_max = std::max(u_max, 2.0 * s.gas.inlet.sweep_max_m_per_s * (s.gas.inlet.kind == "sweep"));
     for (double v : s.gas.inlet.velocities_m_per_s) u_max = std::max(u_max, 2.0 * v);
     const QString name = QString::fromStdString(s.name.empty() ? QFileInfo(path).baseName().toStdString() : s.name);
+    auto keep = std::make_unique<Scene>(s);
     start_live(runner::simulation_factory(std::move(s)), name, std::min(u_max, 20.0));
+    const bool gas = keep->gas.model != "none";
+    live_scene_ = std::move(keep);
+    panel_->set_presets_enabled(gas);
   } catch (const std::exception& e) {
     QMessageBox::warning(this, "bedlab", QString("Cannot load %1:\n%2").arg(path, e.what()));
   }
@@ -291,11 +311,14 @@ void MainWindow::refresh_status() {
                .arg(metrics_.mean_render_ms(), 0, 'f', 1)
                .arg(shown_ ? qulonglong(shown_->count()) : 0);
     if (!st.error.empty()) text += " | " + QString::fromStdString(st.error);
-    panel_->set_readout(QString("%1\nsim speed: %2 sim s per wall s\nsolver: %3 ms/step (dt = %4 s)")
+    panel_->set_readout(QString("%1\nsim speed: %2 sim s per wall s\nsolver: %3 ms/step (dt = %4 s)%5")
                             .arg(title_)
                             .arg(st.sim_speed, 0, 'g', 3)
                             .arg(st.step_cost_ms, 0, 'f', 2)
-                            .arg(st.dt_s, 0, 'g', 3));
+                            .arg(st.dt_s, 0, 'g', 3)
+                            .arg(live_scene_ && live_scene_->gas.model != "none"
+                                     ? "\ngas quality: " + (preset_.isEmpty() ? QString("scene's own") : preset_)
+                                     : QString()));
   } else if (replay_ && shown_) {
     text = QString("replay %1 | t = %2 s | view %3 fps").arg(title_).arg(shown_->time_s, 0, 'f', 4).arg(metrics_.fps(), 0, 'f', 1);
     panel_->set_readout(QString::fromStdString(replay_->note()));

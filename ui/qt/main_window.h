@@ -8,6 +8,7 @@
 
 #include "qt/view_metrics.h"
 #include "runner/solver_runner.h"
+#include "scene/scene.h"
 #include "views/bed_scene.h"
 #include "views/chart_scene.h"
 #include "views/view_options.h"
@@ -37,6 +38,12 @@ class MainWindow : public QMainWindow {
 
   void set_playing(bool play);
   void set_inlet_velocity(double u);  // as if the slider moved
+  // Quality preset of the gas model ("draft", "standard", "accurate"; app/cli/study_presets.h):
+  // posts one set_parameter command that rebuilds the gas model with the preset's settings on
+  // the current packing (particle state, time and step carry over). Returns the command's
+  // sequence number, 0 if there is no live scene with a gas model or the name is unknown.
+  std::uint64_t apply_quality_preset(const QString& name);
+  QString quality_preset() const { return preset_; }
   bool save_screenshot(const QString& path);  // the whole window, PNG
   // Redraw continuously (re-uploading the particles each time) instead of on new frames only:
   // what --measure-fps uses to measure the view's drawing rate.
@@ -72,6 +79,8 @@ class MainWindow : public QMainWindow {
   views::ChartScene chart_;
   views::ViewOptions opts_;
   std::unique_ptr<runner::SolverRunner> runner_;
+  std::unique_ptr<Scene> live_scene_;  // the scene load_scene started (null for a test stepper)
+  QString preset_;                     // last quality preset applied ("" = the scene's own)
   std::unique_ptr<ReplaySource> replay_;
   std::shared_ptr<const Frame> shown_;
   std::shared_ptr<const runner::Published> shown_snap_, pending_snap_;
