@@ -1,0 +1,8 @@
+# CFD-DEM: the Figure 1 chart of a finished sweep run (needs the headless renderer, i.e.
+# -DBEDLAB_WITH_VIEWS=ON). The timing benchmark itself is `bedlab-cli bench cfd`
+# (app/cli/cmd_bench_cfd.cpp); the full Table 1 sweep is run by sweep.sh.
+if(TARGET bedlab_headless)
+  add_executable(bedlab-cfd-figure1 cfd_figure1.cpp)
+  target_link_libraries(bedlab-cfd-figure1 PRIVATE bedlab_core bedlab_headless)
+  target_compile_options(bedlab-cfd-figure1 PRIVATE -Wall -Wextra)
+endif()

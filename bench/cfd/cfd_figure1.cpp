@@ -1,0 +1,93 @@
+// bedlab-cfd-figure1 RUN_DIR [OUT.png]: the seed's Figure 1 from a finished sweep run of
+// bedlab-cli (summary.json's dP(U) table, rising and falling markers) with the Ergun equation
+// dP = H * Ergun(U, eps) (common/ergun.h) for the initial bed (first row of timeseries.csv)
+// and the re-packed bed (last row). The same chart bedlab-cli run draws itself when run with
+// --png-every (app/cli/png_output.cpp); this tool draws it for runs made without PNGs.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/ergun.h"
+#include "scene/fields.h"
+#include "headless/headless_renderer.h"
+#include "scene/scene.h"
+
+namespace {
+
+// Columns bed_void_fraction and bed_height_m of the first and last data rows.
+bool bed_rows(const std::string& csv, double& e0, double& h0, double& e1, double& h1) {
+  std::ifstream in(csv);
+  std::string line;
+  if (!std::getline(in, line)) return false;
+  std::vector<std::string> cols;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
+  int ie = -1, ih = -1;
+  for (int k = 0; k < static_cast<int>(cols.size()); ++k) {
+    if (cols[k] == "bed_void_fraction") ie = k;
+    if (cols[k] == "bed_height_m") ih = k;
+  }
+  if (ie < 0 || ih < 0) return false;
+  bool first = true;
+  while (std::getline(in, line)) {
+    std::vector<std::string> v;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) v.push_back(c);
+    if (static_cast<int>(v.size()) <= std::max(ie, ih)) continue;
+    e1 = std::stod(v[ie]);
+    h1 = std::stod(v[ih]);
+    if (first) { e0 = e1; h0 = h1; first = false; }
+  }
+  return !first;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace bedlab;
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bedlab-cfd-figure1 RUN_DIR [OUT.png]\n");
+    return 2;
+  }
+  const std::string dir = argv[1];
+  const std::string out = argc > 2 ? argv[2] : dir + "/pressure_drop_vs_velocity.png";
+  std::ifstream sf(dir + "/summary.json");
+  if (!sf) { std::fprintf(stderr, "bedlab-cfd-figure1: no %s/summary.json\n", dir.c_str()); return 2; }
+  Json s = Json::parse(sf);
+  if (!s.contains("pressure_drop_table")) { std::fprintf(stderr, "bedlab-cfd-figure1: not a sweep run\n"); return 2; }
+  const Scene sc = parse_scene(s.at("scene"));
+  views::Series up{"rising", {}, {}, views::series_colour(0), true}, down{"falling", {}, {}, views::series_colour(3), true};
+  double u_max = 0;
+  for (const auto& row : s["pressure_drop_table"]) {
+    auto& dst = row["branch"] == "rising" ? up : down;
+    dst.x.push_back(row["inlet_velocity_m_per_s"]);
+    dst.y.push_back(row["pressure_drop_Pa"]);
+    u_max = std::max(u_max, row["inlet_velocity_m_per_s"].get<double>());
+  }
+  std::vector<views::Series> all{up, down};
+  double e[2], h[2];
+  if (!bed_rows(dir + "/timeseries.csv", e[0], h[0], e[1], h[1])) {
+    std::fprintf(stderr, "bedlab-cfd-figure1: %s/timeseries.csv has no bed_void_fraction / bed_height_m\n", dir.c_str());
+    return 2;
+  }
+  const double w = s.value("weight_per_area_Pa", 0.0);
+  for (int k = 0; k < 2; ++k) {
+    char name[80];
+    std::snprintf(name, sizeof name, "Ergun, %s eps = %.3f, H = %.1f mm", k ? "re-packed" : "initial", e[k], h[k] * 1e3);
+    views::Series c{name, {}, {}, views::series_colour(4 + k), false};
+    for (int n = 0; n <= 50; ++n) {
+      const double u = u_max * n / 50.0;
+      const double p = h[k] * ergun_pressure_gradient_Pa_per_m(u, e[k], sc.particles.diameter_m, sc.gas.viscosity_Pa_s,
+                                                               sc.gas.density_kg_per_m3);
+      if (w > 0 && p > 2.5 * w) break;
+      c.x.push_back(u);
+      c.y.push_back(p);
+    }
+    all.push_back(c);
+  }
+  headless::write_chart_png(all, {"Pressure drop vs superficial velocity (CFD-DEM)", "U (m/s)", "dP (Pa)"}, out);
+  std::printf("wrote %s (Ergun: eps %.3f / %.3f, H %.2f / %.2f mm)\n", out.c_str(), e[0], e[1], h[0] * 1e3, h[1] * 1e3);
+  return 0;
+}
