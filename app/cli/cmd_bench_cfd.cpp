@@ -7,7 +7,10 @@
 //   gas      = the SIMPLE solve (gas_solver_wall_s of the effect)
 //   coupling = the rest of gas:cfd's add_forces: void-fraction mapping, drag linearisation,
 //              particle forces, applying the held forces on every DEM step
+// On a loaded machine the wall split is inflated by waiting; cpu_s_per_sim_s (process CPU
+// time) and ratio_cpu compare the two runs by the work they did.
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -37,7 +40,7 @@ double load_average() {
 }
 
 struct Timing {
-  double wall = 0, sim = 0, gas_effect = 0, gas_solver = 0;
+  double wall = 0, cpu = 0, sim = 0, gas_effect = 0, gas_solver = 0;
   long long steps = 0;
   std::size_t particles = 0;
 };
@@ -58,7 +61,9 @@ Timing time_run(const std::string& path, const std::vector<std::string>& overrid
   const double g0 = gas_wall(), s0 = solver_wall(), t0 = sim.time_s();
   const long long n0 = sim.step_count();
   const auto c0 = std::chrono::steady_clock::now();
+  const std::clock_t k0 = std::clock();
   sim.advance_to(t0 + sim_s);
+  t.cpu = static_cast<double>(std::clock() - k0) / CLOCKS_PER_SEC;  // process CPU time (all threads)
   t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
   t.sim = sim.time_s() - t0;
   t.steps = sim.step_count() - n0;
@@ -83,14 +88,18 @@ int cmd_bench_cfd(const ArgList& argv) {
   const double per = 1.0 / c.sim;
   std::snprintf(buf, sizeof buf,
                 "{\"scene\":\"%s\",\"particles\":%zu,\"steps\":%lld,\"sim_s\":%.6g,\"cfd_dem\":{\"wall_s_per_sim_s\":%.4g,"
-                "\"dem\":%.4g,\"coupling\":%.4g,\"gas\":%.4g,\"particle_steps_per_s\":%.4g}",
+                "\"dem\":%.4g,\"coupling\":%.4g,\"gas\":%.4g,\"particle_steps_per_s\":%.4g,\"cpu_s_per_sim_s\":%.4g,"
+                "\"particle_steps_per_cpu_s\":%.4g}",
                 scene.c_str(), c.particles, c.steps, c.sim, c.wall * per, (c.wall - c.gas_effect) * per,
-                (c.gas_effect - c.gas_solver) * per, c.gas_solver * per, c.particles * c.steps / c.wall);
+                (c.gas_effect - c.gas_solver) * per, c.gas_solver * per, c.particles * c.steps / c.wall, c.cpu * per,
+                c.particles * c.steps / c.cpu);
   std::string out = buf;
   if (!a.has("--no-dem-only")) {
     const Timing d = time_run(scene, {"gas.model=none"}, warmup, sim_s);
-    std::snprintf(buf, sizeof buf, ",\"dem_only\":{\"wall_s_per_sim_s\":%.4g,\"particle_steps_per_s\":%.4g},\"ratio\":%.4g",
-                  d.wall / d.sim, d.particles * d.steps / d.wall, (c.wall / c.sim) / (d.wall / d.sim));
+    std::snprintf(buf, sizeof buf, ",\"dem_only\":{\"wall_s_per_sim_s\":%.4g,\"particle_steps_per_s\":%.4g,\"cpu_s_per_sim_s\":%.4g},"
+                  "\"ratio\":%.4g,\"ratio_cpu\":%.4g",
+                  d.wall / d.sim, d.particles * d.steps / d.wall, d.cpu / d.sim, (c.wall / c.sim) / (d.wall / d.sim),
+                  (c.cpu / c.sim) / (d.cpu / d.sim));
     out += buf;
   }
   std::snprintf(buf, sizeof buf, ",\"load_average_1min\":[%.2f,%.2f]}", load0, load_average());

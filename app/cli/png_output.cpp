@@ -82,8 +82,9 @@ void PngOutput::write_charts(const RunRecorder& rec) {
   for (const Sample* x : {&s.front(), &s.back()}) {
     if (!x->values.count("bed_void_fraction")) continue;
     double eps = x->values.at("bed_void_fraction"), height = x->values.at("bed_height_m");
-    char name[64];
-    std::snprintf(name, sizeof name, "Ergun, eps = %.3f", eps);
+    char name[96];  // first sample: the initial bed; last: the re-packed bed after the sweep
+    std::snprintf(name, sizeof name, "Ergun, %s eps = %.3f, H = %.1f mm", x == &s.front() ? "initial" : "re-packed", eps,
+                  height * 1e3);
     views::Series e{name, {}, {}, views::series_colour(colour++), false};
     for (int k = 0; k <= 50; ++k) {
       double u = u_max * k / 50.0;
