@@ -2,8 +2,10 @@
 // (beetstra / gidaspow / difelice), fluid step (DEM sub-steps per fluid step).
 // Reference problems (independent numbers):
 //  - frozen packed bed (effects.dem = false): simple-cubic, touching spheres (eps = 1 - pi/6 =
-//    0.476), 32 x 12 x 6 sites in a 28.8 x 36 x 5.4 mm box, U = 0.1 m/s (below U_mf ~ 0.22 m/s):
-//    pressure drop vs Ergun (1952) over the 10.8 mm bed;
+//    0.476), 32 x 12 x 6 sites in a 28.8 x 36.9 x 5.4 mm box (41 d: no cell size puts a cell face
+//    on the bed top), U = 0.1 m/s (below U_mf ~ 0.22 m/s): pressure drop vs Ergun (1952) over the
+//    10.8 mm bed, and (Beetstra rows) vs Beetstra's own uniform-bed gradient n F_d / eps (written
+//    out again below), which isolates the grid / mapping error from the law's offset to Ergun;
 //  - fluidised bed (600 particles, random fill, U = 0.4 m/s): the time-averaged pressure drop
 //    plateau vs the buoyant bed weight per area  W (1 - rho_g / rho_p) / A.
 // Both through the public Simulation API, so fixes to the gas model show up here.
@@ -38,6 +40,16 @@ Json cfd_scene(const std::string& name, Vec3 box, long long count, double U, con
           {"output", {{"hdf5", false}}}};
 }
 
+// Beetstra, van der Hoef & Kuipers (2007) eq. 11: F(eps, Re); uniform-bed gradient
+// dP/L = n F_d / eps with F_d = 3 pi mu d eps U F, n = (1 - eps) / V_p (U superficial).
+double beetstra_dpdl(double eps, double U) {
+  const double phi = 1 - eps, re = kRhoG * U * kD / kMu, vp = kPi * kD * kD * kD / 6;
+  const double F = 10 * phi / (eps * eps) + eps * eps * (1 + 1.5 * std::sqrt(phi)) +
+                   0.413 * re / (24 * eps * eps) * (1 / eps + 3 * phi * eps + 8.4 * std::pow(re, -0.343)) /
+                       (1 + std::pow(10, 3 * phi) * std::pow(re, -(1 + 4 * phi) / 2));
+  return phi / vp * 3 * kPi * kMu * kD * U * F / eps;
+}
+
 struct BedCase {
   std::string knob, setting;
   double value;
@@ -60,7 +72,7 @@ void packed_point(const BedCase& c, const Options& o, std::vector<Point>& out) {
         p.pos[n] = {(i + 0.5) * kD, (j + 0.5) * kD, (k + 0.5) * kD};
       }
   Json cfd = {{"cell_size_diameters", c.cell}, {"void_fraction_mapping", c.mapping}, {"simple", {{"tolerance", 1e-8}}}};
-  Scene sc = parse_scene(cfd_scene("study-cfd-packed-bed", {nx * kD, 40 * kD, nz * kD}, p.size(), U, c.drag, cfd, true));
+  Scene sc = parse_scene(cfd_scene("study-cfd-packed-bed", {nx * kD, 41 * kD, nz * kD}, p.size(), U, c.drag, cfd, true));
   auto t0 = clock::now();
   Simulation sim(sc, p);
   double last = 0, dp = 0;
@@ -77,6 +89,14 @@ void packed_point(const BedCase& c, const Options& o, std::vector<Point>& out) {
   q.sim_time_s = sim.time_s();
   q.note = c.drag + ", " + c.mapping + ", cell " + std::to_string(c.cell).substr(0, 4) + " d";
   finish_point(q, o, out);
+  if (c.drag == "beetstra") {
+    Point b = q;
+    b.error = -1;
+    b.error_name = "bed dP vs Beetstra uniform bed";
+    b.reference = ny * kD * beetstra_dpdl(eps, U);
+    b.note += "; same run as the Ergun row (wall time shared)";
+    finish_point(b, o, out);
+  }
 }
 
 void plateau_point(int substeps, double duration, const Options& o, std::vector<Point>& out) {

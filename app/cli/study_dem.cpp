@@ -96,7 +96,7 @@ CollisionResult collide(const Scene& sc, double phase) {
 std::vector<Point> run_dem(const Options& o) {
   std::vector<Point> out;
   std::vector<double> fractions = o.quick ? std::vector<double>{0.1, 0.02}
-                                          : std::vector<double>{0.2, 0.1, 0.05, 0.02, 0.01, 0.005};
+                                          : std::vector<double>{0.19, 0.1, 0.05, 0.02, 0.01, 0.005};
   Material mat;
   mat.restitution = kE;
   const double eta = dem::eta_normal(mat);
@@ -126,7 +126,7 @@ std::vector<Point> run_dem(const Options& o) {
     p.wall_s = wall;
     p.steps = steps;
     p.sim_time_s = sim_t;
-    p.note = "error = mean |e/e_set - 1| over the phases";
+    p.note = "error = mean of abs(e / e_set - 1) over the phases";
     p.error = e_err;  // mean of the per-phase errors, not the error of the mean
     finish_point(p, o, out);
     Point q = p;

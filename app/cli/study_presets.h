@@ -27,14 +27,16 @@ struct QualityPreset {
 inline const std::array<QualityPreset, 3>& quality_presets() {
   static const std::array<QualityPreset, 3> p{{
       {"draft", 4, "float", "trt", 5, "centre",
-       "cheapest rows: LBM N = 4 (drag K -22 %) in float (same K as double, less time); TRT because BGK refuses "
-       "N = 4 at the paper scenes' grid Reynolds number; CFD 5 d cells (fewest cells) with centre mapping"},
+       "LBM: N = 4 (drag K -22 %, the cheapest row) in float (same K as double, less time); TRT because BGK refuses "
+       "N = 4 at the paper scenes' grid Reynolds number. CFD: 5 d cells with centre mapping, the fewest cells (cheapest "
+       "fluid step); the study shows what that costs: 17.6 % (5 d) and 20.5 % (centre) off Beetstra's uniform-bed "
+       "value, against 11.9 % at 3 d divided"},
       {"standard", 6, "double", "bgk", 3, "divided",
-       "the shipped defaults: LBM N = 6 BGK double; CFD 3 d cells with divided mapping (the seed's setting)"},
-      {"accurate", 8, "double", "bgk", 3, "divided",
-       "LBM N = 8 (drag K -6.7 % against -22 % at N = 4; BGK beat TRT at N = 8; N = 12 needs 3.4x the memory of "
-       "N = 8, 6 GB for the paper bed); CFD stays at 3 d divided: finer cells did not lower the packed-bed error "
-       "against Ergun in the study (12.8 % at 2 d against 2.5 % at 3 d)"},
+       "the shipped defaults: LBM N = 6 BGK double (drag K -15 %); CFD 3 d cells, divided mapping (the seed's setting)"},
+      {"accurate", 8, "double", "bgk", 2, "divided",
+       "LBM: N = 8 (drag K -6.7 %; BGK beat TRT, -11 %, at N = 8; N = 12 gives -4.1 % but needs 3.4x the memory of "
+       "N = 8, 6 GB for the paper bed). CFD: 2 d divided, the lowest grid error off Beetstra's uniform-bed value "
+       "in the study (8.3 %)"},
   }};
   return p;
 }

@@ -21,10 +21,37 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
+// A Markdown table cell: '|' would end the cell.
+std::string cell(const std::string& s) {
+  std::string o;
+  for (char c : s) o += c == '|' ? std::string("\\|") : std::string(1, c);
+  return o;
+}
+
 std::string num(double v, const char* fmt = "%.4g") {
   char b[48];
   std::snprintf(b, sizeof b, fmt, v);
   return b;
+}
+
+// Notes the numbers call for (data-driven, so a rerun after a fix drops them).
+std::string findings(const std::vector<Point>& pts) {
+  std::ostringstream s;
+  const Point* finest = nullptr;
+  for (const auto& p : pts)
+    if (p.model == "LBM-DEM" && p.error_name.rfind("bed force", 0) == 0 && (!finest || p.knob_value > finest->knob_value))
+      finest = &p;
+  if (finest && finest->error > 0.3)
+    s << "\n**Note (LBM packed bed):** at the finest resolution run (N = " << finest->setting << ") the fluid force "
+      << "on the frozen FCC bed is " << num(100 * finest->measured / finest->reference, "%.3g")
+      << " % of Ergun; tests/lbm/test_packed_bed.cpp (the same bed) expects within 15 %. The periodic-array drag "
+         "in the same build is within " << num(100 * [&] {
+           double best = 1;
+           for (const auto& p : pts)
+             if (p.model == "LBM-DEM" && p.error_name.rfind("drag K", 0) == 0) best = std::min(best, p.error);
+           return best;
+         }(), "%.2g") << " % of Zick & Homsy, so the bed case (inlet/outlet, many particles) is where to look.\n";
+  return s.str();
 }
 
 }  // namespace
@@ -78,10 +105,10 @@ std::string markdown_tables(const std::vector<Point>& pts) {
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const Point& p = pts[i];
       if (p.model != model) continue;
-      s << "| " << p.knob << " | " << p.setting << " | " << p.error_name << " | " << num(p.measured, "%.5g") << " | "
+      s << "| " << cell(p.knob) << " | " << cell(p.setting) << " | " << cell(p.error_name) << " | " << num(p.measured, "%.5g") << " | "
         << num(p.reference, "%.5g") << " | " << num(100 * p.error, "%.3g") << " %" << (on_pareto_front(pts, i) ? " *" : "")
         << " | " << num(p.wall_s, "%.3g") << " | " << p.steps << " | " << p.threads << " | " << num(p.load1, "%.2f")
-        << " | " << p.problem << "; " << p.note << " |\n";
+        << " | " << cell(p.problem + "; " + p.note) << " |\n";
     }
   }
   s << "\n`*`: on the Pareto front of its model and error measure (no other point is both faster and more "
@@ -109,11 +136,12 @@ std::string accuracy_doc(const std::vector<Point>& pts, const Machine& m, bool q
        "until K changes < 2e-4 per ms; a frozen FCC bed (eps = 0.427, 2 x 6 x 2 FCC cells = 96 spheres, x/z "
        "periodic, U = 0.05 m/s, the packing of tests/lbm/test_packed_bed): particle force / area vs Ergun (1952), "
        "N chosen so the FCC cell spans whole lattice nodes.\n"
-    << "- **CFD-DEM**: a frozen simple-cubic bed (eps = 0.476, 32 x 12 x 6 spheres, U = 0.1 m/s): pressure drop "
-       "vs Ergun; a fluidised bed (600 particles, U = 0.4 m/s): time-averaged pressure drop vs the buoyant "
+    << "- **CFD-DEM**: a frozen simple-cubic bed (eps = 0.476, 32 x 12 x 6 spheres in a 32 x 41 x 6 d box, "
+       "U = 0.1 m/s): pressure drop vs Ergun, and for the Beetstra rows vs Beetstra's own uniform-bed gradient "
+       "(the grid and mapping error alone); a fluidised bed (600 particles, U = 0.4 m/s): time-averaged pressure drop vs the buoyant "
        "bed weight per area. Part of the Ergun error is the drag law itself (Beetstra and Di Felice are "
        "not Ergun), so the cell-size rows show how the error moves, not a convergence to zero.\n\n"
-    << "## Results\n" << markdown_tables(pts) << "\n## Charts (log10 relative error vs log10 wall time)\n\n";
+    << "## Results\n" << markdown_tables(pts) << findings(pts) << "\n## Charts (log10 relative error vs log10 wall time)\n\n";
   if (chart_files.empty()) s << "(this build has no headless renderer: no PNG charts)\n";
   for (const auto& f : chart_files) s << "![" << f << "](" << f << ")\n\n";
   s << "\n## GUI quality presets\n\n" << presets_markdown();

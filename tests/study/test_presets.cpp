@@ -83,7 +83,7 @@ TEST(QualityPresets, ResolutionRisesFromDraftToAccurate) {
   EXPECT_LT(d->lbm_cells_per_diameter, s->lbm_cells_per_diameter);
   EXPECT_LT(s->lbm_cells_per_diameter, a->lbm_cells_per_diameter);
   EXPECT_GT(d->cfd_cell_size_diameters, s->cfd_cell_size_diameters);
-  EXPECT_GE(s->cfd_cell_size_diameters, a->cfd_cell_size_diameters);
+  EXPECT_GT(s->cfd_cell_size_diameters, a->cfd_cell_size_diameters);
   EXPECT_EQ(cli::study::find_preset("ultra"), nullptr);
   Scene dem = parse_scene({{"version", 1}, {"domain", {{"size_m", {0.01, 0.01, 0.01}}}},
                            {"particles", {{"count", 1}, {"diameter_m", 1e-3}}}, {"run", {{"duration_s", 0.1}}}});

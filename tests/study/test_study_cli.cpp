@@ -136,6 +136,12 @@ TEST_F(StudyQuick, CfdAndLbmBedsAgreeWithErgun) {
   ASSERT_EQ(status, 0) << output;
   // Frozen packed bed vs Ergun: 20 % as tests/cfd (the drag laws are not Ergun).
   for (const char* s : {"2 d", "5 d"}) EXPECT_LT(find("CFD-DEM", "cell size", s, "bed dP").num("rel_error"), 0.20) << s;
+  // Grid / mapping error alone (against Beetstra's own uniform-bed gradient, written out again in
+  // study_cfd.cpp): smaller cells smear the bed top less (full study: 17.6 % at 5 d, 8.3 % at 2 d).
+  const double own5 = find("CFD-DEM", "cell size", "5 d", "bed dP vs Beetstra").num("rel_error");
+  const double own2 = find("CFD-DEM", "cell size", "2 d", "bed dP vs Beetstra").num("rel_error");
+  std::printf("CFD packed bed vs Beetstra uniform bed: 5 d %.2f %%, 2 d %.2f %%\n", 100 * own5, 100 * own2);
+  EXPECT_LT(own2, own5);
   // Fluidised bed: the pressure-drop plateau carries the buoyant bed weight per area; 15 % (the walls
   // carry part of the weight; measured 5.3 % at U = 0.4 m/s).
   const Row& plateau = find("CFD-DEM", "DEM sub-steps per fluid step", "auto", "dP plateau");
