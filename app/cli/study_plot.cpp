@@ -35,6 +35,24 @@ std::vector<std::string> write_charts(const std::vector<Point>& pts, const std::
       s.x.push_back(std::log10(p.wall_s));
       s.y.push_back(std::log10(std::max(p.error, 1e-9)));  // an exact result is drawn at 1e-9
     }
+    // The legend sits in the top-right corner: an invisible (background-white) point above the data
+    // keeps that corner free, so no measured point hides behind it.
+    double xmin = 1e300, ymin = 1e300, ymax = -1e300;
+    for (const auto& se : series)
+      for (std::size_t k = 0; k < se.x.size(); ++k) {
+        xmin = std::min(xmin, se.x[k]);
+        ymin = std::min(ymin, se.y[k]);
+        ymax = std::max(ymax, se.y[k]);
+      }
+    if (!series.empty()) {
+      views::Series pad;
+      pad.name = " ";
+      pad.rgb = {255, 255, 255};
+      pad.points = true;
+      pad.x = {xmin};
+      pad.y = {ymax + 0.25 * (ymax - ymin) + 0.3 * (1 + static_cast<double>(series.size()))};
+      series.push_back(pad);
+    }
     std::string name = model;
     std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return c == '-' ? '_' : std::tolower(c); });
     const std::string file = "pareto_" + name + ".png";
