@@ -76,10 +76,8 @@ class StudyQuick : public ::testing::Test {
         return r;
     throw std::runtime_error("no row " + model + " / " + knob + " / " + setting + " / " + measure_prefix);
   }
-};
 
-TEST_F(StudyQuick, WritesTableMarkdownChartsAndDoc) {
-  ASSERT_EQ(status, 0) << output;
+void check_WritesTableMarkdownChartsAndDoc() {
   EXPECT_TRUE(fs::exists(dir / "accuracy.csv"));
   EXPECT_TRUE(fs::exists(dir / "accuracy.md"));
   EXPECT_TRUE(fs::exists(dir / "doc" / "accuracy-cost.md"));
@@ -103,8 +101,7 @@ TEST_F(StudyQuick, WritesTableMarkdownChartsAndDoc) {
 #endif
 }
 
-TEST_F(StudyQuick, LbmDragErrorFallsWithResolution) {
-  ASSERT_EQ(status, 0) << output;
+void check_LbmDragErrorFallsWithResolution() {
   const Row& n4 = find("LBM-DEM", "cells per diameter", "4", "drag K");
   const Row& n8 = find("LBM-DEM", "cells per diameter", "8", "drag K");
   std::printf("LBM drag K: N=4 %.4f (%.1f %%), N=8 %.4f (%.1f %%) vs Zick & Homsy %.4f\n", n4.num("measured"),
@@ -116,8 +113,7 @@ TEST_F(StudyQuick, LbmDragErrorFallsWithResolution) {
   EXPECT_NEAR(n8.num("reference"), 4.2, 0.3);
 }
 
-TEST_F(StudyQuick, DemRestitutionErrorFallsWithTimeStep) {
-  ASSERT_EQ(status, 0) << output;
+void check_DemRestitutionErrorFallsWithTimeStep() {
   const Row& coarse = find("DEM", "dt / t_c", "0.1", "restitution");
   const Row& fine = find("DEM", "dt / t_c", "0.02", "restitution");
   std::printf("DEM restitution: dt/t_c 0.1 -> e %.5f (err %.3f %%), 0.02 -> e %.5f (err %.3f %%), set 0.9\n",
@@ -132,8 +128,7 @@ TEST_F(StudyQuick, DemRestitutionErrorFallsWithTimeStep) {
   EXPECT_NEAR(peak.num("measured") / peak.num("reference"), 1, 0.02);
 }
 
-TEST_F(StudyQuick, CfdAndLbmBedsAgreeWithErgun) {
-  ASSERT_EQ(status, 0) << output;
+void check_CfdAndLbmBedsAgreeWithErgun() {
   // Frozen packed bed vs Ergun: 20 % as tests/cfd (the drag laws are not Ergun).
   for (const char* s : {"2 d", "5 d"}) EXPECT_LT(find("CFD-DEM", "cell size", s, "bed dP").num("rel_error"), 0.20) << s;
   // Grid / mapping error alone (against Beetstra's own uniform-bed gradient, written out again in
@@ -154,6 +149,30 @@ TEST_F(StudyQuick, CfdAndLbmBedsAgreeWithErgun) {
   std::printf("LBM FCC bed F/A: N=3.9 %.4f Pa, N=5.19 %.4f Pa, Ergun %.4f Pa\n", b4.num("measured"), b6.num("measured"),
               b6.num("reference"));
   EXPECT_LT(b6.num("rel_error"), b4.num("rel_error"));
+}
+
+};
+
+// One test (one process, one quick study run: each gtest test runs in its own process under
+// ctest, and the study takes ~1.5 min); the checks are the functions above.
+TEST_F(StudyQuick, WritesFilesAndErrorsFallWithResolution) {
+  ASSERT_EQ(status, 0) << output;
+  {
+    SCOPED_TRACE("files");
+    check_WritesTableMarkdownChartsAndDoc();
+  }
+  {
+    SCOPED_TRACE("LBM drag");
+    check_LbmDragErrorFallsWithResolution();
+  }
+  {
+    SCOPED_TRACE("DEM restitution");
+    check_DemRestitutionErrorFallsWithTimeStep();
+  }
+  {
+    SCOPED_TRACE("beds");
+    check_CfdAndLbmBedsAgreeWithErgun();
+  }
 }
 
 }  // namespace
