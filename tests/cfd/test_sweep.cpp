@@ -15,7 +15,8 @@
 // packed-bed line lies on the rising one (dP = 34.8 vs 35.2 Pa at 0.21 m/s) and the falling
 // 0.95-crossing is set by the gradual loss of support within 0.05 s holds (dP 0.97 / 0.93 /
 // 0.92 W at 0.33 / 0.30 / 0.27 m/s on the way down), noise of +-3 Pa per 0.025 s window.
-// The full Table 1 sweep reports both values (docs/cfd-dem.md).
+// With 0.2 s holds (bedlab-cli run of the same bed) the values do not change: 0.265 / 0.349,
+// falling shelf 0.93-0.91 W at 0.33-0.27 m/s. Full Table 1 sweep: docs/cfd-dem.md.
 #include <gtest/gtest.h>
 
 #include <cmath>
