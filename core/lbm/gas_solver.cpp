@@ -51,22 +51,12 @@ class GasSolverT final : public GasSolver {
   }
   void import_state(const std::vector<double>& g, long long steps) override { lat_.import_state(g, steps); }
   void remap(const std::vector<ParticleState>& parts) override { map(parts); }
+  const std::vector<ParticleState>& mapped_particles() const override { return mapper_.last_mapped(); }
 
  private:
-  // The solid fractions depend only on the centres and radii: when none changed since the last
-  // map (frozen or fixed particles) the map is reused; the result is identical.
-  void map(const std::vector<ParticleState>& parts) {
-    bool same = mapped_ && parts.size() == last_.size();
-    for (std::size_t i = 0; same && i < parts.size(); ++i)
-      same = parts[i].x.x == last_[i].x.x && parts[i].x.y == last_[i].x.y && parts[i].x.z == last_[i].x.z &&
-             parts[i].r == last_[i].r;
-    if (same) return;
-    mapper_.map(lat_.spec(), parts, fraction_, nodes_);
-    last_ = parts;
-    mapped_ = true;
-  }
-  bool mapped_ = false;
-  std::vector<ParticleState> last_;
+  // The solid fractions depend only on the centres and radii: the map is rebuilt only when they
+  // changed (by more than gas.lbm.remap_distance_cells, default 0 = any change; identical result).
+  void map(const std::vector<ParticleState>& parts) { mapper_.map_if_moved(lat_.spec(), parts, fraction_, nodes_); }
   Lattice<T> lat_;
   SolidMapOptions fraction_;
   PsmOptions psm_;

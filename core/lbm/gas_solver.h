@@ -30,10 +30,12 @@ class GasSolver {
   virtual const SolidNodes& solids() const = 0;
   virtual const LatticeSpec& spec() const = 0;
   // Checkpoint: populations + step count out / in (bitwise); remap() rebuilds the solid nodes for
-  // `parts` without touching the lattice (after a restore, with the particles of the last step).
+  // `parts` without touching the lattice (after a restore, with mapped_particles() of the saved run).
   virtual void export_state(std::vector<double>& g, long long& steps) const = 0;
   virtual void import_state(const std::vector<double>& g, long long steps) = 0;
   virtual void remap(const std::vector<ParticleState>& parts) = 0;
+  // The particles the current solid map was built from (what a checkpoint must restore).
+  virtual const std::vector<ParticleState>& mapped_particles() const = 0;
 };
 
 std::unique_ptr<GasSolver> make_gas_solver(const LatticeSpec& spec, bool single_precision,

@@ -120,8 +120,8 @@ class LbmEffect final : public Effect {
   }
 
   // Checkpoint (keys "gas:lbm/..."): populations, lattice step count, the phase of the coupling
-  // interval, the held SI forces/torques, the particles of the last LBM step (their solid map is
-  // rebuilt from them on load) and the diagnostics derived at that step.
+  // interval, the held SI forces/torques, the particles the solid map was last built from (it is
+  // rebuilt from them on load) and the diagnostics derived at the last LBM step.
   void save_state(EffectState& st) override {
     if (!solver_) return;
     long long steps = 0;
@@ -134,7 +134,7 @@ class LbmEffect final : public Effect {
       for (const Vec3* v : {&held_f_[i], &held_t_[i]}) hf.insert(hf.end(), {v->x, v->y, v->z});
     auto& lp = st["gas:lbm/last_particles"];
     lp.clear();
-    for (const ParticleState& p : parts_)
+    for (const ParticleState& p : solver_->mapped_particles())
       lp.insert(lp.end(), {p.x.x, p.x.y, p.x.z, p.v.x, p.v.y, p.v.z, p.w.x, p.w.y, p.w.z, p.r});
   }
 

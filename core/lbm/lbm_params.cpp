@@ -16,6 +16,7 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
                           ? FractionMethod::Sampling
                           : FractionMethod::ClosedForm;
   p.fraction.samples_per_axis = int(f.integer("sampling_depth", 2, 16, 4));
+  p.fraction.remap_distance = f.number("remap_distance_cells", 0, 0.5, 0.0);
   const std::string term =
       f.choice("solid_term", {"noble_torczynski", "seed_printed", "owen_sc2", "owen_sc3"}, "noble_torczynski");
   p.psm.term = term == "seed_printed" ? SolidTerm::SeedPrinted

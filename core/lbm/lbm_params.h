@@ -5,6 +5,8 @@
 //   precision              "double" (default) | "float"
 //   solid_fraction         "closed_form" (default) | "sampling"
 //   sampling_depth         [2, 16], default 4        sub-samples per axis (sampling only)
+//   remap_distance_cells   [0, 0.5], default 0       re-map solid fractions only after a particle moved
+//                          this far (lattice cells) since the last map; 0 = after any move (exact)
 //   solid_term             "noble_torczynski" (default) | "seed_printed" | "owen_sc2" | "owen_sc3"
 //   weighting              "noble_torczynski" (default) | "solid_fraction"  (B = eps)
 //   wall                   "no_slip" (default) | "free_slip"  (gas condition on faces of kind "wall")

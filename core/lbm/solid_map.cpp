@@ -151,4 +151,19 @@ void SolidMapper::map(const LatticeSpec& spec, const std::vector<ParticleState>&
   }
 }
 
+bool SolidMapper::map_if_moved(const LatticeSpec& spec, const std::vector<ParticleState>& parts,
+                               const SolidMapOptions& opt, SolidNodes& out) {
+  bool same = mapped_ && parts.size() == last_.size();
+  const double lim2 = opt.remap_distance * opt.remap_distance;
+  for (std::size_t i = 0; same && i < parts.size(); ++i) {
+    const Vec3 d = parts[i].x - last_[i].x;
+    same = parts[i].r == last_[i].r && (lim2 > 0 ? dot(d, d) <= lim2 : (d.x == 0 && d.y == 0 && d.z == 0));
+  }
+  if (same) return false;
+  map(spec, parts, opt, out);
+  last_ = parts;
+  mapped_ = true;
+  return true;
+}
+
 }  // namespace bedlab::lbm

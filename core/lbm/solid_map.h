@@ -36,6 +36,9 @@ enum class FractionMethod { ClosedForm, Sampling };
 struct SolidMapOptions {
   FractionMethod method = FractionMethod::ClosedForm;
   int samples_per_axis = 4;
+  // map_if_moved(): remap only once some centre has moved more than this (lattice units) since the
+  // last map, or a radius / the particle count changed. 0 = whenever anything moved (exact).
+  double remap_distance = 0;
 };
 
 constexpr int kSlots = 4;
@@ -63,8 +66,14 @@ class SolidMapper {
   // Rebuilds `out` for the particles on a lattice with the given spec (periodic axes wrap).
   void map(const LatticeSpec& spec, const std::vector<ParticleState>& parts, const SolidMapOptions& opt,
            SolidNodes& out);
+  // map() only when the particles moved (see SolidMapOptions::remap_distance); returns whether it did.
+  bool map_if_moved(const LatticeSpec& spec, const std::vector<ParticleState>& parts, const SolidMapOptions& opt,
+                    SolidNodes& out);
+  const std::vector<ParticleState>& last_mapped() const { return last_; }
 
  private:
+  std::vector<ParticleState> last_;  // the particles of the last map_if_moved() that mapped
+  bool mapped_ = false;
   std::vector<std::int32_t> head_;  // node index per cell, -1 if none (kept all -1 between calls)
   struct Entry {
     std::size_t cell;

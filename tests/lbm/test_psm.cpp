@@ -23,7 +23,9 @@ struct DragResult {
 // solid fraction phi, driven by a body force g along x. K = F / (6 pi mu a U) with U the
 // superficial velocity relative to the sphere (mean over all nodes of u - U_s) and F the total
 // force on the sphere (hydrodynamic exchange + the body force on its own nodes, = g L^3 at steady state).
-DragResult periodic_drag(double phi, double N, double us = 0, double tau = 0.8, Collision col = Collision::BGK) {
+// remap < 0: the solid fractions are re-mapped every step; >= 0: map_if_moved with that distance.
+DragResult periodic_drag(double phi, double N, double us = 0, double tau = 0.8, Collision col = Collision::BGK,
+                         double remap = -1) {
   const int L = int(std::lround(N * std::cbrt(kPi / (6 * phi))));
   const double d = L * std::cbrt(6 * phi / kPi), a = 0.5 * d, nu = (tau - 0.5) / 3;
   const double Kguess = 1 / (1 - 1.7601 * std::cbrt(phi) + phi);
@@ -49,7 +51,13 @@ DragResult periodic_drag(double phi, double N, double us = 0, double tau = 0.8, 
     for (int k = 0; k < period; ++k) {
       if (us > 0) {
         parts[0].x.x = std::fmod(parts[0].x.x + us, double(L));
-        mapper.map(s, parts, {}, nodes);
+        if (remap < 0) {
+          mapper.map(s, parts, {}, nodes);
+        } else {
+          SolidMapOptions mo;
+          mo.remap_distance = remap;
+          mapper.map_if_moved(s, parts, mo, nodes);
+        }
       }
       lat.stream_collide();
       psm_collide(lat, nodes, parts, po, F, Tq);
@@ -167,4 +175,9 @@ TEST(LbmPsm, MovingSphereDragMatchesFixedSphere) {
   DragResult moving = periodic_drag(0.125, 8, 0.01);
   std::printf("Galilean: K fixed %.4f moving %.4f (%.2f %%)\n", fixed.K, moving.K, 100 * (moving.K / fixed.K - 1));
   EXPECT_NEAR(moving.K / fixed.K, 1, 0.03);
+  // Re-mapping only after the sphere moved 0.1 cell (every 10th step here) keeps the same K:
+  // against the fixed sphere, tolerance 3 % as above.
+  DragResult lazy = periodic_drag(0.125, 8, 0.01, 0.8, Collision::BGK, 0.1);
+  std::printf("Galilean, remap every 0.1 cell: K %.4f (%.2f %% from fixed)\n", lazy.K, 100 * (lazy.K / fixed.K - 1));
+  EXPECT_NEAR(lazy.K / fixed.K, 1, 0.03);
 }
