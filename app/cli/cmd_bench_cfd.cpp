@@ -3,7 +3,8 @@
 // coupling and gas, against the same bed with gas.model = none (DEM only).
 //
 //   wall s per simulated s = wall time of the timed steps / simulated time
-//   dem      = every effect except gas:cfd, plus integration (total - gas:cfd's add_forces)
+//   dem      = every effect except gas:cfd, plus integration (total - gas:cfd's add_forces);
+//              contacts = the particle-particle contact effect alone (part of dem)
 //   gas      = the SIMPLE solve (gas_solver_wall_s of the effect)
 //   coupling = the rest of gas:cfd's add_forces: void-fraction mapping, drag linearisation,
 //              particle forces, applying the held forces on every DEM step
@@ -40,7 +41,7 @@ double load_average() {
 }
 
 struct Timing {
-  double wall = 0, cpu = 0, sim = 0, gas_effect = 0, gas_solver = 0;
+  double wall = 0, cpu = 0, sim = 0, gas_effect = 0, gas_solver = 0, contacts = 0;
   long long steps = 0;
   std::size_t particles = 0;
 };
@@ -48,17 +49,18 @@ struct Timing {
 Timing time_run(const std::string& path, const std::vector<std::string>& overrides, double warmup, double sim_s) {
   Simulation sim(load_scene_file(path, overrides));
   sim.advance_to(warmup);
-  auto gas_wall = [&] {
+  auto effect_wall = [&](const char* name) {
     for (const auto& e : sim.effects())
-      if (e->name() == "gas:cfd") return e->wall_seconds;
+      if (e->name() == name) return e->wall_seconds;
     return 0.0;
   };
+  auto gas_wall = [&] { return effect_wall("gas:cfd"); };
   auto solver_wall = [&] {
     auto it = sim.diagnostics().find("gas_solver_wall_s");
     return it == sim.diagnostics().end() ? 0.0 : it->second;
   };
   Timing t;
-  const double g0 = gas_wall(), s0 = solver_wall(), t0 = sim.time_s();
+  const double g0 = gas_wall(), s0 = solver_wall(), k0c = effect_wall("contacts"), t0 = sim.time_s();
   const long long n0 = sim.step_count();
   const auto c0 = std::chrono::steady_clock::now();
   const std::clock_t k0 = std::clock();
@@ -68,6 +70,7 @@ Timing time_run(const std::string& path, const std::vector<std::string>& overrid
   t.sim = sim.time_s() - t0;
   t.steps = sim.step_count() - n0;
   t.gas_effect = gas_wall() - g0;
+  t.contacts = effect_wall("contacts") - k0c;
   t.gas_solver = solver_wall() - s0;
   t.particles = sim.particles().n_local;
   return t;
@@ -89,16 +92,16 @@ int cmd_bench_cfd(const ArgList& argv) {
   std::snprintf(buf, sizeof buf,
                 "{\"scene\":\"%s\",\"particles\":%zu,\"steps\":%lld,\"sim_s\":%.6g,\"cfd_dem\":{\"wall_s_per_sim_s\":%.4g,"
                 "\"dem\":%.4g,\"coupling\":%.4g,\"gas\":%.4g,\"particle_steps_per_s\":%.4g,\"cpu_s_per_sim_s\":%.4g,"
-                "\"particle_steps_per_cpu_s\":%.4g}",
+                "\"particle_steps_per_cpu_s\":%.4g,\"contacts\":%.4g}",
                 scene.c_str(), c.particles, c.steps, c.sim, c.wall * per, (c.wall - c.gas_effect) * per,
                 (c.gas_effect - c.gas_solver) * per, c.gas_solver * per, c.particles * c.steps / c.wall, c.cpu * per,
-                c.particles * c.steps / c.cpu);
+                c.particles * c.steps / c.cpu, c.contacts * per);
   std::string out = buf;
   if (!a.has("--no-dem-only")) {
     const Timing d = time_run(scene, {"gas.model=none"}, warmup, sim_s);
-    std::snprintf(buf, sizeof buf, ",\"dem_only\":{\"wall_s_per_sim_s\":%.4g,\"particle_steps_per_s\":%.4g,\"cpu_s_per_sim_s\":%.4g},"
-                  "\"ratio\":%.4g,\"ratio_cpu\":%.4g",
-                  d.wall / d.sim, d.particles * d.steps / d.wall, d.cpu / d.sim, (c.wall / c.sim) / (d.wall / d.sim),
+    std::snprintf(buf, sizeof buf, ",\"dem_only\":{\"wall_s_per_sim_s\":%.4g,\"particle_steps_per_s\":%.4g,\"cpu_s_per_sim_s\":%.4g,"
+                  "\"contacts\":%.4g},\"ratio\":%.4g,\"ratio_cpu\":%.4g",
+                  d.wall / d.sim, d.particles * d.steps / d.wall, d.cpu / d.sim, d.contacts / d.sim, (c.wall / c.sim) / (d.wall / d.sim),
                   (c.cpu / c.sim) / (d.cpu / d.sim));
     out += buf;
   }
