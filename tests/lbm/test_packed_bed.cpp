@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "engine/frame.h"
 #include "lbm/lbm_effect.h"
 #include "scene/scene.h"
 
@@ -34,6 +35,7 @@ double beetstra_dpdl(double eps, double U) {
 }
 struct BedPoint {
   double U, force_per_area, ergun, beetstra;
+  double fluid_dp;  // gas pressure one FCC cell below the bed minus 1.5 cells above it (Pa)
 };
 
 // F/A of the frozen bed at each U, with Ergun and Beetstra over the bed height.
@@ -87,10 +89,23 @@ std::vector<BedPoint> fcc_bed_points(const std::vector<double>& velocities) {
         last = dp;
       }
     }
+    // Gas pressure drop across the bed from the z mid-plane slice, averaged over x (x/z periodic).
+    Frame fr;
+    eff->fill_frame(fr);
+    const GasSlice& sl = *fr.slice;
+    const auto& pr = sl.values.at("pressure_Pa");
+    auto row_mean = [&](double y) {
+      const int j = int((y - sl.origin_v) / sl.dv);
+      double sum = 0;
+      for (int i = 0; i < sl.nu; ++i) sum += pr[std::size_t(j) * sl.nu + i];
+      return sum / sl.nu;
+    };
+    const double fluid_dp = row_mean(1.0 * a) - row_mean((below + cy + 1.5) * a);
     const double erg = ergun_dpdl(eps, U) * H, bee = beetstra_dpdl(eps, U) * H;
     std::printf("  tau %.4f ", w.diagnostics.at("lbm_tau"));
     std::printf("  %5.2f  %9.3f  %9.3f  %7.3f  %9.3f      %7.3f    %lld\n", U, dp, erg, dp / erg, bee, dp / bee, s + 1);
-    out.push_back({U, dp, erg, bee});
+    std::printf("  gas pressure drop across the bed %.4f Pa (force/area %.4f Pa)\n", fluid_dp, dp);
+    out.push_back({U, dp, erg, bee, fluid_dp});
   }
   return out;
 }
@@ -100,9 +115,16 @@ std::vector<BedPoint> fcc_bed_points(const std::vector<double>& velocities) {
 // The LBM force follows Ergun's velocity dependence (viscous + inertial terms): the ratio
 // F/A : Ergun stays within 15 % of its value at the lowest U over a factor 4 in U (Re_p 2.9-11).
 // (Its level is not checked here; see the disabled test below.)
+// Momentum balance of the steady periodic bed (no walls): the fluid force on all particles over
+// the cross-section equals the gas pressure drop across the bed within 1 % (measured: equal to
+// 4 digits, 2.855 Pa at U = 0.05 m/s) -- so the low level against Ergun is the partially
+// saturated shell letting gas through (the bed's permeability), not the force bookkeeping.
 TEST(LbmPackedBed, FrozenFccBedForceFollowsErgunVelocityDependence) {
   const auto pts = fcc_bed_points({0.05, 0.1, 0.2});
-  for (const auto& p : pts) EXPECT_NEAR((p.force_per_area / p.ergun) / (pts[0].force_per_area / pts[0].ergun), 1, 0.15) << "U = " << p.U;
+  for (const auto& p : pts) {
+    EXPECT_NEAR((p.force_per_area / p.ergun) / (pts[0].force_per_area / pts[0].ergun), 1, 0.15) << "U = " << p.U;
+    EXPECT_NEAR(p.fluid_dp / p.force_per_area, 1, 0.01) << "U = " << p.U;
+  }
 }
 
 // The criterion: within 15 % of Ergun and of the CFD-DEM (Beetstra) result below U_mf.
