@@ -1,4 +1,5 @@
-// bedlab-cli bench dem: DEM particle-steps per second on the Table 1 bed (code in bench/dem/).
+// bedlab-cli bench dem|lbm|cfd: DEM particle-steps per second on the Table 1 bed (code in bench/dem/);
+// the lbm and cfd benchmarks are in cmd_bench_lbm.cpp / cmd_bench_cfd.cpp.
 #include <cstdio>
 
 #include "args.h"
@@ -12,7 +13,7 @@ namespace bedlab::cli {
 
 namespace {
 const char* kHelp =
-    "usage: bedlab-cli bench dem [--threads N] [--steps N]   (or: bedlab-cli bench lbm --help)\n"
+    "usage: bedlab-cli bench dem [--threads N] [--steps N]   (or: bedlab-cli bench lbm|cfd --help)\n"
     "Times the Table 1 bed (6144 particles, the peers' lattice and contact settings):\n"
     "phase 'settling' = the first N steps (default 20000) from the loose lattice, phase 'settled' =\n"
     "N steps after 0.2 s of untimed settling. Without --threads: 1 and 2 threads.\n"
@@ -28,7 +29,7 @@ int cmd_bench(const ArgList& argv) {
   Args a(argv, {"--threads", "--steps"}, {"--help"});
   if (a.has("--help")) { std::fputs(kHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1 || a.positional()[0] != "dem")
-    throw InputError("bench", std::string("expects \"dem\"\n") + kHelp);
+    throw InputError("bench", std::string("expects \"dem\", \"lbm\" or \"cfd\"\n") + kHelp);
   long steps = static_cast<long>(a.integer("--steps", 20000, 1, 100000000));
 #ifdef BEDLAB_HAVE_DEM_BENCH
   std::vector<int> threads;
