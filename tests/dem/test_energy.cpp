@@ -1,10 +1,19 @@
 // Energy conservation: e = 1, mu = 0, a dilute gas of 200 spheres in a walled box, no gravity.
-// Total energy (kinetic + normal springs of pair and wall contacts) must drift < 0.1 % over
-// 1e5 steps of dt = t_c / 20 (velocity Verlet is symplectic; the linear spring is continuous at
-// delta = 0, so no energy leaks at contact start/end beyond O(dt^2) fluctuations).
+// Velocity Verlet is symplectic and the linear spring is continuous at delta = 0, so the total
+// energy (kinetic + normal springs of pair and wall contacts) fluctuates without drift, by
+// O((omega dt)^2). Two independent numbers are checked, over 3 packings (seeds 7, 8, 9) and the
+// same simulated time (1e5 steps at dt = t_c/20):
+//  - bound: the worst relative deviation stays below (omega dt)^2 / 4 = (pi f)^2 / 4 (f = dt/t_c),
+//    the energy-fluctuation amplitude of velocity Verlet on one harmonic contact;
+//  - order: halving dt lowers the seeds' mean worst deviation at least 2.5x (second order: 4x).
+// Measured: f = 0.05: 6.8e-4 / 1.19e-3 / 7.9e-4 (bound 6.2e-3); f = 0.025: 1.2e-4 / 5.3e-5 /
+// 1.7e-4 (bound 1.5e-3); mean ratio 7.8. (A single seed against a fixed 1e-3 was luck of the seed:
+// seed 8 gives 1.19e-3, and ASan's rounding moved seed 7 to 1.06e-3.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "dem/dem_driver.h"
 #include "dem_test_util.h"
@@ -12,25 +21,46 @@
 using namespace bedlab;
 using namespace bedlab::dem;
 
-TEST(Energy, ElasticFrictionlessGasConservesEnergy) {
+namespace {
+double worst_energy_deviation(double dt_fraction, int seed) {
   Scene s = test::small_scene(1.0, 0.0);
   s.box_m = {0.01, 0.01, 0.01};
   s.effects.walls = true;
   s.particles.count = 200;
   s.particles.sizes.kind = "paper";
   s.packing.kind = "random_fill";
-  s.packing.seed = 7;
+  s.packing.seed = seed;
   s.packing.initial_speed_m_per_s = 0.1;
+  s.run.dt_fraction_of_collision_time = dt_fraction;
+  s.run.dt_fraction_given = true;
   DemDriver d(s);
   const double e0 = d.kinetic_energy_J() + d.elastic_energy_J();
+  const long steps = std::lround(1e5 * 0.05 / dt_fraction);
   double worst = 0;
-  for (int block = 0; block < 100; ++block) {
+  for (long k = 0; k < steps; k += 1000) {
     d.run(1000);
     const double e = d.kinetic_energy_J() + d.elastic_energy_J();
     worst = std::max(worst, std::abs(e / e0 - 1));
   }
-  std::printf("energy: worst relative deviation over 1e5 steps %.3e (E0 = %.6e J)\n", worst, e0);
-  EXPECT_LT(worst, 1e-3);
+  return worst;
+}
+}  // namespace
+
+TEST(Energy, ElasticFrictionlessGasConservesEnergy) {
+  const double kPi = 3.14159265358979323846;
+  double mean[2] = {0, 0};
+  const double fractions[2] = {0.05, 0.025};
+  for (int k = 0; k < 2; ++k) {
+    const double bound = std::pow(kPi * fractions[k], 2) / 4;
+    for (int seed : {7, 8, 9}) {
+      const double w = worst_energy_deviation(fractions[k], seed);
+      std::printf("energy: dt = %.3f t_c, seed %d: worst relative deviation %.3e (bound %.3e)\n", fractions[k], seed, w, bound);
+      EXPECT_LT(w, bound) << "dt = " << fractions[k] << " t_c, seed " << seed;
+      mean[k] += w / 3;
+    }
+  }
+  std::printf("energy: mean worst deviation %.3e -> %.3e when dt halves (ratio %.2f)\n", mean[0], mean[1], mean[0] / mean[1]);
+  EXPECT_GT(mean[0] / mean[1], 2.5);
 }
 
 TEST(Energy, DampedContactsOnlyLoseEnergy) {
