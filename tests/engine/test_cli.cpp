@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "cli_runner.h"
 #include "engine_test_util.h"
 #include "io/hdf5_snapshots.h"
 
@@ -12,20 +13,8 @@ using namespace bedlab;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;  // stdout + stderr
-};
-
-Result cli(const std::string& args) {
-  std::string cmd = std::string(BEDLAB_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
+using Result = test::CliResult;
+Result cli(const std::string& args) { return test::run_cli(args, ""); }
 
 std::string write_scene(const std::filesystem::path& dir, const Json& j) {
   auto path = dir / "scene.json";

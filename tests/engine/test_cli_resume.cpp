@@ -18,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_runner.h"
 #include "engine_test_util.h"
 #include "io/checkpoint.h"
 #include "io/hdf5_snapshots.h"
@@ -27,20 +28,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result cli(const std::string& args) {
-  std::string cmd = "OMP_NUM_THREADS=1 " + std::string(BEDLAB_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
+using Result = test::CliResult;
+Result cli(const std::string& args) { return test::run_cli(args, "OMP_NUM_THREADS=1 "); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
