@@ -8,20 +8,14 @@
 
 #include "common/errors.h"
 #include "gui_options.h"
+#include "qt/gl_surface_format.h"
 #include "qt/main_window.h"
 #include "scene/scene.h"
 #include "scripted_runs.h"
 
 int main(int argc, char** argv) {
-  // Before QApplication: VTK needs a 3.2 core context with depth, no multisampling.
-  QSurfaceFormat fmt;
-  fmt.setRenderableType(QSurfaceFormat::OpenGL);
-  fmt.setVersion(3, 2);
-  fmt.setProfile(QSurfaceFormat::CoreProfile);
-  fmt.setDepthBufferSize(24);
-  fmt.setStencilBufferSize(8);
-  fmt.setSamples(0);
-  QSurfaceFormat::setDefaultFormat(fmt);
+  // Before QApplication (ui/qt/gl_surface_format.h).
+  bedlab::gui::set_vtk_default_surface_format();
   QApplication app(argc, argv);
   QApplication::setApplicationName("bedlab");
 

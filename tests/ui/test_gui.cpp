@@ -18,6 +18,7 @@
 #include <vtkRendererCollection.h>
 
 #include "qt/control_panel.h"
+#include "qt/gl_surface_format.h"
 #include "qt/main_window.h"
 #include "qt/vtk_view_widget.h"
 #include "views/image_stats.h"
@@ -109,14 +110,7 @@ TEST(Gui, SliderPlayAndMouseDriveTheRunningSolver) {
 }
 
 int main(int argc, char** argv) {
-  QSurfaceFormat fmt;
-  fmt.setRenderableType(QSurfaceFormat::OpenGL);
-  fmt.setVersion(3, 2);
-  fmt.setProfile(QSurfaceFormat::CoreProfile);
-  fmt.setDepthBufferSize(24);
-  fmt.setStencilBufferSize(8);
-  fmt.setSamples(0);
-  QSurfaceFormat::setDefaultFormat(fmt);
+  bedlab::gui::set_vtk_default_surface_format();
   ::testing::InitGoogleTest(&argc, argv);
   QApplication app(argc, argv);
   return RUN_ALL_TESTS();
