@@ -5,6 +5,9 @@
 #include <cmath>
 
 #include <omp.h>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 #include "common/errors.h"
 
@@ -37,6 +40,46 @@ inline __attribute__((always_inline)) double cube_fraction_closed(double dx, dou
   // The ramp over a curved surface adds 4 pi r (w/2)^2 / 3 of volume; the shift w^2 / (12 r)
   // of the surface removes it.
   return std::clamp((r - w * w / (12 * r) - d) / w + 0.5, 0.0, 1.0);
+}
+
+// cube_fraction_closed (closed form) of the n consecutive cubes i0 .. i0 + n - 1 along x of one
+// particle's chord in a row (x offset i + 1/2 - cx, as in the scalar loop). AVX-512: 8 cubes at a
+// time without branches, the square root and divisions of every lane being cheaper than the
+// mispredicted branches of the scalar classification; the operations are those GCC emits for the
+// scalar form with GCC 12 -march=native (d2 = fma(dx, dx, dy^2) + dz^2, the rest unfused), so the
+// values are the same (checked node by node against the scalar form on the Table 1 bed, N = 4 .. 8).
+inline void chord_fractions(int i0, double cx, double dy, double dz, double r, int n, double* __restrict e) {
+#if defined(__AVX512F__)
+  constexpr double kHalfDiag = 0.8660254037844386;
+  const __m512d half = _mm512_set1_pd(0.5), one = _mm512_set1_pd(1.0), zero = _mm512_setzero_pd();
+  const __m512d vcx = _mm512_set1_pd(cx), dy2 = _mm512_set1_pd(dy * dy), dz2 = _mm512_set1_pd(dz * dz);
+  const __m512d ady = _mm512_set1_pd(std::abs(dy)), adz = _mm512_set1_pd(std::abs(dz));
+  const __m512d vr = _mm512_set1_pd(r), r12 = _mm512_set1_pd(12 * r), tiny = _mm512_set1_pd(1e-12);
+  const double ro = r + kHalfDiag, ri = r - kHalfDiag;
+  const __m512d vro = _mm512_set1_pd(ro), vri = _mm512_set1_pd(ri), ro2 = _mm512_set1_pd(ro * ro),
+                ri2 = _mm512_set1_pd(ri * ri);
+  const __mmask8 big = r > kHalfDiag ? 0xFF : 0;
+  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (int k = 0; k < n; k += 8) {
+    const __mmask8 lanes = n - k >= 8 ? __mmask8(0xFF) : __mmask8((1u << (n - k)) - 1);
+    const __m512d xi = _mm512_maskz_cvtepi32_pd(0xFF, _mm256_add_epi32(_mm256_set1_epi32(i0 + k), iota));
+    const __m512d dx = _mm512_sub_pd(_mm512_add_pd(xi, half), vcx);
+    const __m512d d2 = _mm512_add_pd(_mm512_fmadd_pd(dx, dx, dy2), dz2);
+    const __m512d d = _mm512_maskz_sqrt_pd(0xFF, d2);  // (maskz: GCC 12 warns on the unmasked forms)
+    const __m512d sum = _mm512_add_pd(_mm512_add_pd(_mm512_abs_pd(dx), ady), adz);
+    const __m512d w = _mm512_mask_div_pd(one, _mm512_cmp_pd_mask(d, tiny, _CMP_GT_OQ), sum, d);
+    const __m512d shift = _mm512_div_pd(_mm512_mul_pd(w, w), r12);
+    const __m512d u = _mm512_add_pd(_mm512_div_pd(_mm512_sub_pd(_mm512_sub_pd(vr, shift), d), w), half);
+    __m512d v = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(one, u, _CMP_LT_OQ), u, one);  // clamp(u, 0, 1)
+    v = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(u, zero, _CMP_LT_OQ), v, zero);
+    const __mmask8 out = _mm512_cmp_pd_mask(d2, ro2, _CMP_GE_OQ) | _mm512_cmp_pd_mask(d, vro, _CMP_GE_OQ);
+    const __mmask8 in = (big & _mm512_cmp_pd_mask(d2, ri2, _CMP_LE_OQ)) | _mm512_cmp_pd_mask(d, vri, _CMP_LE_OQ);
+    v = _mm512_mask_blend_pd(out, _mm512_mask_blend_pd(in, v, one), zero);
+    _mm512_mask_storeu_pd(e + k, lanes, v);
+  }
+#else
+  for (int k = 0; k < n; ++k) e[k] = cube_fraction_closed(double(i0 + k) + 0.5 - cx, dy, dz, r, true);
+#endif
 }
 
 }  // namespace
@@ -80,20 +123,47 @@ inline int wrap_index(int v, int n, bool periodic) {
   return ((v % n) + n) % n;
 }
 
-// Slots of one node while its row is built (the kSlots rule of solid_map.h).
-inline void add_slot(SolidNode& nd, int pid, float e, double& dropped) {
-  if (nd.count < kSlots) {
-    nd.pid[nd.count] = pid;
-    nd.eps[nd.count] = e;
-    ++nd.count;
-    return;
+// Slots of one row's nodes while the row is built, the kSlots rule of solid_map.h (plain arrays: the
+// packed SolidNode's bitfield and 3-byte stores, read back by a 32-byte copy, stalled on store
+// forwarding).
+struct RowSlots {
+  std::vector<std::uint8_t> count;  // per x
+  std::vector<std::int32_t> pid;    // x * kSlots + slot
+  std::vector<float> eps;
+  explicit RowSlots(int nx) : count(std::size_t(nx), 0), pid(std::size_t(nx) * kSlots), eps(std::size_t(nx) * kSlots) {}
+  void add(int x, int p, float e, double& dropped) {
+    std::uint8_t& c = count[std::size_t(x)];
+    std::int32_t* pp = pid.data() + std::size_t(x) * kSlots;
+    float* ee = eps.data() + std::size_t(x) * kSlots;
+    if (c < kSlots) {
+      pp[c] = p;
+      ee[c] = e;
+      ++c;
+      return;
+    }
+    int m = 0;
+    for (int s = 1; s < kSlots; ++s)
+      if (ee[s] < ee[m]) m = s;
+    dropped += std::min<double>(e, ee[m]);
+    if (e > ee[m]) { pp[m] = p; ee[m] = e; }
   }
-  int m = 0;
-  for (int s = 1; s < kSlots; ++s)
-    if (nd.eps[s] < nd.eps[m]) m = s;
-  dropped += std::min<double>(e, nd.eps[m]);
-  if (e > nd.eps[m]) { nd.pid[m] = pid; nd.eps[m] = e; }
-}
+  // Node x into the list (cell c), fractions scaled to sum 1 if they sum above 1; x reset.
+  void emit(int x, std::uint32_t c, std::vector<SolidNode>& out) {
+    const int k = count[std::size_t(x)];
+    const std::int32_t* pp = pid.data() + std::size_t(x) * kSlots;
+    const float* ee = eps.data() + std::size_t(x) * kSlots;
+    SolidNode& o = out.emplace_back();
+    o.cell = c;
+    o.count = std::uint32_t(k);
+    double sum = 0;
+    for (int q = 0; q < k; ++q) sum += ee[q];
+    for (int q = 0; q < k; ++q) {
+      o.pid[q] = pp[q];
+      o.eps[q] = sum > 1 ? float(ee[q] / sum) : ee[q];
+    }
+    count[std::size_t(x)] = 0;
+  }
+};
 
 }  // namespace
 
@@ -199,7 +269,8 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
     ThreadOut& to = thread_out_[t];
     to.nodes.clear();
     to.dropped = 0;
-    std::vector<SolidNode> row(static_cast<std::size_t>(n[0]));
+    RowSlots row(n[0]);
+    std::vector<double> chord;  // closed-form fractions of one particle's chord in a row
     const std::size_t r0 = nrow * t / nt, r1 = nrow * (t + 1) / nt;
     for (std::size_t r = r0; r < r1; ++r) {
       const std::size_t rb = r * std::size_t(n[0]);
@@ -233,33 +304,32 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
         bbox(ps, lo, hi);
         const int i0 = std::max(lo[0], int(std::ceil(ps.x.x - h - 0.5)) - 1);
         const int i1 = std::min(hi[0], int(std::floor(ps.x.x + h - 0.5)) + 1);
+        if (i1 < i0) continue;
+        if (closed) {
+          if (chord.size() < std::size_t(i1 - i0 + 1)) chord.resize(std::size_t(i1 - i0 + 1));
+          chord_fractions(i0, ps.x.x, dy, dz, ps.r, i1 - i0 + 1, chord.data());
+        }
         for (int i = i0; i <= i1; ++i) {
           const int ix = wrap_index(i, n[0], periodic[0]);
           if (ix < 0) continue;
-          const double ddx = i + 0.5 - ps.x.x;
-          double e = cube_fraction_closed(ddx, dy, dz, ps.r, closed);
-          if (e < 0) e = cube_fraction(ddx, dy, dz, ps.r, opt);
+          double e;
+          if (closed) {
+            e = chord[std::size_t(i - i0)];
+          } else {
+            const double ddx = i + 0.5 - ps.x.x;
+            e = cube_fraction_closed(ddx, dy, dz, ps.r, false);
+            if (e < 0) e = cube_fraction(ddx, dy, dz, ps.r, opt);
+          }
           if (e <= 0) continue;
-          SolidNode& nd = row[std::size_t(ix)];
-          add_slot(nd, en.pid, float(e), rd);
+          row.add(ix, en.pid, float(e), rd);
           xmin = std::min(xmin, ix);
           xmax = std::max(xmax, ix);
         }
       }
       for (int x = xmin; x <= xmax; ++x) {
-        SolidNode& nd = row[std::size_t(x)];
-        if (nd.count == 0) continue;
-        // Copied out first, then finished in the list: writing cell / eps into the row copy right
-        // before the 32-byte copy stalled the copy's load on store forwarding.
+        if (row.count[std::size_t(x)] == 0) continue;
         cn[rb + std::size_t(x)] = std::int32_t(to.nodes.size());  // index in this thread's list, shifted in (3)
-        to.nodes.push_back(nd);
-        nd = SolidNode{};
-        SolidNode& o = to.nodes.back();
-        o.cell = std::uint32_t(rb + std::size_t(x));
-        double sum = 0;
-        for (int q = 0; q < int(o.count); ++q) sum += o.eps[q];
-        if (sum > 1)
-          for (int q = 0; q < int(o.count); ++q) o.eps[q] = float(o.eps[q] / sum);
+        row.emit(x, std::uint32_t(rb + std::size_t(x)), to.nodes);
       }
       row_dropped_[r] = rd;
       to.dropped += rd;
