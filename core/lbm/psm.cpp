@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "lbm/lattice_sweep.h"
+#include "lbm/psm_slot_kernel.h"
 
 namespace bedlab::lbm {
 
@@ -25,69 +26,11 @@ double weight_sum(const SolidNodes& nodes, int pid, double tau, Weighting w) {
 }
 
 namespace {
+using namespace psm_detail;
 
-// Minimal image of a lattice displacement along periodic axes.
-inline double wrap(double d, int n, bool periodic) {
-  if (!periodic) return d;
-  if (d > 0.5 * n) return d - n;
-  if (d < -0.5 * n) return d + n;
-  return d;
-}
-
-// Sum over the covering particles s of B_s Omega_i^s, collapsed to one pass per node: with
-// S_i = sum_s B_s f_i^eq(rho, U_s) = w_i [B drho + 3 e_i.P + 9/2 e_i.M.e_i - 3/2 tr M]
-// (B = sum B_s, P = sum B_s U_s, M = sum B_s U_s U_s^T; He-Luo equilibrium, rho0 = 1), every term is
-//   NT:   B (g_-i - g_i - g^eq_-i(u)) + S_i       seed: B (g_-i - g_i - g^eq_i(u)) + S_i
-//   SC2:  S_i - B g_i + B (1 - omega) (g_i - g^eq_i(u))      SC3: B (g_-i - g_i) + S_i - S_-i
-// and the momentum each particle takes, sum_i Omega_i^s e_i, needs only the node's moments
-// (j = sum g_i e_i before the Guo shift, u after it; sum_i e_i g^eq_i(u) = u, sum_i e_i f^eq_i(U_s) = U_s):
-//   NT: U_s + u - 2 j    seed: U_s - u - 2 j    SC2: U_s - j + (1 - omega)(j - u)    SC3: 2 U_s - 2 j
-// Slot kinematics (particle pid covering a node with weight b): displacement r from its centre
-// (minimal image) and its velocity U_s = V + w x r at the node.
-struct SlotKin {
-  Vec3 r, us;
-  double b;
-  int pid;
-};
-
-struct SlotGeometry {
-  const std::vector<ParticleState>* parts;
-  bool per[3];
-  int n3[3];
-  double tau;
-  Weighting wt;
-  // pos: the node centre (x + 1/2, y + 1/2, z + 1/2); the record holds only the cell.
-  // Writes the slot's kinematics field by field into k (in place: building a local SlotKin and
-  // copying it stalled on store forwarding, the 8-byte stores read back as 32-byte loads).
-  inline __attribute__((always_inline)) void fill(const SolidNode& nd, int s, const double pos[3], SlotKin& k) const {
-    const ParticleState& ps = (*parts)[nd.pid[s]];
-    for (int a = 0; a < 3; ++a) k.r[a] = wrap(pos[a] - ps.x[a], n3[a], per[a]);
-    k.us = ps.v + cross(ps.w, k.r);
-    k.b = psm_weight(nd.eps[s], tau, wt);
-    k.pid = nd.pid[s];
-  }
-  inline __attribute__((always_inline)) SlotKin operator()(const SolidNode& nd, int s, const double pos[3]) const {
-    SlotKin k;
-    fill(nd, s, pos, k);
-    return k;
-  }
-};
-
-// Force on the slot's particle from its node: -B_s sum_i Omega_i^s e_i (formulas above).
-template <SolidTerm K>
-inline Vec3 slot_force(const SlotKin& k, const double u[3], const double j[3], double wpd) {
-  Vec3 e;
-  for (int a = 0; a < 3; ++a) {
-    if constexpr (K == SolidTerm::NobleTorczynski) e[a] = k.us[a] + u[a] - 2 * j[a];
-    else if constexpr (K == SolidTerm::SeedPrinted) e[a] = k.us[a] - u[a] - 2 * j[a];
-    else if constexpr (K == SolidTerm::OwenSC2) e[a] = k.us[a] - j[a] + (1 - wpd) * (j[a] - u[a]);
-    else e[a] = 2 * k.us[a] - 2 * j[a];
-  }
-  return e * (-k.b);
-}
-
-// One node's population update from its gathered g (used by the vector runs and the scalar
-// boundary path alike): writes g* + sum_s B_s Omega^s into out, the moments into u, j.
+// One node's population update from its gathered g (formulas in psm_slot_kernel.h; used by the
+// vector runs and the scalar boundary path alike): writes g* + sum_s B_s Omega^s into out, the
+// moments into u, j.
 template <class T, Collision C, bool F, SolidTerm K>
 inline __attribute__((always_inline)) void node_update(T* __restrict g, T* __restrict om, T B, const T* P, const T* M,
                                                        T wp, T wm, T fx, T fy, T fz, T& ux, T& uy, T& uz, T& jx,
@@ -132,9 +75,10 @@ struct RowScratch {
   int L = 0;
   std::vector<T> a;
   std::vector<SlotKin> slots;
+  std::vector<double> acc, lane;  // chord path: B/P/M sums (10 x nx, zero between rows), per-lane force/torque (6 x nx)
   std::vector<Vec3> f, t;
   std::size_t rb = 0;
-  bool any = false;
+  bool any = false, chords = false;
   T* arr(int j) { return a.data() + std::size_t(j) * std::size_t(L); }
 };
 
@@ -191,8 +135,13 @@ struct PsmKernel {
     if (!s.any) return;
     T* ra = s.a.data() + V;
     const std::size_t L = std::size_t(s.L);
-    SlotKin* slots = s.slots.data();  // nx * kSlots entries
     const std::size_t yz = rb / std::size_t(nx);
+    s.chords = nodes->row_chord.size() > yz + 1 && nodes->row_chord[yz + 1] > nodes->row_chord[yz];
+    if (s.chords) {
+      chord_row_begin<T>(*nodes, geo, yz, nx, s.acc.data(), ra, L);
+      return;
+    }
+    SlotKin* slots = s.slots.data();  // nx * kSlots entries
     double pos[3] = {0, double(yz % std::size_t(geo.n3[1])) + 0.5, double(yz / std::size_t(geo.n3[1])) + 0.5};
     for (int x = 0; x < nx; ++x) {
       const std::int32_t q = id[x];
@@ -251,6 +200,10 @@ struct PsmKernel {
     if (!s.any) return;
     const std::size_t L = std::size_t(s.L);
     const T* ra = s.a.data() + V;
+    if (s.chords) {
+      chord_row_end<T, K>(*nodes, geo, s.rb / std::size_t(nx), ra, L, wpd, s.lane.data(), std::size_t(nx), s.f, s.t);
+      return;
+    }
     std::size_t k = 0;
     for (int x = 0; x < nx; ++x) {
       const std::int32_t q = idx[s.rb + std::size_t(x)];
@@ -305,6 +258,8 @@ void solid_pass(Lattice<T>& lat, const SolidNodes& nodes, const std::vector<Part
         r.L = sp.nx + 2 * V;
         r.a.assign(16 * std::size_t(r.L), T(0));
         r.slots.resize(std::size_t(sp.nx) * kSlots);
+        r.acc.assign(10 * std::size_t(sp.nx), 0.0);
+        r.lane.assign(6 * std::size_t(sp.nx), 0.0);
       }
       r.f.assign(np, Vec3{});
       r.t.assign(np, Vec3{});

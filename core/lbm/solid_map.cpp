@@ -131,27 +131,29 @@ struct RowSlots {
   std::vector<std::int32_t> pid;    // x * kSlots + slot
   std::vector<float> eps;
   explicit RowSlots(int nx) : count(std::size_t(nx), 0), pid(std::size_t(nx) * kSlots), eps(std::size_t(nx) * kSlots) {}
-  void add(int x, int p, float e, double& dropped) {
+  // Returns the slot p took, or -1 when the node was full (a slot replaced or p dropped).
+  int add(int x, int p, float e, double& dropped) {
     std::uint8_t& c = count[std::size_t(x)];
     std::int32_t* pp = pid.data() + std::size_t(x) * kSlots;
     float* ee = eps.data() + std::size_t(x) * kSlots;
     if (c < kSlots) {
       pp[c] = p;
       ee[c] = e;
-      ++c;
-      return;
+      return c++;
     }
     int m = 0;
     for (int s = 1; s < kSlots; ++s)
       if (ee[s] < ee[m]) m = s;
     dropped += std::min<double>(e, ee[m]);
     if (e > ee[m]) { pp[m] = p; ee[m] = e; }
+    return -1;
   }
-  // Node x into the list (cell c), fractions scaled to sum 1 if they sum above 1; x reset.
+  // Node x into the list (cell c), fractions scaled to sum 1 if they sum above 1 (also kept here
+  // for the chords).
   void emit(int x, std::uint32_t c, std::vector<SolidNode>& out) {
     const int k = count[std::size_t(x)];
     const std::int32_t* pp = pid.data() + std::size_t(x) * kSlots;
-    const float* ee = eps.data() + std::size_t(x) * kSlots;
+    float* ee = eps.data() + std::size_t(x) * kSlots;
     SolidNode& o = out.emplace_back();
     o.cell = c;
     o.count = std::uint32_t(k);
@@ -160,10 +162,49 @@ struct RowSlots {
     for (int q = 0; q < k; ++q) {
       o.pid[q] = pp[q];
       o.eps[q] = sum > 1 ? float(ee[q] / sum) : ee[q];
+      ee[q] = o.eps[q];
     }
-    count[std::size_t(x)] = 0;
   }
+  // Slot of particle p at node x, or -1.
+  int find(int x, int p) const {
+    const std::int32_t* pp = pid.data() + std::size_t(x) * kSlots;
+    for (int s = 0; s < int(count[std::size_t(x)]); ++s)
+      if (pp[s] == p) return s;
+    return -1;
+  }
+  void clear(int x0, int x1) { std::fill(count.begin() + x0, count.begin() + x1 + 1, std::uint8_t(0)); }
 };
+
+// A row entry's nodes with a slot: unwrapped x range ia .. ib (ib < ia: none).
+struct EntryRun {
+  std::int32_t pid, ia, ib;
+};
+
+// The row's chords (SolidNodes::chords) from its entries' runs, after the nodes were emitted (their
+// fractions scaled): a run splits where the node index is not consecutive or the particle has no
+// slot (a periodic seam, a gap), and a particle's pieces are put in x order.
+void emit_chords(const std::vector<EntryRun>& runs, const RowSlots& row, int nx, bool periodic,
+                 std::vector<SolidChord>& chords, std::vector<float>& eps) {
+  for (const EntryRun& ru : runs) {
+    const std::size_t first = chords.size();
+    SolidChord cur{ru.pid, -2, 0, 0};
+    for (int i = ru.ia; i <= ru.ib; ++i) {
+      const int ix = wrap_index(i, nx, periodic);
+      const int s = ix < 0 ? -1 : row.find(ix, ru.pid);
+      if (s < 0) continue;
+      if (ix != cur.x0 + cur.n) {  // a new piece
+        if (cur.n > 0) chords.push_back(cur);
+        cur = {ru.pid, ix, 0, std::uint32_t(eps.size())};
+      }
+      eps.push_back(row.eps[std::size_t(ix) * kSlots + std::size_t(s)]);
+      ++cur.n;
+    }
+    if (cur.n > 0) chords.push_back(cur);
+    if (chords.size() - first > 1)
+      std::sort(chords.begin() + std::ptrdiff_t(first), chords.end(),
+                [](const SolidChord& a, const SolidChord& b) { return a.x0 < b.x0; });
+  }
+}
 
 }  // namespace
 
@@ -197,7 +238,7 @@ void SolidMapper::remap(const LatticeSpec& spec, const std::vector<ParticleState
   const bool same_setup = have_prev_ && prev_parts_.size() == parts.size() && n[0] == prev_n_[0] &&
                           n[1] == prev_n_[1] && n[2] == prev_n_[2] && opt.method == prev_opt_.method &&
                           opt.samples_per_axis == prev_opt_.samples_per_axis && out.cell_node.size() == ncell &&
-                          out.nodes.size() == row_node_.back();
+                          out.nodes.size() == row_node_.back() && out.chords.size() == row_chord_.back();
   if (!same_setup) {
     map(spec, parts, opt, out);
     return;
@@ -214,6 +255,8 @@ void SolidMapper::remap(const LatticeSpec& spec, const std::vector<ParticleState
   }
   if (!any) return;
   prev_nodes_.swap(out.nodes);
+  prev_chords_.swap(out.chords);
+  prev_chord_eps_.swap(out.chord_eps);
   build(spec, parts, opt, out, &dirty_);
 }
 
@@ -259,6 +302,8 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
   std::int32_t* cn = out.cell_node.data();
   old_row_node_.swap(row_node_);
   row_node_.resize(nrow + 1);
+  old_row_chord_.swap(row_chord_);
+  row_chord_.resize(nrow + 1);
   row_dropped_.resize(nrow);
   const char* dirt = dirty ? dirty->data() : nullptr;
   int used = 1;  // threads the region really got
@@ -268,18 +313,29 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
     if (t == 0) used = nt;
     ThreadOut& to = thread_out_[t];
     to.nodes.clear();
+    to.chords.clear();
+    to.chord_eps.clear();
     to.dropped = 0;
     RowSlots row(n[0]);
+    std::vector<EntryRun> runs;  // this row's entries, for its chords
     std::vector<double> chord;  // closed-form fractions of one particle's chord in a row
     const std::size_t r0 = nrow * t / nt, r1 = nrow * (t + 1) / nt;
     for (std::size_t r = r0; r < r1; ++r) {
       const std::size_t rb = r * std::size_t(n[0]);
       std::fill(cn + rb, cn + rb + n[0], -1);  // this thread's rows: fluid unless a node follows
       row_node_[r] = to.nodes.size();  // in this thread's list, shifted in (3)
-      if (dirt && !dirt[r]) {  // untouched: the previous nodes of the row
+      row_chord_[r] = to.chords.size();
+      if (dirt && !dirt[r]) {  // untouched: the previous nodes and chords of the row
         for (std::size_t q = old_row_node_[r]; q < old_row_node_[r + 1]; ++q) {
           cn[prev_nodes_[q].cell] = std::int32_t(to.nodes.size());
           to.nodes.push_back(prev_nodes_[q]);
+        }
+        for (std::size_t q = old_row_chord_[r]; q < old_row_chord_[r + 1]; ++q) {
+          SolidChord ch = prev_chords_[q];
+          const auto e0 = prev_chord_eps_.begin() + std::ptrdiff_t(ch.eps);
+          ch.eps = std::uint32_t(to.chord_eps.size());
+          to.chord_eps.insert(to.chord_eps.end(), e0, e0 + ch.n);
+          to.chords.push_back(ch);
         }
         to.dropped += row_dropped_[r];
         continue;
@@ -291,8 +347,11 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
         continue;
       }
       int xmin = n[0], xmax = -1;
+      bool plain = true;  // the row can be read as chords (SolidNodes::chords)
+      runs.clear();
       for (std::size_t q = e0; q < e1; ++q) {
         const RowEntry& en = row_entries_[q];
+        if (q > e0 && row_entries_[q - 1].pid == en.pid) plain = false;  // a particle twice in the row
         const ParticleState& ps = parts[en.pid];
         const double dy = en.j + 0.5 - ps.x.y, dz = en.k + 0.5 - ps.x.z;
         // Cubes with (dx^2 + dy^2 + dz^2) >= (r + sqrt(3)/2)^2 have eps = 0: x range of the rest
@@ -305,6 +364,8 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
         const int i0 = std::max(lo[0], int(std::ceil(ps.x.x - h - 0.5)) - 1);
         const int i1 = std::min(hi[0], int(std::floor(ps.x.x + h - 0.5)) + 1);
         if (i1 < i0) continue;
+        if (i1 - i0 >= n[0]) plain = false;  // wraps onto its own nodes
+        EntryRun ru{en.pid, i1 + 1, i0 - 1};
         if (closed) {
           if (chord.size() < std::size_t(i1 - i0 + 1)) chord.resize(std::size_t(i1 - i0 + 1));
           chord_fractions(i0, ps.x.x, dy, dz, ps.r, i1 - i0 + 1, chord.data());
@@ -321,16 +382,21 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
             if (e < 0) e = cube_fraction(ddx, dy, dz, ps.r, opt);
           }
           if (e <= 0) continue;
-          row.add(ix, en.pid, float(e), rd);
+          if (row.add(ix, en.pid, float(e), rd) < 0) plain = false;
+          ru.ia = std::min(ru.ia, i);
+          ru.ib = i;
           xmin = std::min(xmin, ix);
           xmax = std::max(xmax, ix);
         }
+        if (ru.ia <= ru.ib) runs.push_back(ru);
       }
       for (int x = xmin; x <= xmax; ++x) {
         if (row.count[std::size_t(x)] == 0) continue;
         cn[rb + std::size_t(x)] = std::int32_t(to.nodes.size());  // index in this thread's list, shifted in (3)
         row.emit(x, std::uint32_t(rb + std::size_t(x)), to.nodes);
       }
+      if (plain) emit_chords(runs, row, n[0], periodic[0], to.chords, to.chord_eps);
+      if (xmax >= xmin) row.clear(xmin, xmax);
       row_dropped_[r] = rd;
       to.dropped += rd;
     }
@@ -356,10 +422,37 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
   for (int t = 1; t < used; ++t)
     for (std::size_t r = nrow * t / used; r < nrow * (t + 1) / used; ++r) row_node_[r] += off[t];
   row_node_[nrow] = off[used];
+  join_chords(used, nrow, out);
   prev_parts_ = parts;
   prev_n_[0] = n[0]; prev_n_[1] = n[1]; prev_n_[2] = n[2];
   prev_opt_ = opt;
   have_prev_ = true;
+}
+
+// (3) for the chords: thread 0's lists become the chord lists, the others are appended (their
+// fraction offsets shift by the fractions before them), the per-row first chord likewise.
+void SolidMapper::join_chords(int used, std::size_t nrow, SolidNodes& out) {
+  std::vector<std::size_t> co(std::size_t(used) + 1, 0), eo(std::size_t(used) + 1, 0);
+  for (int t = 0; t < used; ++t) {
+    co[t + 1] = co[t] + thread_out_[t].chords.size();
+    eo[t + 1] = eo[t] + thread_out_[t].chord_eps.size();
+  }
+  out.chords.swap(thread_out_[0].chords);
+  out.chords.resize(co[used]);
+  out.chord_eps.swap(thread_out_[0].chord_eps);
+  out.chord_eps.resize(eo[used]);
+  for (int t = 1; t < used; ++t) {
+    const ThreadOut& to = thread_out_[t];
+    for (std::size_t q = 0; q < to.chords.size(); ++q) {
+      SolidChord ch = to.chords[q];
+      ch.eps += std::uint32_t(eo[t]);
+      out.chords[co[t] + q] = ch;
+    }
+    std::copy(to.chord_eps.begin(), to.chord_eps.end(), out.chord_eps.begin() + std::ptrdiff_t(eo[t]));
+    for (std::size_t r = nrow * t / used; r < nrow * (t + 1) / used; ++r) row_chord_[r] += co[t];
+  }
+  row_chord_[nrow] = co[used];
+  out.row_chord.assign(row_chord_.begin(), row_chord_.end());
 }
 
 bool SolidMapper::map_if_moved(const LatticeSpec& spec, const std::vector<ParticleState>& parts,

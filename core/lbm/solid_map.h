@@ -79,8 +79,23 @@ struct SolidNode {
 };
 static_assert(sizeof(SolidNode) == 32);
 
+// One particle's run of consecutive nodes along a row, x0 .. x0 + n - 1 (its fractions, after the
+// sum > 1 scaling, at chord_eps[eps .. eps + n)).
+struct SolidChord {
+  std::int32_t pid, x0, n;
+  std::uint32_t eps;
+};
+
 struct SolidNodes {
   std::vector<SolidNode> nodes;
+  // Chords of row r (y + ny z): chords[row_chord[r] .. row_chord[r + 1]), filled by SolidMapper (the
+  // fused PSM sweep reads them; empty row_chord: none). Every slot of the row's nodes is in exactly
+  // one chord, the chords of a particle are in x order and at every node the chords covering it
+  // come in its slot order. A row with nodes but no chords (a fifth particle replaced a slot, or a
+  // particle reaches a node twice) is read node by node.
+  std::vector<SolidChord> chords;
+  std::vector<std::uint32_t> row_chord;
+  std::vector<float> chord_eps;
   // Node index per cell (-1: fluid), filled by SolidMapper::map (the fused PSM sweep reads it); a
   // hand-built node list may leave it empty (psm_collide then builds one).
   std::vector<std::int32_t> cell_node;
@@ -121,6 +136,8 @@ class SolidMapper {
   std::vector<RowEntry> row_entries_;
   struct ThreadOut {
     std::vector<SolidNode> nodes;
+    std::vector<SolidChord> chords;
+    std::vector<float> chord_eps;
     double dropped = 0;
   };
   std::vector<ThreadOut> thread_out_;
@@ -128,13 +145,16 @@ class SolidMapper {
   // of each row (nrow + 1) and each row's dropped fraction; the previous node list while a remap runs.
   void build(const LatticeSpec& spec, const std::vector<ParticleState>& parts, const SolidMapOptions& opt,
              SolidNodes& out, const std::vector<char>* dirty);
+  void join_chords(int used, std::size_t nrow, SolidNodes& out);
   std::vector<ParticleState> prev_parts_;
   int prev_n_[3] = {0, 0, 0};
   SolidMapOptions prev_opt_;
   bool have_prev_ = false;
-  std::vector<std::size_t> row_node_, old_row_node_;
+  std::vector<std::size_t> row_node_, old_row_node_, row_chord_, old_row_chord_;
   std::vector<double> row_dropped_;
   std::vector<SolidNode> prev_nodes_;
+  std::vector<SolidChord> prev_chords_;
+  std::vector<float> prev_chord_eps_;
   std::vector<char> dirty_;
 };
 
