@@ -6,7 +6,8 @@
 // to solid fractions every step (as for a moving bed; map_seconds_per_step is that part) and the
 // partially-saturated step runs: psm_seconds_per_step is psm_collide, which now includes the
 // lattice sweep itself (the PSM update is fused into it); map_/psm_cpu_seconds_per_step: the same in
-// process CPU time.
+// process CPU time. force_torque_hash: FNV-1a of the bits of all forces and torques after the last
+// step (equal = bit-identical).
 #include "lbm_benchmark.h"
 
 #include <omp.h>
@@ -14,6 +15,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <vector>
 
@@ -105,6 +107,16 @@ std::string run(const LbmBenchOptions& o, int threads) {
   }
   double fsum = 0;  // sum of the particles' F_y after the last step (a cross-check between variants)
   for (const Vec3& f : F) fsum += f.y;
+  // FNV-1a over the bits of every particle's force and torque: equal hashes = bit-identical results
+  // (a cross-check between code variants, e.g. the chord and node-by-node PSM paths).
+  unsigned long long hash = 1469598103934665603ull;
+  auto mix = [&hash](double v) {
+    unsigned long long b;
+    std::memcpy(&b, &v, sizeof b);
+    hash = (hash ^ b) * 1099511628211ull;
+  };
+  for (const std::vector<Vec3>* v : {&F, &Tq})
+    for (const Vec3& f : *v) { mix(f.x); mix(f.y); mix(f.z); }
   char buf[1200];
   std::snprintf(
       buf, sizeof buf,
@@ -112,11 +124,11 @@ std::string run(const LbmBenchOptions& o, int threads) {
       "\"collision\": \"%s\", \"threads\": %d, \"coupled\": %s, \"solid_nodes\": %zu, \"steps\": %d, "
       "\"seconds_per_step\": %.5f, \"map_seconds_per_step\": %.5f, \"psm_seconds_per_step\": %.5f, "
       "\"map_cpu_seconds_per_step\": %.5f, \"psm_cpu_seconds_per_step\": %.5f, "
-      "\"cpu_seconds_per_step\": %.5f, \"mlups_per_cpu_thread\": %.2f, \"stores\": \"%s\", \"loadavg_1min\": %.2f, \"force_y_sum\": %.9e, \"move_every\": %d}",
+      "\"cpu_seconds_per_step\": %.5f, \"mlups_per_cpu_thread\": %.2f, \"stores\": \"%s\", \"loadavg_1min\": %.2f, \"force_y_sum\": %.9e, \"force_torque_hash\": \"%016llx\", \"move_every\": %d}",
       cells * o.steps / sec / 1e6, N, s.nx, s.ny, s.nz, sizeof(T) == 4 ? "float" : "double",
       o.collision == Collision::BGK ? "bgk" : "trt", threads, coupled ? "true" : "false", nodes.size(), o.steps,
       sec / o.steps, map_sec / o.steps, psm_sec / o.steps, map_cpu / o.steps, psm_cpu / o.steps, cpu / o.steps, cells * o.steps / (cpu / threads) / 1e6,
-      o.plain_stores ? "plain" : "non-temporal", load[0], fsum, o.move_every);
+      o.plain_stores ? "plain" : "non-temporal", load[0], fsum, hash, o.move_every);
   return buf;
 }
 

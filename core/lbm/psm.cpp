@@ -110,6 +110,16 @@ __attribute__((noinline)) void psm_run(const T* __restrict src, T* __restrict ds
   }
 }
 
+// Whether any of the cells lo .. hi - 1 is solid (node index >= 0; fluid is -1): the AND of the
+// indices is negative only when all are -1 (a vectorised reduction; std::max in `omp simd
+// reduction(max)` stayed scalar, ~5 % of the coupled step in perf).
+inline bool any_solid(const std::int32_t* __restrict id, int lo, int hi) {
+  std::int32_t a = -1;
+#pragma omp simd reduction(& : a)
+  for (int k = lo; k < hi; ++k) a &= id[k];
+  return a >= 0;
+}
+
 // Sweep kernel (lattice_sweep.h) with the whole coupling fused in, per row: row_begin computes
 // B/P/M of the row's nodes from their slots (phase A), run/node update the populations (fluid
 // chunks take the fluid kernel unchanged), row_end adds each slot's force and torque (phase C).
@@ -128,10 +138,7 @@ struct PsmKernel {
     RowScratch<T>& s = me();
     s.rb = rb;
     const std::int32_t* id = idx + rb;
-    std::int32_t top = -1;
-#pragma omp simd reduction(max : top)
-    for (int x = 0; x < nx; ++x) top = std::max(top, id[x]);
-    s.any = top >= 0;
+    s.any = any_solid(id, 0, nx);
     if (!s.any) return;
     T* ra = s.a.data() + V;
     const std::size_t L = std::size_t(s.L);
@@ -168,12 +175,7 @@ struct PsmKernel {
   void run(const T* src, T* dst, std::size_t dstride, int n, const std::ptrdiff_t* off, std::size_t c0, int lo,
            int hi) const {
     RowScratch<T>& s = me();
-    std::int32_t top = -1;
-    if (s.any) {
-#pragma omp simd reduction(max : top)
-      for (int k = lo; k < hi; ++k) top = std::max(top, idx[c0 + k]);
-    }
-    if (top < 0) {
+    if (!s.any || !any_solid(idx + c0, lo, hi)) {
       detail::fluid_run<T, C, F>(src, dst, dstride, n, off, wp, wm, fx, fy, fz);
       return;
     }
