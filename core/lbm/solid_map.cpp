@@ -175,6 +175,14 @@ struct RowSlots {
   void clear(int x0, int x1) { std::fill(count.begin() + x0, count.begin() + x1 + 1, std::uint8_t(0)); }
 };
 
+// A row entry's candidate nodes i0 .. i1 (unwrapped), its y / z offsets from the centre, and where
+// its closed-form fractions start in the row's buffer.
+struct Cand {
+  std::int32_t pid, i0, i1;
+  double dy, dz;
+  std::size_t f;
+};
+
 // A row entry's nodes with a slot: unwrapped x range ia .. ib (ib < ia: none).
 struct EntryRun {
   std::int32_t pid, ia, ib;
@@ -318,7 +326,8 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
     to.dropped = 0;
     RowSlots row(n[0]);
     std::vector<EntryRun> runs;  // this row's entries, for its chords
-    std::vector<double> chord;  // closed-form fractions of one particle's chord in a row
+    std::vector<double> chord;  // closed-form fractions of the row's chords (Cand::f on)
+    std::vector<Cand> cands;    // the row's entries with candidate nodes
     const std::size_t r0 = nrow * t / nt, r1 = nrow * (t + 1) / nt;
     for (std::size_t r = r0; r < r1; ++r) {
       const std::size_t rb = r * std::size_t(n[0]);
@@ -349,6 +358,11 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
       int xmin = n[0], xmax = -1;
       bool plain = true;  // the row can be read as chords (SolidNodes::chords)
       runs.clear();
+      // Pass 1: every entry's candidate x range and (closed form) its fractions, all before the
+      // slots: the vector work of the entries is independent, so its divisions overlap instead of
+      // each entry's slot loop waiting on its own.
+      cands.clear();
+      std::size_t nf = 0;
       for (std::size_t q = e0; q < e1; ++q) {
         const RowEntry& en = row_entries_[q];
         if (q > e0 && row_entries_[q - 1].pid == en.pid) plain = false;  // a particle twice in the row
@@ -365,24 +379,32 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
         const int i1 = std::min(hi[0], int(std::floor(ps.x.x + h - 0.5)) + 1);
         if (i1 < i0) continue;
         if (i1 - i0 >= n[0]) plain = false;  // wraps onto its own nodes
-        EntryRun ru{en.pid, i1 + 1, i0 - 1};
-        if (closed) {
-          if (chord.size() < std::size_t(i1 - i0 + 1)) chord.resize(std::size_t(i1 - i0 + 1));
-          chord_fractions(i0, ps.x.x, dy, dz, ps.r, i1 - i0 + 1, chord.data());
-        }
-        for (int i = i0; i <= i1; ++i) {
+        cands.push_back({en.pid, i0, i1, dy, dz, nf});
+        nf += std::size_t(i1 - i0 + 1);
+      }
+      if (closed) {
+        if (chord.size() < nf) chord.resize(nf);
+        for (const Cand& cd : cands)
+          chord_fractions(cd.i0, parts[cd.pid].x.x, cd.dy, cd.dz, parts[cd.pid].r, cd.i1 - cd.i0 + 1,
+                          chord.data() + cd.f);
+      }
+      // Pass 2: the slots, entry by entry (particle order).
+      for (const Cand& cd : cands) {
+        const ParticleState& ps = parts[cd.pid];
+        EntryRun ru{cd.pid, cd.i1 + 1, cd.i0 - 1};
+        for (int i = cd.i0; i <= cd.i1; ++i) {
           const int ix = wrap_index(i, n[0], periodic[0]);
           if (ix < 0) continue;
           double e;
           if (closed) {
-            e = chord[std::size_t(i - i0)];
+            e = chord[cd.f + std::size_t(i - cd.i0)];
           } else {
             const double ddx = i + 0.5 - ps.x.x;
-            e = cube_fraction_closed(ddx, dy, dz, ps.r, false);
-            if (e < 0) e = cube_fraction(ddx, dy, dz, ps.r, opt);
+            e = cube_fraction_closed(ddx, cd.dy, cd.dz, ps.r, false);
+            if (e < 0) e = cube_fraction(ddx, cd.dy, cd.dz, ps.r, opt);
           }
           if (e <= 0) continue;
-          if (row.add(ix, en.pid, float(e), rd) < 0) plain = false;
+          if (row.add(ix, cd.pid, float(e), rd) < 0) plain = false;
           ru.ia = std::min(ru.ia, i);
           ru.ib = i;
           xmin = std::min(xmin, ix);
