@@ -37,6 +37,9 @@ def main():
         dy = box[1] / ny if len(box) >= 2 else None
         row = min(ny - 1, int(y_top / dy))
         mean = [sum(p[(z * ny + y) * nx + x] for z in range(nz) for x in range(nx)) / (nx * nz) for y in (0, row)]
-        print(f"t = {t:.4f} s  U = {u:.3f} m/s  bed top {top*1e3:.2f} mm  dP(row 0 -> row {row}, y = {(row+0.5)*dy*1e3:.1f} mm) = {mean[0]-mean[1]:.3f} Pa")
+        uy = numbers(dump(path, f"{base}/gas/gas_velocity_y_m_per_s"))
+        flux = sum(uy[(z * ny + row) * nx + x] for z in range(nz) for x in range(nx)) / (nx * nz)
+        print(f"t = {t:.4f} s  U = {u:.3f} m/s  bed top {top*1e3:.2f} mm  dP(row 0 -> row {row}, y = {(row+0.5)*dy*1e3:.1f} mm) = {mean[0]-mean[1]:.3f} Pa"
+              f"  out/in = {flux / u if u else float('nan'):.3f}")
 
 main()

@@ -87,6 +87,7 @@ class LbmEffect final : public Effect {
     for (int f = 0; f < 6; ++f) all_periodic_ = all_periodic_ && s.bc[f] == Bc::Periodic;
     solver_ = make_gas_solver(s, p_.single_precision, p_.fraction, p_.psm);
     area_ = sc.box_m.x * sc.box_m.z;
+    density_swing_ = bed_density_swing(sc, w.particles);
     first_step_ = w.step;
     held_f_.clear();
     held_t_.clear();
@@ -112,6 +113,7 @@ class LbmEffect final : public Effect {
     w.diagnostics["pressure_drop_Pa"] = fy / area_;
     w.diagnostics["lbm_tau"] = u_.tau;
     w.diagnostics["lbm_mach"] = u_.mach();
+    w.diagnostics["lbm_density_swing"] = density_swing_;
     w.diagnostics["lbm_dem_steps_per_lbm_step"] = u_.dem_steps_per_lbm_step;
     w.diagnostics["lbm_solid_nodes"] = double(solver_->solids().size());
     w.diagnostics["solid_fraction"] = solid_fraction_;
@@ -232,6 +234,19 @@ class LbmEffect final : public Effect {
     fr.field = field;
   }
 
+  // The lattice gas is compressible, p = rho c_s^2 (rho0 = 1): holding a bed up takes a pressure drop
+  // of its buoyant weight per cross-section, i.e. a lattice density change of W / (A rho c_s^2). He &
+  // Luo's model is incompressible only while that stays << 1; it also sets how slowly the bed's
+  // pressure field settles (porous diffusion, time ~ u_lat^2): docs/lbm-dem.md "Time to steady".
+  double bed_density_swing(const Scene& sc, const Particles& P) const {
+    const double g = std::sqrt(sc.gravity_m_per_s2.x * sc.gravity_m_per_s2.x + sc.gravity_m_per_s2.y * sc.gravity_m_per_s2.y +
+                               sc.gravity_m_per_s2.z * sc.gravity_m_per_s2.z);
+    const double drho = sc.particles.density_kg_per_m3 - sc.gas.density_kg_per_m3;
+    double volume = 0;
+    for (std::size_t i = 0; i < P.n_local; ++i) volume += 4.0 / 3 * 3.14159265358979323846 * P.radius[i] * P.radius[i] * P.radius[i];
+    return volume * drho * g / area_ / u_.pressure_to_si(1.0);
+  }
+
  private:
   void lbm_step(World& w, bool advance) {
     const Particles& P = w.particles;
@@ -298,6 +313,7 @@ class LbmEffect final : public Effect {
   std::unique_ptr<GasSolver> solver_;
   std::vector<ParticleState> parts_;
   std::vector<Vec3> f_lat_, t_lat_, held_f_, held_t_;
+  double density_swing_ = 0;
   double area_ = 1;
   long long first_step_ = 0;
 };

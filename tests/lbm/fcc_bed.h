@@ -58,8 +58,9 @@ inline FccBed frozen_fcc_bed(double eps, double nodes_per_cell, Json lbm = Json:
 }
 
 // Steps the frozen bed's gas effect until the pressure drop changes by < 1e-4 (relative) over 200
-// steps (after 1000), at most max_steps; returns the pressure drop (Pa), *steps the steps taken.
-inline double run_to_steady_pressure_drop(Effect& eff, World& w, Particles& P, long long max_steps, long long* steps) {
+// steps (after min_steps), at most max_steps; returns the pressure drop (Pa), *steps the steps taken.
+inline double run_to_steady_pressure_drop(Effect& eff, World& w, Particles& P, long long max_steps, long long* steps,
+                                          long long min_steps = 1000) {
   double dp = 0, last = 0;
   long long s = 0;
   for (; s < max_steps; ++s) {
@@ -69,7 +70,7 @@ inline double run_to_steady_pressure_drop(Effect& eff, World& w, Particles& P, l
     eff.add_forces(w);
     if (s % 200 == 199) {
       dp = w.diagnostics.at("pressure_drop_Pa");
-      if (s > 1000 && std::abs(dp - last) < 1e-4 * std::abs(dp)) break;
+      if (s > min_steps && std::abs(dp - last) < 1e-4 * std::abs(dp)) break;
       last = dp;
     }
   }

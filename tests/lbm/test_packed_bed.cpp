@@ -37,6 +37,8 @@ double beetstra_dpdl(double eps, double U) {
 struct BedPoint {
   double U, force_per_area, ergun, beetstra;
   double fluid_dp;  // gas pressure one FCC cell below the bed minus 1.5 cells above it (Pa)
+  double outflow;   // x-z mean of nodal u_y 1.5 FCC cells above the bed, over U (printed, not asserted:
+                    // 0.99 / 0.98 / 0.96 at U = 0.05 / 0.1 / 0.2, falling with the lattice density swing)
 };
 
 // F/A of the frozen bed at each U, with Ergun and Beetstra over the bed height.
@@ -65,18 +67,25 @@ std::vector<BedPoint> fcc_bed_points(const std::vector<double>& velocities) {
     eff->fill_frame(fr);
     const GasSlice& sl = *fr.slice;
     const auto& pr = sl.values.at("pressure_Pa");
-    auto row_mean = [&](double y) {
+    auto row_mean = [&](const std::vector<float>& v, double y) {
       const int j = int((y - sl.origin_v) / sl.dv);
       double sum = 0;
-      for (int i = 0; i < sl.nu; ++i) sum += pr[std::size_t(j) * sl.nu + i];
+      for (int i = 0; i < sl.nu; ++i) sum += v[std::size_t(j) * sl.nu + i];
       return sum / sl.nu;
     };
-    const double fluid_dp = row_mean(1.0 * a) - row_mean((below + cy + 1.5) * a);
+    const double fluid_dp = row_mean(pr, 1.0 * a) - row_mean(pr, (below + cy + 1.5) * a);
+    const GasField3D& fd = *fr.field;
+    const int jo = int((below + cy + 1.5) * a / fd.spacing.y);
+    double flux = 0;
+    for (int k = 0; k < fd.nz; ++k)
+      for (int i = 0; i < fd.nx; ++i) flux += fd.values.at("gas_velocity_y_m_per_s")[(std::size_t(k) * fd.ny + jo) * fd.nx + i];
+    const double outflow = flux / (fd.nx * fd.nz) / U;
     const double erg = ergun_dpdl(eps, U) * H, bee = beetstra_dpdl(eps, U) * H;
     std::printf("  tau %.4f ", w.diagnostics.at("lbm_tau"));
     std::printf("  %5.2f  %9.3f  %9.3f  %7.3f  %9.3f      %7.3f    %lld\n", U, dp, erg, dp / erg, bee, dp / bee, s + 1);
-    std::printf("  gas pressure drop across the bed %.4f Pa (force/area %.4f Pa)\n", fluid_dp, dp);
-    out.push_back({U, dp, erg, bee, fluid_dp});
+    std::printf("  gas pressure drop across the bed %.4f Pa (force/area %.4f Pa), outflow/inflow %.4f\n", fluid_dp, dp,
+                outflow);
+    out.push_back({U, dp, erg, bee, fluid_dp, outflow});
   }
   return out;
 }
@@ -107,4 +116,25 @@ TEST(LbmPackedBed, DISABLED_FrozenFccBedWithin15PercentOfErgunAndBeetstra) {
     EXPECT_NEAR(p.force_per_area / p.ergun, 1, 0.15) << "U = " << p.U;
     EXPECT_NEAR(p.force_per_area / p.beetstra, 1, 0.15) << "U = " << p.U;
   }
+}
+
+// The summary's lbm_density_swing: the lattice density change the gas needs to carry the bed's
+// buoyant weight, W / (A rho c_s^2) with c_s^2 = dx^2 / (3 dt^2) and dt from tau (tau - 1/2 = 3 nu dt /
+// dx^2), computed here from the scene alone. FCC bed at N = 6.49 (96 spheres over (2a)^2): 3.41, i.e.
+// a fluidised bed of this height would need the lattice density to change by 3.4x rho0 -- far from
+// incompressible (the frozen bed at U = 0.05 m/s only needs 2.855 Pa, a swing of 0.21).
+TEST(LbmPackedBed, DensitySwingIsBedWeightOverLatticePressureScale) {
+  test::FccBed bed = test::frozen_fcc_bed(0.427, 10);
+  auto eff = lbm::gas_entry().make(bed.scene, {});
+  World w{bed.scene, bed.particles};
+  w.dt_s = eff->max_stable_dt_s();
+  w.inlet_velocity_m_per_s = 0.05;
+  eff->setup(w);
+  eff->add_forces(w);
+  const double dx = kD / bed.cells_per_diameter, nu = kMu / kRho;
+  const double dt = (w.diagnostics.at("lbm_tau") - 0.5) * dx * dx / (3 * nu);
+  const double W = 96 * (1000 - kRho) * kPi * kD * kD * kD / 6 * 9.81, A = 4 * bed.a_m * bed.a_m;
+  const double expected = W / A / (kRho * dx * dx / (3 * dt * dt));
+  std::printf("lbm_density_swing %.4f (expected %.4f)\n", w.diagnostics.at("lbm_density_swing"), expected);
+  EXPECT_NEAR(w.diagnostics.at("lbm_density_swing") / expected, 1, 1e-6);
 }

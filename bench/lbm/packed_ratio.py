@@ -1,0 +1,26 @@
+#!/usr/bin/env python3
+"""Prints a frozen-bed LBM run's pressure_drop_table beside Ergun at the bed's own void fraction
+(seed's Ergun equation, Table 1 gas): one JSON line per hold. usage: packed_ratio.py RUN_DIR/summary.json ..."""
+import json
+import sys
+
+MU, RHO, D = 1.8e-5, 1.14, 0.9e-3
+
+
+def ergun_Pa(U, eps, H):
+    return H * (150 * MU * (1 - eps) ** 2 * U / (eps ** 3 * D * D) + 1.75 * (1 - eps) * RHO * U * U / (eps ** 3 * D))
+
+
+for path in sys.argv[1:]:
+    s = json.load(open(path))
+    lbm = s["scene"]["gas"]["lbm"]
+    eps, H = s["bed_void_fraction"], s["bed_height_m"]
+    for row in s["pressure_drop_table"]:
+        U = row["inlet_velocity_m_per_s"]
+        e = ergun_Pa(U, eps, H)
+        print(json.dumps({"N": lbm["cells_per_diameter"], "collision": lbm.get("collision"),
+                          "magic": lbm.get("trt_magic"), "term": lbm.get("solid_term"),
+                          "fraction": lbm.get("solid_fraction"), "tau": round(s["lbm_tau"], 4), "U": U,
+                          "F_over_A_Pa": round(row["pressure_drop_Pa"], 3), "ergun_Pa": round(e, 2),
+                          "ratio": round(row["pressure_drop_Pa"] / e, 3), "eps": round(eps, 4),
+                          "gas_wall_s": round(s["cost_per_effect"]["gas:lbm"]["wall_s"], 1)}))
