@@ -133,6 +133,7 @@ struct PsmKernel {
   double wpd;
   std::vector<RowScratch<T>>* rs;
   T wp, wm, fx, fy, fz;
+  bool chords;  // the node list has chords for this lattice's rows (a mapper's list)
   RowScratch<T>& me() const { return (*rs)[std::size_t(omp_get_thread_num())]; }
   void row_begin(std::size_t rb) const {
     RowScratch<T>& s = me();
@@ -143,7 +144,7 @@ struct PsmKernel {
     T* ra = s.a.data() + V;
     const std::size_t L = std::size_t(s.L);
     const std::size_t yz = rb / std::size_t(nx);
-    s.chords = nodes->row_chord.size() > yz + 1 && nodes->row_chord[yz + 1] > nodes->row_chord[yz];
+    s.chords = chords && nodes->row_chord[yz + 1] > nodes->row_chord[yz];
     if (s.chords) {
       chord_row_begin<T>(*nodes, geo, yz, nx, s.acc.data(), ra, L);
       return;
@@ -266,8 +267,10 @@ void solid_pass(Lattice<T>& lat, const SolidNodes& nodes, const std::vector<Part
       r.f.assign(np, Vec3{});
       r.t.assign(np, Vec3{});
     }
+    const bool chords = nodes.row_chord.size() == std::size_t(sp.ny) * std::size_t(sp.nz) + 1 &&
+                        nodes.cell_node.size() == lat.cells();
     lat.sweep_with(PsmKernel<T, C, F, K>{cell_index(nodes, lat.cells()), &nodes, geo, sp.nx, wpd, &rs, wp, wm, fx, fy,
-                                         fz});
+                                         fz, chords});
     for (std::size_t t = 0; t < nt; ++t)
       for (std::size_t p = 0; p < np; ++p) {
         force[p] += rs[t].f[p];
