@@ -6,11 +6,15 @@ For every snapshot: the x-z plane mean of gas/pressure_Pa at each y row; prints 
 velocity and dP = p(first row) - p(row at y_top_m, default 1.1 x the highest particle top).
 This is the gas-side pressure drop (it also carries the wall shear of no-slip side walls); the
 effect's pressure_drop_Pa (force on the particles / area) is written only in summary.json."""
-import re, subprocess, sys
+import os, re, subprocess, sys
+
+# Read without HDF5's file lock: a running bedlab-cli must still be able to open the file for its
+# next snapshot (with the lock held by h5dump its write fails and the run stops).
+ENV = dict(os.environ, HDF5_USE_FILE_LOCKING="FALSE")
 
 def dump(path, obj, attr=False):
     args = ["h5dump", "-a" if attr else "-d", obj, "-w0", "-y", path]
-    return subprocess.run(args, capture_output=True, text=True, check=True).stdout
+    return subprocess.run(args, capture_output=True, text=True, check=True, env=ENV).stdout
 
 def numbers(text):
     body = text[text.index("DATA {") + len("DATA {"):]
@@ -19,7 +23,7 @@ def numbers(text):
 
 def main():
     path = sys.argv[1]
-    groups = sorted(set(re.findall(r"/snapshots/(\d{6})", subprocess.run(["h5ls", "-r", path], capture_output=True, text=True).stdout)))
+    groups = sorted(set(re.findall(r"/snapshots/(\d{6})", subprocess.run(["h5ls", "-r", path], capture_output=True, text=True, env=ENV).stdout)))
     for g in groups:
         base = f"/snapshots/{g}"
         t = numbers(dump(path, f"{base}/time_s", True))[0]
