@@ -1,9 +1,11 @@
 // SnapshotWriter: one snapshot per open/append/close of the run's HDF5 file (layout in
 // hdf5_snapshots.h), then the XDMF sidecar is regenerated.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include "common/errors.h"
 #include "io/atomic_file.h"
@@ -21,6 +23,16 @@ struct SnapshotWriter::Arrays {
 };
 
 namespace {
+
+// A reader of the running file (h5dump, h5py, ParaView) holds HDF5's shared file lock while it reads,
+// and the writer's exclusive open fails for that long: retry for up to ~10 s before giving up.
+hid_t open_for_append(const std::string& path, hid_t fapl) {
+  for (int attempt = 0;; ++attempt) {
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
+    if (f >= 0 || attempt == 100) return f;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+}
 
 std::string group_name(std::int64_t number) {
   char buf[32];
@@ -179,7 +191,7 @@ void SnapshotWriter::append(const Frame& meta, const Arrays& a, const char* prec
     h5::H5Session session;
     try {
       Handle fapl = h5::file_access(true);
-      Handle file(h5::check(H5Fopen(path_.c_str(), H5F_ACC_RDWR, fapl), "cannot open for writing"));
+      Handle file(h5::check(open_for_append(path_, fapl), "cannot open for writing"));
       Handle g(h5::check(H5Gcreate2(file, entry.group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                          "create group " + entry.group));
       h5::write_attr(g, "time_s", meta.time_s);

@@ -2,7 +2,9 @@
 // never a crash; damage confined to the tail (a run killed or a copy cut short) keeps the
 // earlier snapshots intact, bit for bit.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -229,6 +231,41 @@ TEST(SnapshotErrors, RunKilledAtARandomMomentLeavesAReadableFile) {
     ASSERT_GE(r.count(), 1u);
     for (std::size_t i = 0; i < r.count(); ++i) expect_intact(r, i, n);
   }
+}
+
+// A reader holding the file's shared lock (what h5dump / h5py / ParaView take while they read; here a
+// child process with flock(LOCK_SH), as HDF5's own read-only open does) must not stop the run: the
+// next snapshot waits for the lock and is written once the reader lets go (it used to fail with
+// "unable to lock file, errno = 11" and end the run). The child holds the lock for 0.5 s.
+TEST(SnapshotErrors, AReaderHoldingTheFileLockDelaysButDoesNotFailTheNextSnapshot) {
+  test::TempDir dir;
+  const std::string path = dir.file("locked.h5");
+  const std::size_t n = 50;
+  SnapshotWriter w(path, Json{{"name", "locked"}}, Json::object());
+  w.write(test::sample_frame(n, 0.0, 0));
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::close(fds[0]);
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0 || ::flock(fd, LOCK_SH) != 0) ::_exit(2);
+    if (::write(fds[1], "1", 1) != 1) ::_exit(3);
+    ::usleep(500000);
+    ::_exit(0);  // releases the lock
+  }
+  ::close(fds[1]);
+  char c = 0;
+  ASSERT_EQ(::read(fds[0], &c, 1), 1);  // the reader holds the lock now
+  ::close(fds[0]);
+  EXPECT_NO_THROW(w.write(test::sample_frame(n, 0.01, 1)));
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "reader child status " << status;
+  SnapshotReader r(path);
+  ASSERT_EQ(r.count(), 2u);
+  for (std::size_t i = 0; i < r.count(); ++i) expect_intact(r, i, n);
 }
 
 }  // namespace
