@@ -5,9 +5,11 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <memory>
 
 #include "dem/particles.h"
 #include "engine/effect.h"
+#include "lbm/lbm_effect.h"
 #include "scene/scene.h"
 
 namespace bedlab::test {
@@ -55,6 +57,15 @@ inline FccBed frozen_fcc_bed(double eps, double nodes_per_cell, Json lbm = Json:
           ++k;
         }
   return b;
+}
+
+// The scene's gas:lbm effect set up on w at inlet velocity U, with its own stable step as w.dt_s.
+inline std::unique_ptr<Effect> set_up_gas(World& w, double U) {
+  auto eff = lbm::gas_entry().make(w.scene, {});
+  w.dt_s = eff->max_stable_dt_s();
+  w.inlet_velocity_m_per_s = U;
+  eff->setup(w);
+  return eff;
 }
 
 // Steps the frozen bed's gas effect until the pressure drop changes by < 1e-4 (relative) over 200

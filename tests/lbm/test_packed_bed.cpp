@@ -55,11 +55,8 @@ std::vector<BedPoint> fcc_bed_points(const std::vector<double>& velocities) {
               a / kD, N, P.size(), H * 1e3, eps);
   std::printf("  U [m/s]  F/A [Pa]  Ergun [Pa]  /Ergun   Beetstra [Pa]  /Beetstra  LBM steps\n");
   for (double U : velocities) {
-    auto eff = lbm::gas_entry().make(sc, {});
     World w{sc, P};
-    w.dt_s = eff->max_stable_dt_s();
-    w.inlet_velocity_m_per_s = U;
-    eff->setup(w);
+    auto eff = test::set_up_gas(w, U);
     long long s = 0;
     const double dp = test::run_to_steady_pressure_drop(*eff, w, P, 20000, &s);
     // Gas pressure drop across the bed from the z mid-plane slice, averaged over x (x/z periodic).
@@ -125,11 +122,8 @@ TEST(LbmPackedBed, DISABLED_FrozenFccBedWithin15PercentOfErgunAndBeetstra) {
 // incompressible (the frozen bed at U = 0.05 m/s only needs 2.855 Pa, a swing of 0.21).
 TEST(LbmPackedBed, DensitySwingIsBedWeightOverLatticePressureScale) {
   test::FccBed bed = test::frozen_fcc_bed(0.427, 10);
-  auto eff = lbm::gas_entry().make(bed.scene, {});
   World w{bed.scene, bed.particles};
-  w.dt_s = eff->max_stable_dt_s();
-  w.inlet_velocity_m_per_s = 0.05;
-  eff->setup(w);
+  auto eff = test::set_up_gas(w, 0.05);
   eff->add_forces(w);
   const double dx = kD / bed.cells_per_diameter, nu = kMu / kRho;
   const double dt = (w.diagnostics.at("lbm_tau") - 0.5) * dx * dx / (3 * nu);

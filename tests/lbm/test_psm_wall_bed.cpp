@@ -56,11 +56,8 @@ TEST(LbmPsmWall, DISABLED_FrozenFccBedOptions) {
     };
     for (auto& p : P.pos) p = {p.x + J * dx * uni(), p.y + J * dx * uni(), p.z + J * dx * uni()};
   }
-  auto eff = lbm::gas_entry().make(sc, {});
   World w{sc, P};
-  w.dt_s = eff->max_stable_dt_s();
-  w.inlet_velocity_m_per_s = U;
-  eff->setup(w);
+  auto eff = test::set_up_gas(w, U);
   long long s = 0;
   const char* me = std::getenv("PSM_BED_MIN_STEPS");  // no convergence test before this many steps (1000)
   const double dp = test::run_to_steady_pressure_drop(*eff, w, P, max_steps, &s, me ? std::atoll(me) : 1000);
