@@ -50,4 +50,8 @@ std::vector<EffectEntry> effect_entries() {
   return v;
 }
 
+void register_effects(EffectRegistry& r) {
+  for (auto& e : effect_entries()) r.add(std::move(e));
+}
+
 }  // namespace bedlab::cfd

@@ -1,4 +1,4 @@
-// Registry entries of the CFD-DEM gas model (one line in core/engine/effect_list.cpp adds them):
+// Registry entries of the CFD-DEM gas model, added by register_effects() in this order:
 //   "gas:cfd"        the volume-averaged gas, built when scene.gas.model == "cfd";
 //   "drag:beetstra", "drag:gidaspow", "drag:difelice"
 //                    the closure named by scene.gas.drag (modifiers: no object of their own,
@@ -6,10 +6,11 @@
 #pragma once
 #include <vector>
 
-#include "engine/effect_registry.h"
+#include "model/effect_registry.h"
 
 namespace bedlab::cfd {
 
 std::vector<EffectEntry> effect_entries();
+void register_effects(EffectRegistry& r);
 
 }  // namespace bedlab::cfd

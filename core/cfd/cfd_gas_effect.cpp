@@ -66,12 +66,12 @@ void CfdGasEffect::resolve_time_step(const World& w) {
   const double dt = w.dt_s;
   if (!(dt > 0)) throw InputError("run.dt_s", "gas:cfd needs a positive DEM time step");
   if (params_.fluid_dt_s > 0)
-    substeps_ = std::max(1LL, std::llround(params_.fluid_dt_s / dt));
+    coupler_.set_interval(std::max(1LL, std::llround(params_.fluid_dt_s / dt)));
   else if (params_.dem_substeps > 0)
-    substeps_ = params_.dem_substeps;
+    coupler_.set_interval(params_.dem_substeps);
   else
-    substeps_ = std::max(1, static_cast<int>(std::floor(kDefaultFluidDt_s / dt + 1e-9)));
-  fluid_dt_ = substeps_ * dt;
+    coupler_.set_interval(std::max(1, static_cast<int>(std::floor(kDefaultFluidDt_s / dt + 1e-9))));
+  fluid_dt_ = dem_substeps() * dt;
 }
 
 // Two limits of the explicit, held-force coupling with the implicit gas:
@@ -135,7 +135,7 @@ void CfdGasEffect::setup(World& w) {
   const double U = w.inlet_velocity_m_per_s;
   for (int f = 0; f < grid_.faces(1); ++f) state_.vel[1][f] = U / state_.face_eps(1, f);
   state_.inlet_superficial_m_per_s = U;
-  forces_.assign(p.n_local, Vec3{});
+  coupler_.reset(p.n_local);
   calls_ = 0;
   write_diagnostics(w);  // the t = 0 frame (before the first force pass) carries the gas keys too
 }
@@ -152,7 +152,7 @@ void CfdGasEffect::fluid_step(World& w) {
   report_ = solver_.step(state_, fluid_dt_);
   gas_wall_s_ += seconds_since(t0);
   t0 = Clock::now();
-  sums_ = coupling_.particle_forces(*drag_, p, state_, forces_);
+  sums_ = coupling_.particle_forces(*drag_, p, state_, coupler_.force());
   const Vec3 tot = sums_.drag + sums_.pressure;
   if (!std::isfinite(tot.x + tot.y + tot.z)) {
     std::ostringstream m;
@@ -171,13 +171,13 @@ void CfdGasEffect::add_forces(World& w) {
     clamped_ = coupling_.map(mapping_, params_.min_void_fraction, p, state_);
     state_.eps_old = state_.eps;
     coupling_.drag_sources(*drag_, p, state_);
-    sums_ = coupling_.particle_forces(*drag_, p, state_, forces_);
-    for (std::size_t i = 0; i < p.n_local; ++i) p.force[i] += forces_[i];
+    sums_ = coupling_.particle_forces(*drag_, p, state_, coupler_.force());
+    coupler_.apply(p);
     write_diagnostics(w);
     return;
   }
-  if (calls_ % substeps_ == 0 || forces_.size() != p.n_local) fluid_step(w);
-  for (std::size_t i = 0; i < p.n_local; ++i) p.force[i] += forces_[i];
+  if (coupler_.due(calls_, p.n_local)) fluid_step(w);
+  coupler_.apply(p);
   write_diagnostics(w);
   ++calls_;
 }
@@ -186,11 +186,9 @@ void CfdGasEffect::save_state(EffectState& st) {
   for (int a = 0; a < 3; ++a) st["gas:cfd/velocity_" + std::to_string(a)] = state_.vel[a];
   st["gas:cfd/pressure"] = state_.p;
   st["gas:cfd/void_fraction"] = state_.eps;
-  auto& hf = st["gas:cfd/held_forces"];
-  hf.clear();
-  for (const Vec3& f : forces_) hf.insert(hf.end(), {f.x, f.y, f.z});
+  coupler_.save(st["gas:cfd/held_forces"]);
   st["gas:cfd/counters"] = {double(calls_),
-                            double(substeps_),
+                            double(dem_substeps()),
                             double(clamped_),
                             double(report_.iterations),
                             report_.converged ? 1.0 : 0.0,
@@ -216,12 +214,11 @@ void CfdGasEffect::load_state(const EffectState& st) {
   state_.p = get("gas:cfd/pressure", grid_.cells());
   state_.eps = get("gas:cfd/void_fraction", grid_.cells());
   state_.eps_old = state_.eps;
-  const auto& hf = get("gas:cfd/held_forces", 3 * forces_.size());
-  for (std::size_t i = 0; i < forces_.size(); ++i) forces_[i] = Vec3{hf[3 * i], hf[3 * i + 1], hf[3 * i + 2]};
+  coupler_.load(get("gas:cfd/held_forces", coupler_.values_per_particle() * coupler_.size()));
   const auto& c = get("gas:cfd/counters", 19);
-  if (static_cast<int>(c[1]) != substeps_)
+  if (static_cast<int>(c[1]) != dem_substeps())
     throw InputError("checkpoint", "gas:cfd was saved with " + std::to_string(static_cast<int>(c[1])) +
-                                       " DEM sub-steps per fluid step, this scene gives " + std::to_string(substeps_));
+                                       " DEM sub-steps per fluid step, this scene gives " + std::to_string(dem_substeps()));
   calls_ = static_cast<long long>(c[0]);
   clamped_ = static_cast<int>(c[2]);
   report_.iterations = static_cast<int>(c[3]);

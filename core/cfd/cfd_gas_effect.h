@@ -5,7 +5,7 @@
 // particles to the cell void fraction, linearises their drag, advances the gas one implicit
 // fluid step dt_f = k * dt_DEM (SIMPLE to tolerance; continuity includes d(eps)/dt) and
 // computes the fluid force on each particle; those forces are held and added on all k DEM
-// steps of the fluid step. Frozen particles (inv_mass 0) get forces too, so a fixed bed's
+// steps of the fluid step (model/held_force_coupler.h). Frozen particles (inv_mass 0) get forces too, so a fixed bed's
 // pressure drop is measurable.
 //
 // Diagnostics (world.diagnostics):
@@ -29,7 +29,8 @@
 #include "cfd/drag_law.h"
 #include "cfd/gas_state.h"
 #include "cfd/simple_solver.h"
-#include "engine/effect.h"
+#include "model/effect.h"
+#include "model/held_force_coupler.h"
 
 namespace bedlab::cfd {
 
@@ -55,11 +56,11 @@ class CfdGasEffect : public Effect {
   const GasState& state() const { return state_; }
   const CfdParams& params() const { return params_; }
   const DragLaw& drag() const { return *drag_; }
-  int dem_substeps() const { return substeps_; }
+  int dem_substeps() const { return static_cast<int>(coupler_.interval()); }
   double fluid_dt_s() const { return fluid_dt_; }
   const SimpleReport& last_report() const { return report_; }
   const CouplingSums& last_sums() const { return sums_; }
-  const std::vector<Vec3>& held_forces() const { return forces_; }
+  const std::vector<Vec3>& held_forces() const { return coupler_.force(); }
   double pressure_drop_Pa() const;
   // Per-cell continuity residual of the last fluid step, kg/s, and its reference flow.
   std::vector<double> mass_imbalance_kg_per_s() const;
@@ -81,11 +82,10 @@ class CfdGasEffect : public Effect {
   GasState state_;
   SimpleSolver solver_;
   Coupling coupling_;
-  std::vector<Vec3> forces_;
+  HeldForceCoupler coupler_;  // the particle forces of the last fluid step, held for k DEM steps
   SimpleReport report_;
   CouplingSums sums_;
   int clamped_ = 0;
-  int substeps_ = 1;
   double fluid_dt_ = 0;
   long long calls_ = 0;
   double gas_wall_s_ = 0, coupling_wall_s_ = 0;

@@ -17,7 +17,7 @@
 #include "cfd/gas_state.h"
 #include "cfd/void_fraction.h"
 #include "common/vec3.h"
-#include "dem/particles.h"
+#include "model/particles.h"
 
 namespace bedlab::cfd {
 

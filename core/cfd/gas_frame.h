@@ -3,7 +3,7 @@
 // "pressure_Pa" (hydrostatic gas head removed, relative to the outlet) and "void_fraction".
 #pragma once
 #include "cfd/gas_state.h"
-#include "engine/frame.h"
+#include "model/frame.h"
 
 namespace bedlab::cfd {
 

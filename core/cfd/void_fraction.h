@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "cfd/grid.h"
-#include "dem/particles.h"
+#include "model/particles.h"
 
 namespace bedlab::cfd {
 

@@ -7,7 +7,7 @@
 // Void fraction: eps = 1 - sum V_i / (A H), A = L_x L_z, V_i = pi d_i^3 / 6 over all particles.
 #pragma once
 #include "common/vec3.h"
-#include "dem/particles.h"
+#include "model/particles.h"
 
 namespace bedlab::dem {
 

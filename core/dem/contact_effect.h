@@ -6,7 +6,7 @@
 
 #include "dem/contact_law.h"
 #include "dem/neighbor_list.h"
-#include "engine/effect.h"
+#include "model/effect.h"
 
 namespace bedlab::dem {
 

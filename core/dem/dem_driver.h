@@ -1,14 +1,14 @@
 // A minimal DEM stepping loop over the DEM effects, for tests, benchmarks and tools that run
 // the DEM without the full engine. It plans and builds the effects through the same registry
-// entries (dem_effects.h) and steps in the engine's order (engine/effect.h):
+// entries (dem_effects.h) and steps in the engine's order (model/effect.h):
 //   kick_drift, zero_forces, add_forces of gravity / contacts / walls, kick.
 #pragma once
 #include <memory>
 #include <vector>
 
-#include "dem/particles.h"
-#include "engine/effect.h"
-#include "engine/effect_registry.h"
+#include "model/particles.h"
+#include "model/effect.h"
+#include "model/effect_registry.h"
 #include "scene/scene.h"
 
 namespace bedlab::dem {

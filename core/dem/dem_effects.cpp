@@ -61,6 +61,14 @@ bool rotation_wanted(const Scene& s, std::string& why) {
   return true;
 }
 
+void register_effects(EffectRegistry& r) {
+  r.add(gravity_entry());
+  r.add(friction_entry());
+  r.add(rotation_entry());
+  r.add(contacts_entry());
+  r.add(walls_entry());
+}
+
 EffectEntry gravity_entry() {
   EffectEntry e;
   e.name = "gravity";

@@ -1,4 +1,4 @@
-// Registry entries of the DEM effects (one line each in core/engine/effect_list.cpp).
+// Registry entries of the DEM effects; register_effects() adds them in step order.
 //   "gravity"  : F += m g
 //   "contacts" : particle-particle soft-sphere contacts (contact_effect.h)
 //   "friction" : modifier: tangential spring-dashpot + Coulomb in contacts and walls
@@ -8,9 +8,12 @@
 // and pick a kernel without the corresponding code path when they are not built. The engine
 // integrates omega (integrator.h, rotation = true) exactly when "rotation" is built.
 #pragma once
-#include "engine/effect_registry.h"
+#include "model/effect_registry.h"
 
 namespace bedlab::dem {
+
+// Adds "gravity", "friction", "rotation", "contacts", "walls" (in this order).
+void register_effects(EffectRegistry& r);
 
 EffectEntry gravity_entry();
 EffectEntry contacts_entry();

@@ -1,7 +1,7 @@
 // Velocity-Verlet integration of translation and (optionally) rotation.
 #pragma once
 #include "common/vec3.h"
-#include "dem/particles.h"
+#include "model/particles.h"
 
 namespace bedlab::dem {
 

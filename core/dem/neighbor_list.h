@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "common/vec3.h"
-#include "dem/particles.h"
+#include "model/particles.h"
 
 namespace bedlab::dem {
 

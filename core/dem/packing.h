@@ -10,7 +10,7 @@
 // [-initial_speed, initial_speed] from PyRandom(seed) (CPython-compatible, see py_random.h).
 // "hdf5" packings are loaded by the engine (io), not here.
 #pragma once
-#include "dem/particles.h"
+#include "model/particles.h"
 
 namespace bedlab {
 struct Scene;

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "dem/contact_law.h"
-#include "engine/effect.h"
+#include "model/effect.h"
 
 namespace bedlab::dem {
 

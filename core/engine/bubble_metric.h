@@ -17,7 +17,7 @@
 //   bubble_area_fraction  area (x, y) covered by void windows / (L_x * bed height).
 #pragma once
 #include "common/vec3.h"
-#include "dem/particles.h"
+#include "model/particles.h"
 
 namespace bedlab {
 

@@ -1,25 +1,29 @@
-// The effects a scene can call for, one registration line each, in the order they are applied
-// within a step. A new effect is one file (its class + entry) plus one line here.
+// The single list that assembles the modules. Each module registers its own entries in step
+// order (dem: gravity, friction, rotation, contacts, walls; cfd: gas:cfd, drag:*; lbm: gas:lbm);
+// a new effect is one file in its module plus one line in that module's register_effects().
+#include "engine/effect_list.h"
+
 #include "cfd/cfd_effects.h"
 #include "dem/dem_effects.h"
 #include "lbm/lbm_effect.h"
-#include "engine/effect_registry.h"
 
 namespace bedlab {
 
-const std::vector<EffectEntry>& effect_registry() {
-  static const std::vector<EffectEntry> list = [] {
-    std::vector<EffectEntry> v;
-    v.push_back(dem::gravity_entry());
-    v.push_back(dem::friction_entry());
-    v.push_back(dem::rotation_entry());
-    v.push_back(dem::contacts_entry());
-    v.push_back(dem::walls_entry());
-    for (auto& e : cfd::effect_entries()) v.push_back(std::move(e));  // "gas:cfd", "drag:*"
-    v.push_back(lbm::gas_entry());                                       // "gas:lbm"
-    return v;
+const EffectRegistry& effect_registry() {
+  static const EffectRegistry registry = [] {
+    EffectRegistry r;
+    dem::register_effects(r);
+    cfd::register_effects(r);
+    lbm::register_effects(r);
+    return r;
   }();
-  return list;
+  return registry;
+}
+
+EffectPlanList plan_effects(const Scene& scene) { return effect_registry().plan(scene); }
+
+std::vector<std::unique_ptr<Effect>> build_effects(const Scene& scene, const EffectPlanList& plan) {
+  return effect_registry().build(scene, plan);
 }
 
 }  // namespace bedlab

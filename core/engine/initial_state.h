@@ -4,7 +4,7 @@
 #include <map>
 #include <string>
 
-#include "dem/particles.h"
+#include "model/particles.h"
 #include "scene/scene.h"
 
 namespace bedlab {

@@ -6,6 +6,7 @@
 
 #include "common/errors.h"
 #include "dem/integrator.h"
+#include "engine/effect_list.h"
 #include "engine/initial_state.h"
 
 namespace bedlab {

@@ -5,10 +5,10 @@
 #include <optional>
 #include <vector>
 
-#include "dem/particles.h"
-#include "engine/effect.h"
-#include "engine/effect_registry.h"
-#include "engine/frame.h"
+#include "model/particles.h"
+#include "model/effect.h"
+#include "model/effect_registry.h"
+#include "model/frame.h"
 #include "scene/scene.h"
 
 namespace bedlab {

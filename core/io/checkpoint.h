@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/particles.h"
+#include "model/particles.h"
 #include "scene/fields.h"
 
 namespace bedlab {

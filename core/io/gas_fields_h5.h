@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 
 namespace bedlab::h5 {
 

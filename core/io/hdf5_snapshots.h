@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
-#include "dem/particles.h"
-#include "engine/frame.h"
+#include "model/particles.h"
+#include "model/frame.h"
 #include "io/xdmf_writer.h"
 #include "scene/fields.h"
 

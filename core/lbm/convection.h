@@ -11,7 +11,7 @@
 #pragma once
 #include <vector>
 
-#include "dem/particles.h"
+#include "model/particles.h"
 
 namespace bedlab::lbm {
 

@@ -11,6 +11,7 @@
 #include "lbm/gas_solver.h"
 #include "lbm/lbm_params.h"
 #include "lbm/units.h"
+#include "model/held_force_coupler.h"
 #include "scene/scene.h"
 
 namespace bedlab::lbm {
@@ -89,8 +90,8 @@ class LbmEffect final : public Effect {
     area_ = sc.box_m.x * sc.box_m.z;
     density_swing_ = bed_density_swing(sc, w.particles);
     first_step_ = w.step;
-    held_f_.clear();
-    held_t_.clear();
+    held_.clear();
+    held_.set_interval(u_.dem_steps_per_lbm_step);
   }
 
   void add_forces(World& w) override {
@@ -101,16 +102,11 @@ class LbmEffect final : public Effect {
       // does not advance. The first regular step (same w.step) then takes the first LBM step.
       first_step_ = w.step;
       lbm_step(w, false);
-    } else if ((w.step - first_step_) % u_.dem_steps_per_lbm_step == 0 || held_f_.size() != n) {
+    } else if (held_.due(w.step - first_step_, n)) {
       lbm_step(w, true);
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      P.force[i] += held_f_[i];
-      P.torque[i] += held_t_[i];
-    }
-    double fy = 0;
-    for (std::size_t i = 0; i < n; ++i) fy += held_f_[i].y;
-    w.diagnostics["pressure_drop_Pa"] = fy / area_;
+    held_.apply(P);
+    w.diagnostics["pressure_drop_Pa"] = held_.sum_force_y() / area_;
     w.diagnostics["lbm_tau"] = u_.tau;
     w.diagnostics["lbm_mach"] = u_.mach();
     w.diagnostics["lbm_density_swing"] = density_swing_;
@@ -130,10 +126,7 @@ class LbmEffect final : public Effect {
     solver_->export_state(st["gas:lbm/populations"], steps);
     st["gas:lbm/counters"] = {double(steps), double(first_step_), solid_fraction_, drag_K_ ? 1.0 : 0.0,
                               drag_K_.value_or(0.0), superficial_m_per_s_};
-    auto& hf = st["gas:lbm/held_force_torque"];
-    hf.clear();
-    for (std::size_t i = 0; i < held_f_.size(); ++i)
-      for (const Vec3* v : {&held_f_[i], &held_t_[i]}) hf.insert(hf.end(), {v->x, v->y, v->z});
+    held_.save(st["gas:lbm/held_force_torque"]);
     auto& lp = st["gas:lbm/last_particles"];
     lp.clear();
     for (const ParticleState& p : solver_->mapped_particles())
@@ -161,13 +154,7 @@ class LbmEffect final : public Effect {
     drag_K_.reset();
     if (c[3] != 0) drag_K_ = c[4];
     superficial_m_per_s_ = c[5];
-    const std::size_t n = hf.size() / 6;
-    held_f_.resize(n);
-    held_t_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      held_f_[i] = {hf[6 * i], hf[6 * i + 1], hf[6 * i + 2]};
-      held_t_[i] = {hf[6 * i + 3], hf[6 * i + 4], hf[6 * i + 5]};
-    }
+    held_.load(hf);
     parts_.resize(lp.size() / 10);
     for (std::size_t i = 0; i < parts_.size(); ++i) {
       const double* q = &lp[10 * i];
@@ -259,13 +246,13 @@ class LbmEffect final : public Effect {
     if (advance) solver_->advance(parts_, u_in, f_lat_, t_lat_);
     else solver_->probe_forces(parts_, u_in, f_lat_, t_lat_);
     update_fraction_and_drag();
-    held_f_.resize(n);
-    held_t_.resize(n);
+    held_.resize(n);
+    std::vector<Vec3>&hf = held_.force(), &ht = held_.torque();
     const double fs = u_.force_to_si(), ts = u_.torque_to_si();
     for (std::size_t i = 0; i < n; ++i) {
-      held_f_[i] = f_lat_[i] * fs;
-      held_t_[i] = t_lat_[i] * ts;
-      if (!std::isfinite(held_f_[i].x + held_f_[i].y + held_f_[i].z))
+      hf[i] = f_lat_[i] * fs;
+      ht[i] = t_lat_[i] * ts;
+      if (!std::isfinite(hf[i].x + hf[i].y + hf[i].z))
         throw NumericalError("gas:lbm: fluid force on particle " + std::to_string(P.id[i]) + " is not finite at t = " +
                              std::to_string(w.time_s) + " s (tau " + std::to_string(u_.tau) +
                              "); try a finer lattice, collision \"trt\" or a lower max_lattice_velocity");
@@ -312,7 +299,8 @@ class LbmEffect final : public Effect {
   Units u_;
   std::unique_ptr<GasSolver> solver_;
   std::vector<ParticleState> parts_;
-  std::vector<Vec3> f_lat_, t_lat_, held_f_, held_t_;
+  std::vector<Vec3> f_lat_, t_lat_;
+  HeldForceCoupler held_{true};  // SI force and torque of the last LBM step, held between LBM steps
   double density_swing_ = 0;
   double area_ = 1;
   long long first_step_ = 0;
@@ -335,5 +323,7 @@ EffectEntry gas_entry() {
   };
   return e;
 }
+
+void register_effects(EffectRegistry& r) { r.add(gas_entry()); }
 
 }  // namespace bedlab::lbm

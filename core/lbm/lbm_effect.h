@@ -21,10 +21,11 @@
 // fill_frame: GasSlice on the z mid-plane (gas_velocity_y_m_per_s, gas_speed_m_per_s, pressure_Pa,
 //   solid_fraction) and a GasField3D (every s-th node, s chosen so it holds <= gas.lbm.field_max_cells).
 #pragma once
-#include "engine/effect_registry.h"
+#include "model/effect_registry.h"
 
 namespace bedlab::lbm {
 
 EffectEntry gas_entry();
+void register_effects(EffectRegistry& r);  // adds gas_entry()
 
 }  // namespace bedlab::lbm

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 
 namespace bedlab::runner {
 

@@ -6,8 +6,8 @@
 
 #include "cfd/cfd_effects.h"
 #include "cfd/cfd_gas_effect.h"
-#include "dem/particles.h"
-#include "engine/effect.h"
+#include "model/particles.h"
+#include "model/effect.h"
 #include "scene/scene.h"
 
 namespace bedlab::cfd::test {

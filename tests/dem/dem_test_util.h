@@ -1,6 +1,6 @@
 // Shared helpers for the DEM tests: a small scene and hand-placed particles.
 #pragma once
-#include "dem/particles.h"
+#include "model/particles.h"
 #include "scene/scene.h"
 
 namespace bedlab::dem::test {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "engine/effect_list.h"
 #include "engine/simulation.h"
 #include "engine_test_util.h"
 #include "engine/initial_state.h"

@@ -12,8 +12,8 @@
 #include <memory>
 #include <string>
 
-#include "dem/particles.h"
-#include "engine/frame.h"
+#include "model/particles.h"
+#include "model/frame.h"
 
 namespace bedlab::test {
 

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "dem/particles.h"
-#include "engine/effect.h"
+#include "model/particles.h"
+#include "model/effect.h"
 #include "lbm/lbm_effect.h"
 #include "scene/scene.h"
 

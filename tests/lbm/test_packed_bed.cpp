@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 #include "lbm/lbm_effect.h"
 #include "scene/scene.h"
 #include "fcc_bed.h"

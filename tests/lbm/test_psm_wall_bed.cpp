@@ -16,7 +16,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 #include "lbm/lbm_effect.h"
 #include "scene/scene.h"
 #include "fcc_bed.h"

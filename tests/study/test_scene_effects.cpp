@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/effect_registry.h"
+#include "engine/effect_list.h"
 #include "scene/scene.h"
 
 using namespace bedlab;

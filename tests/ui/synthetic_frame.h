@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 
 namespace bedlab::synth {
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 #include "views/chart_scene.h"
 #include "views/view_options.h"
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 #include "views/chart_scene.h"
 
 namespace bedlab {

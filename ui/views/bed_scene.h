@@ -6,7 +6,7 @@
 
 #include <vtkNew.h>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 #include "views/particle_layer.h"
 #include "views/slice_layer.h"
 #include "views/view_options.h"

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 #include "views/view_options.h"
 
 namespace bedlab::views {

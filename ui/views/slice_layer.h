@@ -5,7 +5,7 @@
 
 #include <vtkNew.h>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 #include "views/view_options.h"
 
 class vtkFloatArray;

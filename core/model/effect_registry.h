@@ -1,11 +1,14 @@
-// The list of effects a scene can call for, and the planner that decides which to build.
+// The registry type: the effects a scene can call for, and the planner that decides which to
+// build. Each model folder owns its entries and adds them in its register_effects()
+// (dem/dem_effects.h, cfd/cfd_effects.h, lbm/lbm_effect.h), LAMMPS-style; the one list that
+// assembles the modules, in step order, is core/engine/effect_list.cpp.
 #pragma once
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "engine/effect.h"
+#include "model/effect.h"
 
 namespace bedlab {
 
@@ -31,9 +34,19 @@ struct EffectEntry {
   std::function<std::unique_ptr<Effect>(const Scene&, const EffectPlanList&)> make;
 };
 
-// All registered effects, in the order they are applied each step (core/engine/effect_list.cpp).
-const std::vector<EffectEntry>& effect_registry();
-EffectPlanList plan_effects(const Scene& scene);
-std::vector<std::unique_ptr<Effect>> build_effects(const Scene& scene, const EffectPlanList& plan);
+// Entries in the order they are applied each step (the order of add()).
+class EffectRegistry {
+ public:
+  // Appends an entry; a second entry with the same name is a programming error (std::logic_error).
+  void add(EffectEntry entry);
+  const std::vector<EffectEntry>& entries() const { return entries_; }
+  // One decision per entry, in registry order.
+  EffectPlanList plan(const Scene& scene) const;
+  // The objects of the built entries that have a make(), in registry order.
+  std::vector<std::unique_ptr<Effect>> build(const Scene& scene, const EffectPlanList& plan) const;
+
+ private:
+  std::vector<EffectEntry> entries_;
+};
 
 }  // namespace bedlab

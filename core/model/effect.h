@@ -1,6 +1,6 @@
 // An effect is one piece of physics a scene can ask for (gravity, particle contacts, wall
 // contacts, a gas model, a drag law...). Like a LAMMPS style it is a small class picked by
-// name: core/engine/effect_list.cpp holds one registration line per effect.
+// name: each model folder registers its entries (model/effect_registry.h).
 //
 // Before the first step (and after a restore) the engine evaluates F(t0): zero forces, then
 // add_forces with world.initial_force_pass = true. Each DEM step then does (velocity Verlet):
@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "dem/particles.h"
-#include "engine/frame.h"
+#include "model/particles.h"
+#include "model/frame.h"
 
 namespace bedlab {
 
