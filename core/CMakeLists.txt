@@ -23,7 +23,8 @@ bedlab_module(dem DEPS scene model)           # soft-sphere DEM and its effects
 bedlab_module(cfd DEPS scene model LIBS Eigen3::Eigen)  # CFD-DEM gas model
 bedlab_module(lbm DEPS scene model)           # LBM-DEM gas model
 bedlab_module(io DEPS scene model LIBS bedlab_hdf5)     # HDF5 / XDMF / summary writers and readers
-bedlab_module(engine DEPS dem cfd lbm io)     # Simulation, the step loop, the list of modules' effects
+bedlab_module(metrics DEPS scene model)       # particle diagnostics: bed height, bubbles, convection
+bedlab_module(engine DEPS dem cfd lbm io metrics)  # Simulation, the step loop, the list of modules' effects
 bedlab_module(runner DEPS engine)             # solver thread, frame handoff, command queue
 bedlab_module_graph_rules()
 

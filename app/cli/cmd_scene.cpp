@@ -1,4 +1,5 @@
 // bedlab-cli scene check|explain SCENE: validate a scene; list the effects built, why, and cost.
+// bedlab-cli scene doc: the scene file reference (docs/scene.md) from the field declarations.
 #include <chrono>
 #include <cstdio>
 
@@ -6,6 +7,7 @@
 #include "commands.h"
 #include "common/errors.h"
 #include "engine/simulation.h"
+#include "scene_doc.h"
 
 namespace bedlab::cli {
 
@@ -13,16 +15,22 @@ namespace {
 const char* kHelp =
     "usage: bedlab-cli scene check SCENE [--set k=v ...]\n"
     "       bedlab-cli scene explain SCENE [--set k=v ...] [--steps N]\n"
+    "       bedlab-cli scene doc > docs/scene.md\n"
     "check validates every field (and builds the effects, which checks their own parameters).\n"
     "explain prints each effect, whether it is built and why, then runs N steps (default 200)\n"
-    "and prints each built effect's wall time per step.\n";
+    "and prints each built effect's wall time per step.\n"
+    "doc prints the scene file reference (every field, its range, default and meaning) as Markdown.\n";
 }
 
 int cmd_scene(const ArgList& argv) {
   Args a(argv, {"--set", "--steps"}, {"--help"});
   if (a.has("--help")) { std::fputs(kHelp, stdout); return kExitOk; }
+  if (a.positional().size() == 1 && a.positional()[0] == "doc") {
+    std::fputs(scene_reference_markdown().c_str(), stdout);
+    return kExitOk;
+  }
   if (a.positional().size() != 2 || (a.positional()[0] != "check" && a.positional()[0] != "explain"))
-    throw InputError("scene", std::string("expects \"check SCENE\" or \"explain SCENE\"\n") + kHelp);
+    throw InputError("scene", std::string("expects \"check SCENE\", \"explain SCENE\" or \"doc\"\n") + kHelp);
   const std::string& verb = a.positional()[0];
   Scene scene = load_scene_file(a.positional()[1], a.values("--set"));
   if (verb == "check") {

@@ -16,6 +16,7 @@ const char* kUsage =
     "  resume DIR             continue a run from DIR/checkpoint.h5\n"
     "  scene check SCENE      validate a scene file\n"
     "  scene explain SCENE    list the effects built for the scene, why, and their cost per step\n"
+    "  scene doc              print the scene file reference (docs/scene.md)\n"
     "  bench dem [--threads N] [--steps N]   DEM particle-steps/s on the Table 1 bed\n"
     "  render FILE.h5 [--time T] [--out PNG] render a saved snapshot headless\n"
     "  study accuracy [--quick] [--out DIR]  error vs wall time of every accuracy knob\n"

@@ -4,15 +4,16 @@
 //  - frozen packed bed (effects.dem = false): simple-cubic, touching spheres (eps = 1 - pi/6 =
 //    0.476), 32 x 12 x 6 sites in a 28.8 x 36.9 x 5.4 mm box (41 d: no cell size puts a cell face
 //    on the bed top), U = 0.1 m/s (below U_mf ~ 0.22 m/s): pressure drop vs Ergun (1952) over the
-//    10.8 mm bed, and (Beetstra rows) vs Beetstra's own uniform-bed gradient n F_d / eps (written
-//    out again below), which isolates the grid / mapping error from the law's offset to Ergun;
+//    10.8 mm bed, and (Beetstra rows) vs Beetstra's own uniform-bed gradient n F_d / eps
+//    (common/correlations.h), which isolates the grid / mapping error from the law's offset to Ergun;
 //  - fluidised bed (600 particles, random fill, U = 0.4 m/s): the time-averaged pressure drop
 //    plateau vs the buoyant bed weight per area  W (1 - rho_g / rho_p) / A.
 // Both through the public Simulation API, so fixes to the gas model show up here.
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
-#include "common/ergun.h"
+#include "common/correlations.h"
 #include "engine/simulation.h"
 #include "scene/scene.h"
 #include "study_types.h"
@@ -20,7 +21,7 @@
 namespace bedlab::cli::study {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846, kD = 0.9e-3, kMu = 1.8e-5, kRhoG = 1.14, kRhoP = 1000;
+constexpr double kD = 0.9e-3, kMu = 1.8e-5, kRhoG = 1.14, kRhoP = 1000;
 
 Json cfd_scene(const std::string& name, Vec3 box, long long count, double U, const std::string& drag, Json cfd,
                bool frozen) {
@@ -40,16 +41,6 @@ Json cfd_scene(const std::string& name, Vec3 box, long long count, double U, con
           {"output", {{"hdf5", false}}}};
 }
 
-// Beetstra, van der Hoef & Kuipers (2007) eq. 11: F(eps, Re); uniform-bed gradient
-// dP/L = n F_d / eps with F_d = 3 pi mu d eps U F, n = (1 - eps) / V_p (U superficial).
-double beetstra_dpdl(double eps, double U) {
-  const double phi = 1 - eps, re = kRhoG * U * kD / kMu, vp = kPi * kD * kD * kD / 6;
-  const double F = 10 * phi / (eps * eps) + eps * eps * (1 + 1.5 * std::sqrt(phi)) +
-                   0.413 * re / (24 * eps * eps) * (1 / eps + 3 * phi * eps + 8.4 * std::pow(re, -0.343)) /
-                       (1 + std::pow(10, 3 * phi) * std::pow(re, -(1 + 4 * phi) / 2));
-  return phi / vp * 3 * kPi * kMu * kD * U * F / eps;
-}
-
 struct BedCase {
   std::string knob, setting;
   double value;
@@ -60,7 +51,7 @@ struct BedCase {
 void packed_point(const BedCase& c, const Options& o, std::vector<Point>& out) {
   using clock = std::chrono::steady_clock;
   const int nx = 32, ny = 12, nz = 6;
-  const double U = 0.1, eps = 1 - kPi / 6;
+  const double U = 0.1, eps = 1 - std::numbers::pi / 6;
   Particles p;
   p.resize(std::size_t(nx) * ny * nz);
   std::size_t n = 0;
@@ -93,7 +84,7 @@ void packed_point(const BedCase& c, const Options& o, std::vector<Point>& out) {
     Point b = q;
     b.error = -1;
     b.error_name = "bed dP vs Beetstra uniform bed";
-    b.reference = ny * kD * beetstra_dpdl(eps, U);
+    b.reference = ny * kD * beetstra_pressure_gradient_Pa_per_m(U, eps, kD, kMu, kRhoG);
     b.note += "; same run as the Ergun row (wall time shared)";
     finish_point(b, o, out);
   }
@@ -117,7 +108,7 @@ void plateau_point(int substeps, double duration, const Options& o, std::vector<
     sum += sim.diagnostics().at("pressure_drop_Pa");
     ++samples;
   }
-  const double m = kRhoP * kPi * kD * kD * kD / 6;
+  const double m = kRhoP * std::numbers::pi * kD * kD * kD / 6;
   const double weight = count * m * 9.81 * (1 - kRhoG / kRhoP) / (box.x * box.z);
   const int k = static_cast<int>(std::lround(1.0 * substeps));
   Point q{"CFD-DEM", "fluidised bed, 600 particles, U 0.4 m/s", "DEM sub-steps per fluid step",

@@ -8,6 +8,7 @@
 //  - one particle resting on the floor: overlap vs m g / k_n (static balance).
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 #include "dem/contact_law.h"
 #include "engine/simulation.h"
@@ -100,7 +101,7 @@ std::vector<Point> run_dem(const Options& o) {
   Material mat;
   mat.restitution = kE;
   const double eta = dem::eta_normal(mat);
-  const double m = kRho * 3.14159265358979323846 * kD * kD * kD / 6;
+  const double m = kRho * std::numbers::pi * kD * kD * kD / 6;
   const double omega0 = std::sqrt(kKn / (0.5 * m));
   const double peak_ref = peak_overlap_reference(eta) * kV0 / omega0;
   using clock = std::chrono::steady_clock;
@@ -146,7 +147,7 @@ std::vector<Point> run_dem(const Options& o) {
     one.pos[0] = {2 * kD, 0.5 * kD, 2 * kD};
     auto t1 = clock::now();
     Simulation sim(rs, one);
-    const double tc_wall = 3.14159265358979323846 * std::sqrt(m / kKn);
+    const double tc_wall = std::numbers::pi * std::sqrt(m / kKn);
     sim.advance_to(300 * tc_wall);
     const double overlap = 0.5 * kD - sim.particles().pos[0].y;
     Point w{"DEM", "one particle resting on the floor", "dt / t_c", setting, f, "resting overlap vs m g / k_n",

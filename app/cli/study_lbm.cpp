@@ -3,9 +3,8 @@
 // Reference problems (independent numbers):
 //  - periodic simple-cubic array (one fixed sphere in a periodic cube, body-force driven, Stokes
 //    regime, the periodic-array scene): K = F / (6 pi mu a U) vs Zick & Homsy (1982) through the
-//    Sangani & Acrivos (1982) series  K = 1 / (1 - 1.7601 c + c^3 - 1.5593 c^6 + 3.9799 c^8
-//    - 3.0734 c^10), c = phi^(1/3) (matches Zick & Homsy's table to 0.1 % at phi = 0.125);
-//  - dense simple-cubic array (phi = 0.45, Zick & Homsy's Table 2: K = 28.1) at tau = 0.52, the tau the
+//    Sangani & Acrivos (1982) series (common/correlations.h);
+//  - dense simple-cubic array (phi = 0.45, Zick & Homsy's Table 2, common/correlations.h) at tau = 0.52, the tau the
 //    Mach limit gives the Table 1 bed at N = 6-8: cells per diameter, TRT's Lambda and the solid term
 //    in the packed bed's regime, in seconds (bench/lbm/dense_array.py runs the same through the CLI);
 //  - frozen packed bed (FCC, eps = 0.427, 96 spheres, periodic sides, inlet U = 0.05 m/s): particle
@@ -13,8 +12,9 @@
 //    first: its straight open channels gave 8-23 % of Ergun at N = 4-8, so it is not used.)
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
-#include "common/ergun.h"
+#include "common/correlations.h"
 #include "engine/simulation.h"
 #include "scene/scene.h"
 #include "study_types.h"
@@ -22,12 +22,7 @@
 namespace bedlab::cli::study {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846, kD = 0.9e-3, kMu = 1.8e-5, kRhoG = 1.14;
-
-double sangani_acrivos_K(double phi) {
-  const double c = std::cbrt(phi);
-  return 1 / (1 - 1.7601 * c + phi - 1.5593 * phi * phi + 3.9799 * std::pow(c, 8) - 3.0734 * std::pow(c, 10));
-}
+constexpr double kD = 0.9e-3, kMu = 1.8e-5, kRhoG = 1.14;
 
 Json base_scene(const std::string& name, Vec3 box, bool periodic_y, Json lbm, int count) {
   const char* side = "periodic";
@@ -81,7 +76,7 @@ struct DragCase {
 Point drag_point(const DragCase& c, const Options& o, std::vector<Point>& out) {
   using clock = std::chrono::steady_clock;
   const int n = static_cast<int>(std::lround(1.625 * c.N));  // phi ~ 0.12 as the shipped scene
-  const double L = n * kD / c.N, phi = kPi / 6 * std::pow(c.N / n, 3);
+  const double L = n * kD / c.N, phi = std::numbers::pi / 6 * std::pow(c.N / n, 3);
   Json lbm = {{"cells_per_diameter", c.N}, {"expected_max_velocity_m_per_s", 0.3}, {"body_force_Pa_per_m", {0.2, 0, 0}}};
   for (auto& [k, v] : c.extra.items()) lbm[k] = v;
   Scene sc = parse_scene(base_scene("study-periodic-array", {L, L, L}, true, lbm, 1));
@@ -104,8 +99,8 @@ Point drag_point(const DragCase& c, const Options& o, std::vector<Point>& out) {
 void dense_point(const std::string& knob, const std::string& setting, double value, int n, Json extra,
                  const Options& o, std::vector<Point>& out) {
   using clock = std::chrono::steady_clock;
-  constexpr double phi = 0.45, K_zick_homsy = 28.1, tau = 0.52, u_max = 0.3;
-  const double L = kD * std::cbrt(kPi / (6 * phi)), N = n * kD / L, dx = kD / N;
+  constexpr double phi = 0.45, tau = 0.52, u_max = 0.3;
+  const double L = kD * std::cbrt(std::numbers::pi / (6 * phi)), N = n * kD / L, dx = kD / N;
   const double dt_lbm = (tau - 0.5) * dx * dx / (3 * kMu / kRhoG);
   const int k = static_cast<int>(std::ceil(dt_lbm / 8.5e-6));
   Json lbm = {{"cells_per_diameter", N}, {"expected_max_velocity_m_per_s", u_max},
@@ -118,7 +113,7 @@ void dense_point(const std::string& knob, const std::string& setting, double val
   Simulation sim(sc, frozen({{L / 2, L / 2, L / 2}}));
   const double K = run_to_steady(sim, "drag_K", 2e-3, 2e-4, 0.01, 0.12);
   Point p{"LBM-DEM", "dense SC array, phi 0.45, tau 0.52", knob, setting, value, "drag K vs Zick & Homsy", K,
-          K_zick_homsy};
+          zick_homsy_simple_cubic_K(phi)};
   p.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
   p.steps = sim.step_count();
   p.sim_time_s = sim.time_s();
@@ -133,7 +128,7 @@ void dense_point(const std::string& knob, const std::string& setting, double val
 // periodic. a spans m whole lattice nodes, so N = m d / a.
 void bed_point(int m, double max_s, const Options& o, std::vector<Point>& out) {
   using clock = std::chrono::steady_clock;
-  const double eps = 0.427, a = std::cbrt(4 * kPi * kD * kD * kD / 6 / (1 - eps)), U = 0.05;
+  const double eps = 0.427, a = std::cbrt(4 * std::numbers::pi * kD * kD * kD / 6 / (1 - eps)), U = 0.05;
   const int cx = 2, cy = 6, cz = 2, below = 2, above = 3;
   const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
   std::vector<Vec3> at;
@@ -191,7 +186,7 @@ std::vector<Point> run_lbm(const Options& o) {
   std::vector<int> dense_n = o.quick ? std::vector<int>{5, 9} : std::vector<int>{5, 7, 9, 13};
   for (int n : dense_n) {
     char s[16];
-    std::snprintf(s, sizeof s, "%.2f", n * std::cbrt(6 * 0.45 / kPi));
+    std::snprintf(s, sizeof s, "%.2f", n * std::cbrt(6 * 0.45 / std::numbers::pi));
     dense_point("dense: cells per diameter (TRT 0.01, SC3, sampling)", s, n, n, picked, o, out);
   }
   std::vector<double> lambdas = o.quick ? std::vector<double>{0.01, 3.0 / 16} : std::vector<double>{0.01, 0.03, 1.0 / 12, 3.0 / 16, 0.25};

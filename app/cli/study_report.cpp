@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "common/errors.h"
-#include "study_presets.h"
+#include "scene/quality_presets.h"
 
 namespace bedlab::cli::study {
 namespace {

@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   const auto all = views::figure1_series(sweep, {{"initial", e[0], h[0]}, {"re-packed", e[1], h[1]}},
                                          {sc.particles.diameter_m, sc.gas.viscosity_Pa_s, sc.gas.density_kg_per_m3},
                                          s.value("weight_per_area_Pa", 0.0));
-  const std::string model = sc.gas.model == "lbm" ? "LBM-DEM" : sc.gas.model == "cfd" ? "CFD-DEM" : "DEM";
+  const std::string model = sc.gas.model == GasModel::Lbm ? "LBM-DEM" : sc.gas.model == GasModel::Cfd ? "CFD-DEM" : "DEM";
   headless::write_chart_png(all, {"Pressure drop vs superficial velocity (" + model + ")", "U (m/s)", "dP (Pa)", true}, out);
   std::printf("wrote %s (Ergun: eps %.3f / %.3f, H %.2f / %.2f mm)\n", out.c_str(), e[0], e[1], h[0] * 1e3, h[1] * 1e3);
   return 0;

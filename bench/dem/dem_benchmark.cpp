@@ -5,7 +5,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
-#include "dem/bed_metrics.h"
+#include "metrics/bed_metrics.h"
 #include "dem/contact_effect.h"
 #include "dem/dem_driver.h"
 
@@ -60,7 +60,7 @@ std::string run_dem_benchmark(int threads, long steps) {
   out["settling"] = timed(d, steps);
   d.advance_to(0.2);
   out["settled"] = timed(d, steps);
-  const dem::BedMetrics m = dem::bed_metrics(d.particles(), d.scene().box_m);
+  const BedMetrics m = bed_metrics(d.particles(), d.scene().box_m);
   out["top_centre_m"] = m.top_centre_m;
   out["bed_height_m"] = m.bed_height_m;
   out["bed_void_fraction"] = m.bed_void_fraction;

@@ -2,27 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include "common/correlations.h"
 
 namespace bedlab::cfd {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
-
 double BeetstraDrag::normalised(double eps, double re) {
-  eps = std::clamp(eps, 1e-6, 1.0);
-  re = std::max(re, 0.0);
-  const double phi = 1.0 - eps;
-  const double e2 = eps * eps;
-  const double low = 10.0 * phi / e2 + e2 * (1.0 + 1.5 * std::sqrt(phi));
-  if (re <= 0) return low;
-  // The inertial term with numerator and denominator multiplied by Re^((1+4 phi)/2) so it stays
-  // finite as Re -> 0: Re [..] / (1 + c Re^-k) = Re [..] Re^k / (Re^k + c).
-  const double k = 0.5 * (1.0 + 4.0 * phi);
-  const double rk = std::pow(re, k);
-  const double bracket = 1.0 / eps + 3.0 * phi * eps + 8.4 * std::pow(re, -0.343);
-  const double high = 0.413 * re / (24.0 * e2) * bracket * rk / (rk + std::pow(10.0, 3.0 * phi));
-  return low + high;
+  return beetstra_normalised_drag(std::clamp(eps, 1e-6, 1.0), std::max(re, 0.0));
 }
 
 double BeetstraDrag::size_factor(double eps, double y) {
@@ -42,7 +29,7 @@ double BeetstraDrag::coefficient(const DragInput& in) const {
     m.eps = eps;
     F = normalised(eps, reynolds(m, in.d));
   }
-  return 3.0 * kPi * in.mu * in.d * eps * F;
+  return 3.0 * std::numbers::pi * in.mu * in.d * eps * F;
 }
 
 }  // namespace bedlab::cfd

@@ -21,7 +21,7 @@ class BeetstraDrag : public DragLaw {
   explicit BeetstraDrag(bool polydisperse = false) : poly_(polydisperse) {}
   std::string name() const override { return "beetstra"; }
   double coefficient(const DragInput& in) const override;
-  // The normalised drag F(phi, Re) of eq. (11).
+  // The normalised drag F(phi, Re) of eq. (11) (common/correlations.h), eps clamped to [1e-6, 1].
   static double normalised(double eps, double re);
   // The size correction g(y) above.
   static double size_factor(double eps, double y);

@@ -13,8 +13,8 @@ EffectEntry drag_entry(const std::string& law, const std::string& summary) {
   e.name = "drag:" + law;
   e.summary = summary;
   e.wanted = [law](const Scene& s, std::string& why) {
-    if (s.gas.model != "cfd") {
-      why = "gas.model = \"" + s.gas.model + "\" (drag laws belong to the CFD-DEM gas)";
+    if (s.gas.model != GasModel::Cfd) {
+      why = "gas.model = \"" + std::string(gas_model_name(s.gas.model)) + "\" (drag laws belong to the CFD-DEM gas)";
       return false;
     }
     if (s.gas.drag != law) {
@@ -35,8 +35,8 @@ std::vector<EffectEntry> effect_entries() {
   gas.name = "gas:cfd";
   gas.summary = "volume-averaged gas (Anderson & Jackson model A), SIMPLE on a staggered grid, two-way coupled";
   gas.wanted = [](const Scene& s, std::string& why) {
-    why = "gas.model = \"" + s.gas.model + "\"";
-    return s.gas.model == "cfd";
+    why = "gas.model = \"" + std::string(gas_model_name(s.gas.model)) + "\"";
+    return s.gas.model == GasModel::Cfd;
   };
   gas.make = [](const Scene& s, const EffectPlanList&) -> std::unique_ptr<Effect> {
     CfdParams p = parse_cfd_params(s);

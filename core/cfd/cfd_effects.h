@@ -1,5 +1,5 @@
 // Registry entries of the CFD-DEM gas model, added by register_effects() in this order:
-//   "gas:cfd"        the volume-averaged gas, built when scene.gas.model == "cfd";
+//   "gas:cfd"        the volume-averaged gas, built when scene.gas.model is GasModel::Cfd ("cfd");
 //   "drag:beetstra", "drag:gidaspow", "drag:difelice"
 //                    the closure named by scene.gas.drag (modifiers: no object of their own,
 //                    the gas effect is built with the chosen law).

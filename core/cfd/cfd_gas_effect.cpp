@@ -14,14 +14,6 @@ namespace bedlab::cfd {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double schedule_max(const InletSchedule& in) {
-  double u = std::abs(in.velocity_m_per_s);
-  if (in.kind == "steps")
-    for (double v : in.velocities_m_per_s) u = std::max(u, std::abs(v));
-  if (in.kind == "sweep") u = std::max(u, in.sweep_max_m_per_s);
-  return u;
-}
 }  // namespace
 
 Grid make_grid(const Scene& scene, const CfdParams& params) {
@@ -49,7 +41,7 @@ Grid make_grid(const Scene& scene, const CfdParams& params) {
 CfdGasEffect::CfdGasEffect(const Scene& scene, CfdParams params, std::unique_ptr<DragLaw> drag)
     : params_(std::move(params)),
       box_(scene.box_m),
-      u_schedule_max_(schedule_max(scene.gas.inlet)),
+      u_schedule_max_(scene.gas.inlet.max_velocity_m_per_s()),
       drag_(std::move(drag)),
       mapping_(mapping_from_name(params_.mapping)),
       grid_(make_grid(scene, params_)),

@@ -1,12 +1,9 @@
 #include "cfd/coupling.h"
+#include <numbers>
 
 #include "cfd/face_interp.h"
 
 namespace bedlab::cfd {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 int Coupling::map(Mapping mapping, double eps_min, const Particles& p, GasState& s) {
   map_particles(s.grid, mapping, p, shares_);
@@ -64,7 +61,7 @@ CouplingSums Coupling::particle_forces(const DragLaw& law, const Particles& p, c
     const CellShare& sh = shares_[i];
     if (sh.n == 0) continue;
     const double r = p.radius[i];
-    const double vp = 4.0 / 3.0 * kPi * r * r * r;
+    const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
     const Vec3 u = gas_velocity(i, p, s);
     const Vec3 fd = beta(law, p, i, s, u) * (u - p.vel[i]);
     Vec3 gp;

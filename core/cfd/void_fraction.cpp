@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "common/errors.h"
 
 namespace bedlab::cfd {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // The 1-D shares of one axis: up to two cells with weights.
 struct AxisShare {
@@ -80,7 +80,7 @@ void solid_volume(const Grid& g, const Particles& p, const std::vector<CellShare
   vs.assign(g.cells(), 0.0);
   for (std::size_t i = 0; i < shares.size(); ++i) {
     const double r = p.radius[i];
-    const double vp = 4.0 / 3.0 * kPi * r * r * r;
+    const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
     const CellShare& s = shares[i];
     for (int k = 0; k < s.n; ++k) vs[s.cell[k]] += s.w[k] * vp;
   }

@@ -1,20 +1,17 @@
 #include "dem/contact_law.h"
 
 #include <algorithm>
+#include <numbers>
 
 #include "common/errors.h"
 #include "scene/scene.h"
 
 namespace bedlab::dem {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
-
 double ContactParams::max_stable_dt_s() const {
   // Lightest pair: two spheres of the smallest diameter, m_ij = m_min / 2; t_c = pi / omega_0.
-  const double m_min = density_kg_per_m3 * kPi * std::pow(min_diameter_m, 3) / 6.0;
-  const double t_c = kPi * std::sqrt(0.5 * m_min / kn);
+  const double m_min = density_kg_per_m3 * std::numbers::pi * std::pow(min_diameter_m, 3) / 6.0;
+  const double t_c = std::numbers::pi * std::sqrt(0.5 * m_min / kn);
   // The explicit dashpot (half-step velocity) is stable for (c_n / m_ij) dt < 2; allow half of
   // that. c_n / m_ij of the lightest pair: damp / sqrt(m_ij) ("pair") or damp sqrt(m_nom/2) / m_ij.
   const double m_ij = 0.5 * m_min;
@@ -41,7 +38,7 @@ ContactParams make_contact_params(const Scene& s) {
   else if (m.damping_mass != "pair")
     throw InputError("particles.material.damping_mass", "must be \"pair\" or \"nominal\"");
   c.density_kg_per_m3 = ps.density_kg_per_m3;
-  c.m_nominal = ps.density_kg_per_m3 * kPi * std::pow(ps.diameter_m, 3) / 6.0;
+  c.m_nominal = ps.density_kg_per_m3 * std::numbers::pi * std::pow(ps.diameter_m, 3) / 6.0;
   c.damp_n_per_sqrt_kg = 2 * c.eta_n * std::sqrt(c.kn);   // c_n = 2 eta_n sqrt(m k_n)
   c.damp_t_per_sqrt_kg = 2 * c.eta_t * std::sqrt(c.kt);
   const bool mono = ps.sizes.kind == "mono";

@@ -60,13 +60,13 @@ Json RunRecorder::summary() const {
     if (std::isfinite(m)) j[key] = m;
   }
   j["averaging_window_s"] = {from, samples_.empty() ? 0.0 : samples_.back().time_s};
-  if (j.contains("bubble_present")) {  // engine/bubble_metric.h
+  if (j.contains("bubble_present")) {  // metrics/bubble_metric.h
     j["bubble_time_fraction"] = j["bubble_present"];
     j["bubble_definition"] =
         "fraction of sampled frames in the window with a void (eps > 0.8 over a 1 d x 1 d window through the full "
         "thickness, eps from the particle volumes) under dense bed (eps < 0.6 above it)";
   }
-  if (scene_.gas.model == "none") return j;
+  if (scene_.gas.model == GasModel::None) return j;
   j["weight_per_area_Pa"] = weight_per_area_Pa();
 
   const auto& inlet = scene_.gas.inlet;

@@ -8,6 +8,7 @@
 #include "dem/integrator.h"
 #include "engine/effect_list.h"
 #include "engine/initial_state.h"
+#include "metrics/particle_diagnostics.h"
 
 namespace bedlab {
 
@@ -41,8 +42,7 @@ void Simulation::init() {
       throw InputError("run.dt_s", m.str());
     }
   }
-  double u_max = 0;
-  for (const auto& pl : scene_.gas.inlet.plateaus(scene_.run.duration_s)) u_max = std::max(u_max, pl.velocity_m_per_s);
+  const double u_max = scene_.gas.inlet.max_velocity_m_per_s();
   for (const auto& e : effects_)
     if (u_max > e->max_inlet_velocity_m_per_s()) {
       std::ostringstream m;
@@ -60,9 +60,14 @@ Simulation::~Simulation() = default;
 
 const std::map<std::string, double>& Simulation::diagnostics() const { return world_->diagnostics; }
 
-void Simulation::set_inlet_velocity(std::optional<double> u) {
-  double limit = 20;  // m/s: scene parser's bound
+double Simulation::max_inlet_velocity_m_per_s() const {
+  double limit = kMaxInletVelocity_m_per_s;
   for (const auto& e : effects_) limit = std::min(limit, e->max_inlet_velocity_m_per_s());
+  return limit;
+}
+
+void Simulation::set_inlet_velocity(std::optional<double> u) {
+  const double limit = max_inlet_velocity_m_per_s();
   if (u && (!std::isfinite(*u) || *u < 0 || *u > limit)) {
     std::ostringstream m;
     m << "= " << (u ? *u : 0) << " m/s is outside the allowed range [0, " << limit << "] m/s for this scene";
@@ -170,7 +175,7 @@ Frame Simulation::make_frame() const {
   f.time_s = time_;
   f.step = step_;
   f.inlet_velocity_m_per_s = inlet_velocity_m_per_s();
-  f.method = scene_.gas.model == "cfd" ? "cfd-dem" : scene_.gas.model == "lbm" ? "lbm-dem" : "dem";
+  f.method = gas_method_name(scene_.gas.model);
   f.box = scene_.box_m;
   const auto& p = particles_;
   std::size_t n = p.n_local;

@@ -31,6 +31,9 @@ class Simulation {
   double dt_s() const { return dt_; }
   // Live override of U (GUI slider); nullopt returns to the scene's schedule.
   void set_inlet_velocity(std::optional<double> u_m_per_s);
+  // The live-U bound: kMaxInletVelocity_m_per_s (scene/inlet_schedule.h), or lower where a built
+  // effect caps it (Effect::max_inlet_velocity_m_per_s).
+  double max_inlet_velocity_m_per_s() const;
   double inlet_velocity_m_per_s() const;
 
   const Scene& scene() const { return scene_; }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -16,13 +17,6 @@
 
 namespace bedlab::lbm {
 namespace {
-
-double inlet_max(const InletSchedule& s) {
-  if (s.kind == "sweep") return s.sweep_max_m_per_s;
-  double m = s.velocity_m_per_s;
-  for (double v : s.velocities_m_per_s) m = std::max(m, v);
-  return m;
-}
 
 UnitInputs unit_inputs(const Scene& sc, const LbmParams& p, double dem_dt) {
   UnitInputs in;
@@ -43,7 +37,7 @@ class LbmEffect final : public Effect {
   LbmEffect(const Scene& sc, LbmParams p)
       : p_(p), mach_dt_(mach_limited_dt_s(unit_inputs(sc, p, 1))), w_diameter_(sc.particles.diameter_m) {
     // The lattice's dt is set for U_max = expected_max_velocity; a faster inlet breaks the Mach limit.
-    const double u = inlet_max(sc.gas.inlet);
+    const double u = sc.gas.inlet.max_velocity_m_per_s();
     if (u > p.expected_max_velocity_m_per_s)
       throw InputError("gas.lbm.expected_max_velocity_m_per_s",
                        "= " + format_number(p.expected_max_velocity_m_per_s) +
@@ -230,7 +224,7 @@ class LbmEffect final : public Effect {
                                sc.gravity_m_per_s2.z * sc.gravity_m_per_s2.z);
     const double drho = sc.particles.density_kg_per_m3 - sc.gas.density_kg_per_m3;
     double volume = 0;
-    for (std::size_t i = 0; i < P.n_local; ++i) volume += 4.0 / 3 * 3.14159265358979323846 * P.radius[i] * P.radius[i] * P.radius[i];
+    for (std::size_t i = 0; i < P.n_local; ++i) volume += 4.0 / 3 * std::numbers::pi * P.radius[i] * P.radius[i] * P.radius[i];
     return volume * drho * g / area_ / u_.pressure_to_si(1.0);
   }
 
@@ -288,7 +282,7 @@ class LbmEffect final : public Effect {
     const double U = dot(um, e), F = (dot(fsum, e) + g * bsum) / double(f_lat_.size());
     const double a = 0.5 * w_diameter_ / u_.dx_m;
     superficial_m_per_s_ = U * u_.velocity_to_si();
-    drag_K_ = std::abs(U) > 0 ? F / (6 * 3.14159265358979323846 * u_.nu_lattice * a * U) : 0.0;
+    drag_K_ = std::abs(U) > 0 ? F / (6 * std::numbers::pi * u_.nu_lattice * a * U) : 0.0;
   }
 
   LbmParams p_;
@@ -313,12 +307,12 @@ EffectEntry gas_entry() {
   e.name = "gas:lbm";
   e.summary = "lattice Boltzmann gas (D3Q19, He-Luo incompressible) coupled by Noble-Torczynski partially saturated cells";
   e.wanted = [](const Scene& sc, std::string& why) {
-    bool on = sc.gas.model == "lbm";
-    why = on ? "gas.model is \"lbm\"" : "gas.model is \"" + sc.gas.model + "\", not \"lbm\"";
+    bool on = sc.gas.model == GasModel::Lbm;
+    why = on ? "gas.model is \"lbm\"" : "gas.model is \"" + std::string(gas_model_name(sc.gas.model)) + "\", not \"lbm\"";
     return on;
   };
   e.make = [](const Scene& sc, const EffectPlanList&) -> std::unique_ptr<Effect> {
-    LbmParams p = parse_lbm_params(sc.gas.lbm, inlet_max(sc.gas.inlet));
+    LbmParams p = parse_lbm_params(sc.gas.lbm, sc.gas.inlet.max_velocity_m_per_s());
     return std::make_unique<LbmEffect>(sc, p);
   };
   return e;

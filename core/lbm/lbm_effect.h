@@ -1,4 +1,4 @@
-// The LBM-DEM gas model as an effect: "gas:lbm", built when scene.gas.model == "lbm".
+// The LBM-DEM gas model as an effect: "gas:lbm", built when scene.gas.model is GasModel::Lbm ("lbm").
 //
 // Lattice over scene.box_m (n = round(box / dx) nodes per axis, dx = d / N). Faces of kind "wall"
 // are halfway bounce-back (or specular with gas.lbm.wall = "free_slip"); y_min "open" is a Zou-He

@@ -8,15 +8,24 @@ namespace bedlab::lbm {
 LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
   Fields f(lbm, "gas.lbm");
   LbmParams p;
+  f.doc("lattice cells per nominal diameter N (dx = d / N)");
   p.cells_per_diameter = f.number("cells_per_diameter", 2, 64, 6.0);
+  f.doc("bgk: single relaxation time; trt: two relaxation times");
   p.collision = f.choice("collision", {"bgk", "trt"}, "bgk") == "trt" ? Collision::TRT : Collision::BGK;
+  f.doc("TRT magic parameter Lambda");
   p.trt_magic = f.number("trt_magic", 0.01, 1, 3.0 / 16);
+  f.doc("floating-point type of the populations");
   p.single_precision = f.choice("precision", {"double", "float"}, "double") == "float";
+  f.doc("node solid fraction: closed_form (analytic sphere-cell overlap) or sampling (sub-samples)");
   p.fraction.method = f.choice("solid_fraction", {"closed_form", "sampling"}, "closed_form") == "sampling"
                           ? FractionMethod::Sampling
                           : FractionMethod::ClosedForm;
+  f.doc("sampling: sub-samples per axis and node");
   p.fraction.samples_per_axis = int(f.integer("sampling_depth", 2, 16, 4));
+  f.doc("re-map solid fractions only after a particle moved this far since the last map, lattice cells (0: after any "
+        "move)");
   p.fraction.remap_distance = f.number("remap_distance_cells", 0, 0.5, 0.0);
+  f.doc("solid collision term of the partially saturated method (seed_printed is refused: unstable)");
   const std::string term =
       f.choice("solid_term", {"noble_torczynski", "seed_printed", "owen_sc2", "owen_sc3"}, "noble_torczynski");
   // The seed's printed Omega_s (f_i^eq(rho, u) where Noble & Torczynski have f_-i^eq) maps the
@@ -32,16 +41,24 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
                : term == "owen_sc2"   ? SolidTerm::OwenSC2
                : term == "owen_sc3"   ? SolidTerm::OwenSC3
                                       : SolidTerm::NobleTorczynski;
+  f.doc("weighting B of the solid term: noble_torczynski, or solid_fraction (B = eps)");
   p.psm.weighting = f.choice("weighting", {"noble_torczynski", "solid_fraction"}, "noble_torczynski") ==
                             "solid_fraction"
                         ? Weighting::SolidFraction
                         : Weighting::NobleTorczynski;
+  f.doc("gas condition on faces of kind wall");
   p.free_slip_walls = f.choice("wall", {"no_slip", "free_slip"}, "no_slip") == "free_slip";
+  f.doc("DEM steps per LBM step (0: automatic)");
   p.coupling_interval = int(f.integer("coupling_interval", 0, 1000, 0));
+  f.doc("largest lattice velocity; with expected_max_velocity_m_per_s it sets the LBM time step (Mach limit)");
   p.max_lattice_velocity = f.number("max_lattice_velocity", 0, 0.3, 0.1, true, false);
+  f.doc("largest gas velocity the lattice step is set for, m/s; also the cap of a live inlet velocity",
+        "3 x the largest inlet velocity of the schedule, at least 0.05");
   p.expected_max_velocity_m_per_s =
       f.number("expected_max_velocity_m_per_s", 0, 100, std::max(0.05, 3 * inlet_max_m_per_s), true, false);
+  f.doc("the 3-D gas field in snapshots is downsampled to at most this many cells");
   p.field_max_cells = f.integer("field_max_cells", 1000, 100000000, 2000000);
+  f.doc("uniform driving pressure gradient (force per gas volume), Pa/m, e.g. for a periodic array");
   p.body_force_Pa_per_m = f.vec3("body_force_Pa_per_m", -1e6, 1e6, Vec3{0, 0, 0});
   f.finish();
   return p;

@@ -7,6 +7,7 @@
 // back). Today n_local == size() always.
 #pragma once
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include "common/vec3.h"
@@ -34,9 +35,8 @@ struct Particles {
   }
   // Set radius, mass and inertia of particle i from diameter d and density rho.
   void set_sphere(std::size_t i, double d, double rho) {
-    constexpr double kPi = 3.14159265358979323846;
     radius[i] = 0.5 * d;
-    mass[i] = rho * kPi * d * d * d / 6.0;
+    mass[i] = rho * std::numbers::pi * d * d * d / 6.0;
     inv_mass[i] = 1.0 / mass[i];
     inv_inertia[i] = 1.0 / (0.1 * mass[i] * d * d);
   }

@@ -2,20 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "common/errors.h"
 #include "scene/scene.h"
 
 namespace bedlab {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
-
 double eta_textbook(double e) {
   if (e >= 1) return 0;
   const double l = std::log(e);
-  return -l / std::sqrt(kPi * kPi + l * l);
+  return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
 }
 
 double restitution_with_cutoff(double eta) {

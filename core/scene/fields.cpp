@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace bedlab {
 
@@ -34,6 +35,47 @@ std::string range_text(double lo, double hi, bool open_lo, bool open_hi) {
 }
 }  // namespace
 
+namespace {
+thread_local FieldDocRecorder* t_recorder = nullptr;
+
+std::string quoted_list(const std::vector<std::string>& v) {
+  std::string list;
+  for (const auto& a : v) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+  return list;
+}
+std::string vec_text(const Vec3& v) {
+  return "[" + format_number(v.x) + ", " + format_number(v.y) + ", " + format_number(v.z) + "]";
+}
+}  // namespace
+
+FieldDocRecorder::FieldDocRecorder() {
+  if (t_recorder) throw std::logic_error("FieldDocRecorder: one is already recording on this thread");
+  t_recorder = this;
+}
+FieldDocRecorder::~FieldDocRecorder() { t_recorder = nullptr; }
+
+void FieldDocRecorder::add(FieldDoc d) {
+  for (const FieldDoc& f : fields_)
+    if (f.path == d.path) return;
+  fields_.push_back(std::move(d));
+}
+
+Fields& Fields::doc(std::string text, std::string default_text, std::string allowed_text) {
+  doc_ = std::move(text);
+  doc_default_ = std::move(default_text);
+  doc_allowed_ = std::move(allowed_text);
+  return *this;
+}
+
+void Fields::declare(const std::string& key, const char* type, std::string allowed, std::string default_value) {
+  if (t_recorder)
+    t_recorder->add({path_of(key), type, doc_allowed_.empty() ? std::move(allowed) : doc_allowed_,
+                     doc_default_.empty() ? std::move(default_value) : doc_default_, doc_});
+  doc_.clear();
+  doc_default_.clear();
+  doc_allowed_.clear();
+}
+
 Fields::Fields(const Json& obj, std::string path) : obj_(obj), path_(std::move(path)) {
   if (!obj_.is_object())
     throw InputError(path_.empty() ? "(scene)" : path_,
@@ -58,10 +100,14 @@ const Json* Fields::find(const std::string& key, bool required) {
   return &*it;
 }
 
-const Json* Fields::raw(const std::string& key) { return find(key, false); }
+const Json* Fields::raw(const std::string& key) {
+  declare(key, "object", "a JSON object", "{}");
+  return find(key, false);
+}
 
 double Fields::number(const std::string& key, double lo, double hi, std::optional<double> def, bool open_lo,
                       bool open_hi) {
+  declare(key, "number", range_text(lo, hi, open_lo, open_hi), def ? format_number(*def) : "required");
   const Json* j = find(key, !def.has_value());
   double v;
   if (!j) {
@@ -77,6 +123,8 @@ double Fields::number(const std::string& key, double lo, double hi, std::optiona
 }
 
 long long Fields::integer(const std::string& key, long long lo, long long hi, std::optional<long long> def) {
+  declare(key, "integer", "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]",
+          def ? std::to_string(*def) : "required");
   const Json* j = find(key, !def.has_value());
   if (!j) return *def;
   if (!j->is_number_integer() && !(j->is_number_float() && std::floor(j->get<double>()) == j->get<double>()))
@@ -94,6 +142,7 @@ long long Fields::integer(const std::string& key, long long lo, long long hi, st
 }
 
 bool Fields::boolean(const std::string& key, std::optional<bool> def) {
+  declare(key, "boolean", "true, false", def ? (*def ? "true" : "false") : "required");
   const Json* j = find(key, !def.has_value());
   if (!j) return *def;
   if (!j->is_boolean()) fail(key, std::string("must be true or false, got ") + type_name(*j));
@@ -101,6 +150,7 @@ bool Fields::boolean(const std::string& key, std::optional<bool> def) {
 }
 
 std::string Fields::text(const std::string& key, std::optional<std::string> def) {
+  declare(key, "string", "any", def ? "\"" + *def + "\"" : "required");
   const Json* j = find(key, !def.has_value());
   if (!j) return *def;
   if (!j->is_string()) fail(key, std::string("must be a string, got ") + type_name(*j));
@@ -109,8 +159,8 @@ std::string Fields::text(const std::string& key, std::optional<std::string> def)
 
 std::string Fields::choice(const std::string& key, const std::vector<std::string>& allowed,
                            std::optional<std::string> def) {
-  std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+  const std::string list = quoted_list(allowed);
+  declare(key, "string", list, def ? "\"" + *def + "\"" : "required");
   const Json* j = find(key, !def.has_value());
   if (!j) return *def;
   if (!j->is_string()) fail(key, std::string("must be one of ") + list + ", got " + type_name(*j));
@@ -121,6 +171,7 @@ std::string Fields::choice(const std::string& key, const std::vector<std::string
 }
 
 Vec3 Fields::vec3(const std::string& key, double lo, double hi, std::optional<Vec3> def) {
+  declare(key, "[x, y, z]", "each in " + range_text(lo, hi, false, false), def ? vec_text(*def) : "required");
   const Json* j = find(key, !def.has_value());
   if (!j) return *def;
   if (!j->is_array() || j->size() != 3)
@@ -139,6 +190,8 @@ Vec3 Fields::vec3(const std::string& key, double lo, double hi, std::optional<Ve
 }
 
 std::vector<double> Fields::numbers(const std::string& key, double lo, double hi, std::size_t min_count) {
+  declare(key, "array of numbers", "at least " + std::to_string(min_count) + ", each in " + range_text(lo, hi, false, false),
+          "required");
   const Json* j = find(key, true);
   if (!j->is_array()) fail(key, std::string("must be an array of numbers, got ") + type_name(*j));
   if (j->size() < min_count) fail(key, "must hold at least " + std::to_string(min_count) + " numbers");
@@ -156,6 +209,7 @@ std::vector<double> Fields::numbers(const std::string& key, double lo, double hi
 }
 
 Fields Fields::object(const std::string& key, bool required) {
+  declare(key, "object", "", required ? "required" : "{}");
   const Json* j = find(key, required);
   if (!j) return Fields(Json::object(), path_of(key));
   return Fields(*j, path_of(key));

@@ -3,6 +3,9 @@
 // Every getter names the field by its dotted path and states the allowed range in the error,
 // so each module (DEM, CFD, LBM, outputs...) parses and checks its own section the same way.
 // Call finish() last: any key that was never read is reported as unknown.
+//
+// Each getter is the declaration of its field: preceded by doc("one line"), it also feeds the
+// generated scene reference (docs/scene.md, `bedlab-cli scene doc`) through a FieldDocRecorder.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -17,10 +20,38 @@ namespace bedlab {
 
 using Json = nlohmann::json;
 
+// One declared field, as the scene reference lists it.
+struct FieldDoc {
+  std::string path;           // dotted, e.g. "particles.material.kn_N_per_m"
+  std::string type;           // "number", "integer", "boolean", "string", "[x, y, z]", "array of numbers", "object"
+  std::string allowed;        // range or choices
+  std::string default_value;  // "required" when the key must be given
+  std::string doc;            // the one-line doc string ("" when the declaration has none)
+};
+
+// While one is alive, every Fields getter on this thread records its declaration (first
+// declaration of a path wins). Not nestable.
+class FieldDocRecorder {
+ public:
+  FieldDocRecorder();
+  ~FieldDocRecorder();
+  FieldDocRecorder(const FieldDocRecorder&) = delete;
+  FieldDocRecorder& operator=(const FieldDocRecorder&) = delete;
+  const std::vector<FieldDoc>& fields() const { return fields_; }
+  void add(FieldDoc d);
+
+ private:
+  std::vector<FieldDoc> fields_;
+};
+
 class Fields {
  public:
   // `obj` must be a JSON object; `path` is its dotted path ("" for the root).
   Fields(const Json& obj, std::string path);
+
+  // The doc string of the next getter's field; default_text / allowed_text replace the recorded
+  // default / range where those depend on other fields. Returns *this: f.doc("...").number(...).
+  Fields& doc(std::string text, std::string default_text = {}, std::string allowed_text = {});
 
   bool has(const std::string& key) const;
   std::string path_of(const std::string& key) const;
@@ -48,9 +79,11 @@ class Fields {
 
  private:
   const Json* find(const std::string& key, bool required);
+  void declare(const std::string& key, const char* type, std::string allowed, std::string default_value);
   Json obj_;
   std::string path_;
   std::set<std::string> read_;
+  std::string doc_, doc_default_, doc_allowed_;  // for the next getter
 };
 
 std::string format_number(double v);

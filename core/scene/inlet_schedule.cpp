@@ -38,6 +38,13 @@ double InletSchedule::end_time_s() const {
   return (2 * sweep_top(sweep_max_m_per_s, sweep_step_m_per_s) + 1) * sweep_hold_s;
 }
 
+double InletSchedule::max_velocity_m_per_s() const {
+  if (kind == "sweep") return sweep_max_m_per_s;
+  double u = velocity_m_per_s;
+  for (double v : velocities_m_per_s) u = std::max(u, v);
+  return u;
+}
+
 std::vector<InletSchedule::Plateau> InletSchedule::plateaus(double run_end_s) const {
   std::vector<Plateau> out;
   if (kind == "constant") {
@@ -59,12 +66,16 @@ std::vector<InletSchedule::Plateau> InletSchedule::plateaus(double run_end_s) co
 
 InletSchedule parse_inlet_schedule(Fields& f) {
   InletSchedule s;
+  f.doc("constant: one U; steps: U changes at given times; sweep: 0 -> max -> 0 in equal increments");
   s.kind = f.choice("kind", {"constant", "steps", "sweep"}, std::string("constant"));
-  constexpr double kMaxU = 20.0;  // m/s: far above any bed of this kind; LBM/CFD check their own limits
+  constexpr double kMaxU = kMaxInletVelocity_m_per_s;
   if (s.kind == "constant") {
+    f.doc("constant: U, m/s");
     s.velocity_m_per_s = f.number("velocity_m_per_s", 0, kMaxU, 0.0);
   } else if (s.kind == "steps") {
+    f.doc("steps: start time of each step, s (the first 0, increasing)");
     s.times_s = f.numbers("times_s", 0, 1e6, 1);
+    f.doc("steps: U of each step, m/s (as many as times_s)");
     s.velocities_m_per_s = f.numbers("velocities_m_per_s", 0, kMaxU, 1);
     if (s.times_s.size() != s.velocities_m_per_s.size())
       f.fail("velocities_m_per_s", "must have as many entries as times_s (" + std::to_string(s.times_s.size()) + ")");
@@ -72,9 +83,12 @@ InletSchedule parse_inlet_schedule(Fields& f) {
     for (std::size_t k = 1; k < s.times_s.size(); ++k)
       if (s.times_s[k] <= s.times_s[k - 1]) f.fail("times_s", "must be strictly increasing");
   } else {
+    f.doc("sweep: top of the sweep, m/s");
     s.sweep_max_m_per_s = f.number("max_velocity_m_per_s", 0, kMaxU, 0.45, true);
     // At most 1000 levels each way and plateaus of at least 1 microsecond.
+    f.doc("sweep: increment between plateaus, m/s", "", "[max_velocity_m_per_s / 1000, max_velocity_m_per_s]");
     s.sweep_step_m_per_s = f.number("step_m_per_s", s.sweep_max_m_per_s / 1000, s.sweep_max_m_per_s, 0.03);
+    f.doc("sweep: duration of each plateau, s");
     s.sweep_hold_s = f.number("hold_s", 1e-6, 1e4, 0.1);
   }
   f.finish();

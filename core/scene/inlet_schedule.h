@@ -7,6 +7,10 @@ namespace bedlab {
 
 class Fields;
 
+// The largest superficial velocity a schedule or a live override may ask for (m/s): far above
+// any bed of this kind; each gas model may cap it lower (Effect::max_inlet_velocity_m_per_s).
+inline constexpr double kMaxInletVelocity_m_per_s = 20.0;
+
 struct InletSchedule {
   std::string kind = "constant";   // "constant", "steps", "sweep"
   double velocity_m_per_s = 0;     // constant
@@ -18,6 +22,8 @@ struct InletSchedule {
 
   double at(double t) const;       // m/s
   double end_time_s() const;       // sweep/steps: when the schedule ends (0 for constant)
+  // The largest U the schedule asks for over its whole length (a sweep: its max_velocity_m_per_s).
+  double max_velocity_m_per_s() const;
   // The plateaus [start, end) with their velocity (for averaging dP over each step).
   struct Plateau { double start_s, end_s, velocity_m_per_s; };
   std::vector<Plateau> plateaus(double run_end_s) const;

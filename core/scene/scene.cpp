@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "scene/damping.h"
@@ -10,16 +11,22 @@
 namespace bedlab {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-
 Material parse_material(Fields f) {
   Material m;
+  f.doc("normal spring stiffness k_n, N/m");
   m.kn_N_per_m = f.number("kn_N_per_m", 0, 1e9, 1000.0, true);
+  f.doc("tangential spring stiffness k_t, N/m (at most 10 k_n)");
   m.kt_N_per_m = f.number("kt_N_per_m", 0, 1e9, 500.0);
+  f.doc("coefficient of restitution of a binary collision; sets the normal damping ratio eta_n");
   m.restitution = f.number("restitution", 0, 1, 0.9, true, false);
+  f.doc("Coulomb friction coefficient mu (0: no tangential force)");
   m.friction = f.number("friction", 0, 10, 0.1);
+  f.doc("how eta_n follows from the restitution: exact (a collision with the max(0, ...) force cut-off rebounds with "
+        "e) or textbook (-ln e / sqrt(pi^2 + ln^2 e))");
   m.normal_damping = f.choice("normal_damping", {"exact", "textbook"}, std::string("exact"));
+  f.doc("tangential damping ratio eta_t; negative: the same as eta_n");
   m.tangential_damping = f.number("tangential_damping", -1, 10, -1.0);
+  f.doc("mass in the damping term: pair (m_ij of the two particles) or nominal (that of the nominal pair)");
   m.damping_mass = f.choice("damping_mass", {"pair", "nominal"}, std::string("pair"));
   if (m.kt_N_per_m > m.kn_N_per_m * 10)
     f.fail("kt_N_per_m", "= " + format_number(m.kt_N_per_m) + " must not exceed 10 * kn_N_per_m");
@@ -29,16 +36,25 @@ Material parse_material(Fields f) {
 
 ParticleSpec parse_particles(Fields f) {
   ParticleSpec p;
+  f.doc("number of particles");
   p.count = f.integer("count", 1, 10'000'000);
+  f.doc("nominal particle diameter d, m");
   p.diameter_m = f.number("diameter_m", 1e-6, 0.1, std::nullopt, false, false);
+  f.doc("particle density, kg/m^3");
   p.density_kg_per_m3 = f.number("density_kg_per_m3", 0, 1e5, 1000.0, true);
+  f.doc("particle sizes around the nominal diameter");
   Fields s = f.object("size_distribution");
+  s.doc("mono: every particle has d; paper: P(d) ~ 1/d^3 between the bounds (the seed's); uniform: d uniform between "
+        "the bounds");
   p.sizes.kind = s.choice("kind", {"mono", "paper", "uniform"}, std::string("paper"));
+  s.doc("smallest diameter / d");
   p.sizes.min_factor = s.number("min_factor", 0.1, 1.0, 0.95);
+  s.doc("largest diameter / d (above min_factor unless mono)");
   p.sizes.max_factor = s.number("max_factor", 1.0, 10.0, 1.05);
   if (p.sizes.kind != "mono" && p.sizes.max_factor <= p.sizes.min_factor)
     s.fail("max_factor", "must be greater than min_factor for a \"" + p.sizes.kind + "\" distribution");
   s.finish();
+  f.doc("contact law: linear spring-dashpot with Coulomb friction");
   p.material = parse_material(f.object("material"));
   f.finish();
   return p;
@@ -46,11 +62,18 @@ ParticleSpec parse_particles(Fields f) {
 
 Packing parse_packing(Fields f, const std::string& scene_dir) {
   Packing k;
+  f.doc("random_fill: random non-overlapping positions; lattice: regular sites; hdf5: the last snapshot of a bedlab "
+        "output file");
   k.kind = f.choice("kind", {"random_fill", "lattice", "hdf5"}, std::string("random_fill"));
+  f.doc("random seed of the packing");
   k.seed = static_cast<std::uint64_t>(f.integer("seed", 0, (1LL << 62), 1));
+  f.doc("random_fill: particles are placed below this height, m (0: the whole box)");
   k.fill_height_m = f.number("fill_height_m", 0, 1e3, 0.0);
+  f.doc("lattice: site spacing per axis, m (0: derived from the diameter)");
   k.lattice_spacing_m = f.vec3("lattice_spacing_m", 0, 1, Vec3{0, 0, 0});
+  f.doc("initial velocity components drawn uniformly in [-v, v], m/s");
   k.initial_speed_m_per_s = f.number("initial_speed_m_per_s", 0, 100, 0.0);
+  f.doc("hdf5: the bedlab output file (relative to the scene file) whose last snapshot seeds the run");
   k.file = f.text("file", std::string());
   if (k.kind == "hdf5") {
     if (k.file.empty()) f.fail("file", "is required when kind = \"hdf5\"");
@@ -75,11 +98,11 @@ void check_fit(const Scene& s) {
     throw InputError("packing.fill_height_m", "= " + format_number(s.packing.fill_height_m) +
                                                   " is above the box height " + format_number(s.box_m.y) + " m");
   double v_box = s.box_m.x * height * s.box_m.z;
-  double v_p = p.count * kPi * std::pow(p.diameter_m, 3) / 6.0;
+  double v_p = p.count * std::numbers::pi * std::pow(p.diameter_m, 3) / 6.0;
   // Random close packing (0.64) bounds any packing we can generate; a loose fill stays well below it.
   const double phi_max = 0.64;
   if (s.packing.kind != "hdf5" && v_p > phi_max * v_box) {
-    long long n_max = static_cast<long long>(phi_max * v_box / (kPi * std::pow(p.diameter_m, 3) / 6.0));
+    long long n_max = static_cast<long long>(phi_max * v_box / (std::numbers::pi * std::pow(p.diameter_m, 3) / 6.0));
     throw InputError("particles.count", "= " + std::to_string(p.count) + " particles cannot fit in the fill volume (" +
                                             "solid fraction " + format_number(v_p / v_box) +
                                             " > 0.64); at most " + std::to_string(n_max) + " fit");
@@ -87,14 +110,14 @@ void check_fit(const Scene& s) {
 }
 }  // namespace
 
-double nominal_mass_kg(const ParticleSpec& p) { return p.density_kg_per_m3 * kPi * std::pow(p.diameter_m, 3) / 6.0; }
+double nominal_mass_kg(const ParticleSpec& p) { return p.density_kg_per_m3 * std::numbers::pi * std::pow(p.diameter_m, 3) / 6.0; }
 
 double collision_time_s(const ParticleSpec& p) {
   // Undamped linear spring, nominal pair: m_ij = m/2, omega = sqrt(kn / m_ij), t_c = pi / omega.
   double m_ij = 0.5 * nominal_mass_kg(p);
   double dmin = p.sizes.kind == "mono" ? 1.0 : p.sizes.min_factor;  // smallest particles collide fastest
   m_ij *= dmin * dmin * dmin;
-  return kPi / std::sqrt(p.material.kn_N_per_m / m_ij);
+  return std::numbers::pi / std::sqrt(p.material.kn_N_per_m / m_ij);
 }
 
 double stable_dt_limit_s(const ParticleSpec& p) { return collision_time_s(p) / 5.0; }
@@ -104,7 +127,7 @@ double normal_damping_rate_per_s(const ParticleSpec& p) {
   // damping mass c_n is that of the nominal pair, so the rate of a smaller pair is higher by
   // (d_nominal / d_min)^1.5.
   const double dmin = p.sizes.kind == "mono" ? 1.0 : p.sizes.min_factor;
-  const double omega0 = kPi / collision_time_s(p);
+  const double omega0 = std::numbers::pi / collision_time_s(p);
   const double nominal = p.material.damping_mass == "nominal" ? std::pow(dmin, -1.5) : 1.0;
   return 2 * eta_normal(p.material) * omega0 * nominal;
 }
@@ -125,41 +148,79 @@ double time_step_s(const Scene& s) {
   return rate > 0 ? std::min(dt, kDampingStepFraction / rate) : dt;
 }
 
+const char* gas_model_name(GasModel m) {
+  switch (m) {
+    case GasModel::Cfd: return "cfd";
+    case GasModel::Lbm: return "lbm";
+    case GasModel::None: break;
+  }
+  return "none";
+}
+
+const char* gas_method_name(GasModel m) {
+  switch (m) {
+    case GasModel::Cfd: return "cfd-dem";
+    case GasModel::Lbm: return "lbm-dem";
+    case GasModel::None: break;
+  }
+  return "dem";
+}
+
 Scene parse_scene(const Json& j) {
   Scene s;
   s.source = j;
   Fields root(j, "");
+  root.doc("scene format version");
   s.version = static_cast<int>(root.integer("version", 1, 1000));
   if (s.version != kSceneVersion)
     root.fail("version", "= " + std::to_string(s.version) + " is a scene of another version; this bedlab reads version " +
                              std::to_string(kSceneVersion));
+  root.doc("short name, used in titles and output names");
   s.name = root.text("name", std::string("unnamed"));
+  root.doc("two or three sentences: what the scene is and what it shows");
   s.description = root.text("description", std::string());
+  root.doc("set by the loader to the scene file's folder (relative paths resolve against it); not written by hand");
   std::string scene_dir = root.text("scene_dir", std::string());  // set by load_scene_file
 
+  root.doc("the simulation box, origin at 0");
   Fields dom = root.object("domain", true);
+  dom.doc("box size L_x, L_y (height, against gravity), L_z, m");
   s.box_m = dom.vec3("size_m", 1e-5, 100);
   dom.finish();
 
+  root.doc("kind of each box face");
   Fields walls = root.object("walls");
-  for (int k = 0; k < 6; ++k)
+  for (int k = 0; k < 6; ++k) {
+    walls.doc("wall: particles bounce, the gas sees a wall; open: particles leave (y_min / y_max are always the gas "
+              "inlet / outlet); periodic: paired with the opposite face (fixed particles only)");
     s.walls.face[k] = walls.choice(Walls::kNames[k], {"wall", "open", "periodic"}, std::string("wall"));
+  }
   for (int a = 0; a < 3; ++a)
     if ((s.walls.face[2 * a] == "periodic") != (s.walls.face[2 * a + 1] == "periodic"))
       walls.fail(Walls::kNames[2 * a + 1], std::string("must be \"periodic\" too when ") + Walls::kNames[2 * a] +
                                                " is (periodic faces come in pairs)");
   walls.finish();
 
+  root.doc("gravitational acceleration, m/s^2");
   s.gravity_m_per_s2 = root.vec3("gravity_m_per_s2", -1000, 1000, Vec3{0, -9.81, 0});
+  root.doc("the particles");
   s.particles = parse_particles(root.object("particles", true));
+  root.doc("initial particle positions");
   s.packing = parse_packing(root.object("packing"), scene_dir);
 
+  root.doc("which physics to build (scene explain says why each effect is built or not)");
   Fields fx = root.object("effects");
+  fx.doc("body force m g");
   s.effects.gravity = fx.boolean("gravity", true);
+  fx.doc("particle-particle contacts");
   s.effects.contacts = fx.boolean("contacts", true);
+  fx.doc("tangential contact force (also needs material.friction > 0 and kt_N_per_m > 0)");
   s.effects.friction = fx.boolean("friction", true);
+  fx.doc("contact torques and angular velocity");
   s.effects.rotation = fx.boolean("rotation", true);
+  fx.doc("particle-wall contacts on faces of kind wall");
   s.effects.walls = fx.boolean("walls", true);
+  fx.doc("false freezes every particle (a fixed bed; forces are still computed)");
   s.effects.dem = fx.boolean("dem", true);
   fx.finish();
 
@@ -169,16 +230,27 @@ Scene parse_scene(const Json& j) {
                        "= \"periodic\" needs effects.dem = false: the DEM has no periodic images (use it for fixed "
                        "arrays such as the periodic drag scene)");
 
+  root.doc("the gas and its model");
   Fields gas = root.object("gas");
-  s.gas.model = gas.choice("model", {"none", "cfd", "lbm"}, std::string("none"));
+  {
+    gas.doc("none: DEM only; cfd: CFD-DEM (volume-averaged gas); lbm: LBM-DEM (lattice Boltzmann)");
+    const std::string m = gas.choice("model", {"none", "cfd", "lbm"}, std::string("none"));
+    s.gas.model = m == "cfd" ? GasModel::Cfd : m == "lbm" ? GasModel::Lbm : GasModel::None;
+  }
+  gas.doc("gas density, kg/m^3");
   s.gas.density_kg_per_m3 = gas.number("density_kg_per_m3", 0, 1e4, 1.14, true);
+  gas.doc("gas dynamic viscosity, Pa s");
   s.gas.viscosity_Pa_s = gas.number("viscosity_Pa_s", 0, 10, 1.8e-5, true);
+  gas.doc("CFD-DEM drag closure: Beetstra et al. (2007), Gidaspow (1994) or Di Felice (1994)");
   s.gas.drag = gas.choice("drag", {"beetstra", "gidaspow", "difelice"}, std::string("beetstra"));
   {
+    gas.doc("superficial gas velocity U(t) at the inlet face y_min");
     Fields inlet = gas.object("inlet");
     s.gas.inlet = parse_inlet_schedule(inlet);
   }
+  gas.doc("CFD-DEM settings (section gas.cfd)");
   if (const Json* c = gas.raw("cfd")) s.gas.cfd = *c;
+  gas.doc("LBM-DEM settings (section gas.lbm)");
   if (const Json* l = gas.raw("lbm")) s.gas.lbm = *l;
   if (!s.gas.cfd.is_object()) gas.fail("cfd", "must be a JSON object");
   if (!s.gas.lbm.is_object()) gas.fail("lbm", "must be a JSON object");
@@ -187,12 +259,19 @@ Scene parse_scene(const Json& j) {
   // (unless periodic); the wall kind there says what the particles do: "wall" = a distributor
   // plate / mesh the particles rest on, "open" = particles leave the box.
 
+  root.doc("time stepping");
   Fields run = root.object("run", true);
+  run.doc("simulated time, s");
   s.run.duration_s = run.number("duration_s", 0, 1e6, std::nullopt, true);
+  run.doc("DEM time step, s (0: dt_fraction_of_collision_time x the collision time); at most collision time / 5");
   s.run.dt_s = run.number("dt_s", 0, 1, 0.0);
   s.run.dt_fraction_given = run.has("dt_fraction_of_collision_time");
+  run.doc("time step as a fraction of the smallest pair's collision time; with the default also capped for strong "
+          "damping");
   s.run.dt_fraction_of_collision_time = run.number("dt_fraction_of_collision_time", 0, 0.2, 0.05, true);
+  run.doc("Verlet list skin, m (0: 0.15 d)");
   s.run.neighbour_skin_m = run.number("neighbour_skin_m", 0, 1, 0.0);
+  run.doc("OpenMP threads (0: all cores)");
   s.run.threads = static_cast<int>(run.integer("threads", 0, 1024, 0));
   double limit = stable_dt_limit_s(s.particles);
   if (s.run.dt_s > limit)
@@ -201,12 +280,19 @@ Scene parse_scene(const Json& j) {
                          format_number(limit) + "]");
   run.finish();
 
+  root.doc("what the run writes");
   Fields out = root.object("output");
+  out.doc("HDF5 snapshot interval, s (0: the first and last frame only)");
   s.output.snapshot_every_s = out.number("snapshot_every_s", 0, 1e6, 0.0);
+  out.doc("headless PNG interval, s (0: none unless --png-every)");
   s.output.png_every_s = out.number("png_every_s", 0, 1e6, 0.0);
+  out.doc("checkpoint interval for resume, s (0: the snapshot interval, else duration / 10)");
   s.output.checkpoint_every_s = out.number("checkpoint_every_s", 0, 1e6, 0.0);
+  out.doc("wall seconds between progress lines");
   s.output.progress_every_s = out.number("progress_every_s", 0, 1e6, 1.0);
+  out.doc("write HDF5 snapshots with an XDMF index");
   s.output.hdf5 = out.boolean("hdf5", true);
+  out.doc("time averages in summary.json (pressure drop, ...) start here, s (below run.duration_s)");
   s.output.average_from_s = out.number("average_from_s", 0, 1e6, 0.0);
   if (s.output.average_from_s >= s.run.duration_s && s.output.average_from_s > 0)
     out.fail("average_from_s", "= " + format_number(s.output.average_from_s) + " must be below run.duration_s = " +

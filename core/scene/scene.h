@@ -74,8 +74,13 @@ struct EffectSwitches {
   bool dem = true;        // false freezes every particle (fixed packed bed)
 };
 
+// The gas model, parsed once from gas.model ("none", "cfd", "lbm").
+enum class GasModel { None, Cfd, Lbm };
+const char* gas_model_name(GasModel m);    // "none", "cfd", "lbm" (the scene-file spelling)
+const char* gas_method_name(GasModel m);   // "dem", "cfd-dem", "lbm-dem" (Frame::method)
+
 struct Gas {
-  std::string model = "none";  // "none", "cfd", "lbm"
+  GasModel model = GasModel::None;
   double density_kg_per_m3 = 1.14;
   double viscosity_Pa_s = 1.8e-5;
   InletSchedule inlet;

@@ -5,6 +5,7 @@
 // Reduced for test time: springs 10x softer than Table 1 (k_n = 100 N/m, ~3x longer DEM steps);
 // the fluidised plateau and U_mf are force balances and do not depend on k_n.
 #pragma once
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,7 @@ inline double buoyant_weight_per_area(const Simulation& sim) {
   double m = 0, v = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     m += p.mass[i];
-    v += 4.0 / 3.0 * 3.14159265358979323846 * p.radius[i] * p.radius[i] * p.radius[i];
+    v += 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
   }
   const Scene& s = sim.scene();
   return (m - s.gas.density_kg_per_m3 * v) * 9.81 / (s.box_m.x * s.box_m.z);

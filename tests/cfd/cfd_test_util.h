@@ -2,6 +2,7 @@
 #pragma once
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include "cfd/cfd_effects.h"
@@ -12,7 +13,6 @@
 
 namespace bedlab::cfd::test {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kD = 0.9e-3;  // Table 1 nominal diameter, m
 
 // Table 1 bed (28.8 x 57.6 x 5.4 mm), monodisperse 0.9 mm particles, gas.model = cfd.

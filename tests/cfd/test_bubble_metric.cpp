@@ -1,4 +1,4 @@
-// The bubble metric (engine/bubble_metric.h) on synthetic arrangements with known answers:
+// The bubble metric (metrics/bubble_metric.h) on synthetic arrangements with known answers:
 // a simple-cubic packed bed of spacing d (eps = 1 - pi/6 = 0.476 everywhere, below the 0.8
 // threshold) with holes cut out of it.
 //  - no hole: no bubble;
@@ -15,7 +15,7 @@
 #include <cmath>
 #include <functional>
 
-#include "engine/bubble_metric.h"
+#include "metrics/bubble_metric.h"
 
 namespace bedlab {
 namespace {

@@ -105,7 +105,7 @@ TEST(CfdEntries, GasAndOneDragModifierPerLaw) {
   EXPECT_FALSE(static_cast<bool>(entries[2].make));  // modifier
   auto gas = test::make_gas(s);
   EXPECT_EQ(gas->drag().name(), "gidaspow");
-  s.gas.model = "none";
+  s.gas.model = GasModel::None;
   EXPECT_FALSE(entries[0].wanted(s, why));
   EXPECT_FALSE(entries[2].wanted(s, why));
   EXPECT_FALSE(why.empty());

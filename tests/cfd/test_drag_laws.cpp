@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
+#include "common/correlations.h"
 #include "cfd/beetstra_drag.h"
 #include "cfd/difelice_drag.h"
 #include "cfd/drag_law.h"
@@ -13,7 +15,6 @@
 namespace bedlab::cfd {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRho = 1.14, kMu = 1.8e-5, kD = 0.9e-3;
 
 DragInput input(double eps, double re) {  // slip chosen so that rho eps slip d / mu = re
@@ -29,7 +30,7 @@ DragInput input(double eps, double re) {  // slip chosen so that rho eps slip d 
 TEST(Beetstra, StokesLimitOfASingleSphereIsStokesDrag) {
   BeetstraDrag b;
   // F(phi = 0, Re -> 0) = 1: F_d = 3 pi mu d (u - v). Tolerance 1e-12 relative.
-  EXPECT_NEAR(b.coefficient(input(1.0, 0.0)) / (3 * kPi * kMu * kD), 1.0, 1e-12);
+  EXPECT_NEAR(b.coefficient(input(1.0, 0.0)) / (3 * std::numbers::pi * kMu * kD), 1.0, 1e-12);
   EXPECT_NEAR(BeetstraDrag::normalised(1.0, 0.0), 1.0, 1e-15);
 }
 
@@ -40,7 +41,7 @@ TEST(Beetstra, MatchesSeparatelyEvaluatedFormula) {
   EXPECT_NEAR(BeetstraDrag::normalised(0.8, 50.0) / 8.915849379951062, 1.0, 1e-12);
   // beta_p = 3 pi mu d eps F.
   BeetstraDrag b;
-  EXPECT_NEAR(b.coefficient(input(0.427, 13.68)) / (3 * kPi * kMu * kD * 0.427 * 36.73479248005029), 1.0, 1e-12);
+  EXPECT_NEAR(b.coefficient(input(0.427, 13.68)) / (3 * std::numbers::pi * kMu * kD * 0.427 * 36.73479248005029), 1.0, 1e-12);
 }
 
 TEST(Beetstra, FiniteAtZeroSlipAndInTheClampedRange) {
@@ -66,10 +67,9 @@ TEST(Gidaspow, DenseBranchGivesErgunPressureGradient) {
     for (double U : {0.01, 0.1, 0.3}) {
       DragInput in = input(eps, 0);
       in.slip = U / eps;
-      const double phi = 1 - eps, vp = kPi * kD * kD * kD / 6, n = phi / vp;
+      const double phi = 1 - eps, vp = std::numbers::pi * kD * kD * kD / 6, n = phi / vp;
       const double dpdl = n * g.coefficient(in) * in.slip / eps;
-      const double ergun = 150 * kMu * phi * phi * U / (eps * eps * eps * kD * kD) +
-                           1.75 * phi * kRho * U * U / (eps * eps * eps * kD);
+      const double ergun = ergun_pressure_gradient_Pa_per_m(U, eps, kD, kMu, kRho);
       EXPECT_NEAR(dpdl / ergun, 1.0, 1e-12) << "eps " << eps << " U " << U;
     }
 }
@@ -79,7 +79,7 @@ TEST(Gidaspow, DiluteLimitIsSchillerNaumannSingleSphere) {
   const double re = 50;
   DragInput in = input(1.0, re);
   const double cd = 24 / re * (1 + 0.15 * std::pow(re, 0.687));
-  const double f_single = cd * kPi * kD * kD / 8 * kRho * in.slip * in.slip;
+  const double f_single = cd * std::numbers::pi * kD * kD / 8 * kRho * in.slip * in.slip;
   EXPECT_NEAR(g.coefficient(in) * in.slip / f_single, 1.0, 1e-12);
   EXPECT_TRUE(std::isfinite(g.coefficient(input(1.0, 0.0))));
 }
@@ -88,8 +88,8 @@ TEST(DiFelice, SingleSphereIsDallavalleDrag) {
   DiFeliceDrag df;
   const double re = 100;
   DragInput in = input(1.0, re);
-  const double cd = std::pow(0.63 + 4.8 / std::sqrt(re), 2);
-  EXPECT_NEAR(df.coefficient(in) * in.slip / (cd * kPi * kD * kD / 8 * kRho * in.slip * in.slip), 1.0, 1e-12);
+  const double cd = dallavalle_drag_coefficient(re);
+  EXPECT_NEAR(df.coefficient(in) * in.slip / (cd * std::numbers::pi * kD * kD / 8 * kRho * in.slip * in.slip), 1.0, 1e-12);
 }
 
 TEST(DiFelice, VoidageExponentAtItsMaximumHindrance) {
@@ -98,8 +98,8 @@ TEST(DiFelice, VoidageExponentAtItsMaximumHindrance) {
   const double re = std::pow(10.0, 1.5), eps = 0.5;
   DragInput in = input(eps, re);
   const double U = eps * in.slip;
-  const double cd = std::pow(0.63 + 4.8 / std::sqrt(re), 2);
-  const double f_total = 0.5 * cd * kRho * kPi * kD * kD / 4 * U * U * std::pow(eps, -3.05);
+  const double cd = dallavalle_drag_coefficient(re);
+  const double f_total = 0.5 * cd * kRho * std::numbers::pi * kD * kD / 4 * U * U * std::pow(eps, -3.05);
   EXPECT_NEAR(df.coefficient(in) * in.slip / (eps * f_total), 1.0, 1e-12);
 }
 

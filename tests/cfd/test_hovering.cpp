@@ -10,20 +10,15 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <numbers>
 
+#include "common/correlations.h"
 #include "cfd_test_util.h"
 
 namespace bedlab::cfd {
 namespace {
 
-constexpr double kRho = 1.14, kMu = 1.8e-5, kD = test::kD, kPi = test::kPi;
-
-double beetstra_F(double eps, double re) {  // Beetstra et al. (2007) eq. (11)
-  const double phi = 1 - eps;
-  return 10 * phi / (eps * eps) + eps * eps * (1 + 1.5 * std::sqrt(phi)) +
-         0.413 * re / (24 * eps * eps) * (1 / eps + 3 * phi * eps + 8.4 * std::pow(re, -0.343)) /
-             (1 + std::pow(10, 3 * phi) * std::pow(re, -(1 + 4 * phi) / 2));
-}
+constexpr double kRho = 1.14, kMu = 1.8e-5, kD = test::kD;
 
 struct Hover {
   Scene scene;
@@ -95,9 +90,9 @@ TEST(HoveringBed, UniformDiluteBedGivesTheDragLaw) {
   Hover b([](std::size_t i, const Vec3&) { return i % 4 < 2; }, 0.0);
   const double U = 0.3;
   b.run(U);
-  const double H = 3 * b.g.h[1], A = b.g.length(0) * b.g.length(2), vp = kPi * kD * kD * kD / 6;
+  const double H = 3 * b.g.h[1], A = b.g.length(0) * b.g.length(2), vp = std::numbers::pi * kD * kD * kD / 6;
   const double eps = 1 - b.p.size() * vp / (A * H);
-  const double law = (1 - eps) / vp * 3 * kPi * kMu * kD * U * beetstra_F(eps, kRho * U * kD / kMu) / eps * H;
+  const double law = (1 - eps) / vp * 3 * std::numbers::pi * kMu * kD * U * beetstra_normalised_drag(eps, kRho * U * kD / kMu) / eps * H;
   std::printf("  dilute bed eps = %.3f: dP = %.3f Pa, force/A = %.3f Pa, Beetstra n F_total H = %.3f Pa\n", eps, b.dp(),
               b.force(), law);
   EXPECT_NEAR(b.dp() / law, 1.0, 0.03);

@@ -6,37 +6,24 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
+#include "common/correlations.h"
 #include "cfd_test_util.h"
 
 namespace bedlab::cfd {
 namespace {
 
-constexpr double kRho = 1.14, kMu = 1.8e-5, kD = test::kD, kPi = test::kPi;
+constexpr double kRho = 1.14, kMu = 1.8e-5, kD = test::kD;
 constexpr int kRows = 9;  // bed = the 9 lowest of 21 cell rows (24.7 mm)
 
-// Beetstra et al. (2007) eq. (11), written out again here (independent of the library).
-double beetstra_F(double eps, double re) {
-  const double phi = 1 - eps;
-  return 10 * phi / (eps * eps) + eps * eps * (1 + 1.5 * std::sqrt(phi)) +
-         0.413 * re / (24 * eps * eps) * (1 / eps + 3 * phi * eps + 8.4 * std::pow(re, -0.343)) /
-             (1 + std::pow(10, 3 * phi) * std::pow(re, -(1 + 4 * phi) / 2));
-}
-// Uniform-bed pressure gradient of each law: n F_total = n F_d / eps (Pa/m), U superficial.
-double beetstra_dpdl(double eps, double U) {
-  const double phi = 1 - eps, vp = kPi * kD * kD * kD / 6;
-  const double fd = 3 * kPi * kMu * kD * U * beetstra_F(eps, kRho * U * kD / kMu);  // 3 pi mu d eps (u-v) F
-  return phi / vp * fd / eps;
-}
-double ergun_dpdl(double eps, double U) {
-  const double phi = 1 - eps;
-  return 150 * kMu * phi * phi * U / (eps * eps * eps * kD * kD) + 1.75 * phi * kRho * U * U / (eps * eps * eps * kD);
-}
+// The uniform-bed gradient of each law (common/correlations.h), Pa/m, U superficial.
+double beetstra_dpdl(double eps, double U) { return beetstra_pressure_gradient_Pa_per_m(U, eps, kD, kMu, kRho); }
+double ergun_dpdl(double eps, double U) { return ergun_pressure_gradient_Pa_per_m(U, eps, kD, kMu, kRho); }
 double difelice_dpdl(double eps, double U) {
-  const double phi = 1 - eps, vp = kPi * kD * kD * kD / 6, re = kRho * U * kD / kMu;
-  const double chi = 3.7 - 0.65 * std::exp(-0.5 * std::pow(1.5 - std::log10(re), 2));
-  const double cd = std::pow(0.63 + 4.8 / std::sqrt(re), 2);
-  return phi / vp * 0.5 * cd * kRho * kPi * kD * kD / 4 * U * U * std::pow(eps, -chi);  // n F_total
+  const double phi = 1 - eps, vp = std::numbers::pi * kD * kD * kD / 6, re = kRho * U * kD / kMu;
+  const double chi = difelice_exponent(re), cd = dallavalle_drag_coefficient(re);
+  return phi / vp * 0.5 * cd * kRho * std::numbers::pi * kD * kD / 4 * U * U * std::pow(eps, -chi);  // n F_total
 }
 
 struct Bed {
@@ -54,7 +41,7 @@ struct Bed {
     test::freeze(particles);
     height = kRows * g.h[1];
     area = g.length(0) * g.length(2);
-    eps_bed = 1 - particles.size() * kPi * kD * kD * kD / 6 / (area * height);
+    eps_bed = 1 - particles.size() * std::numbers::pi * kD * kD * kD / 6 / (area * height);
     world = std::make_unique<World>(World{scene, particles});
     world->dt_s = 1e-3;  // fluid step 1 ms: ~5 gas relaxation times (rho eps / beta ~ 2e-4 s)
     gas = test::make_gas(scene);

@@ -22,7 +22,7 @@
 #include <cstdio>
 
 #include "cfd_dem_util.h"
-#include "common/ergun.h"
+#include "common/correlations.h"
 
 namespace bedlab::cfd {
 namespace {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "cfd/void_fraction.h"
@@ -10,7 +11,6 @@
 namespace bedlab::cfd {
 namespace {
 
-using test::kPi;
 
 Grid table1_grid() {
   Grid g;
@@ -58,7 +58,7 @@ TEST(Mapping, BothMappingsConserveParticleVolume) {
   for (std::size_t i = 0; i < p.size(); ++i) {  // includes spheres overlapping the walls
     p.set_sphere(i, ud(rng), 1000);
     p.pos[i] = Vec3{ux(rng), uy(rng), uz(rng)};
-    vtot += 4.0 / 3.0 * kPi * std::pow(p.radius[i], 3);
+    vtot += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
   }
   for (Mapping m : {Mapping::divided, Mapping::centre}) {
     std::vector<CellShare> s;

@@ -6,5 +6,5 @@ target_link_libraries(test_dem PRIVATE bedlab_dem GTest::gtest_main)
 gtest_discover_tests(test_dem PROPERTIES LABELS "dem")
 
 add_executable(test_dem_settle test_settle.cpp)
-target_link_libraries(test_dem_settle PRIVATE bedlab_dem GTest::gtest_main)
+target_link_libraries(test_dem_settle PRIVATE bedlab_dem bedlab_metrics GTest::gtest_main)
 gtest_discover_tests(test_dem_settle PROPERTIES LABELS "dem" TIMEOUT 900)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "dem/contact_law.h"
 #include "dem/dem_driver.h"
@@ -24,7 +25,7 @@ HeadOn head_on(double e) {
   Scene s = small_scene(e, 0.0);
   const double m = 3.817035e-7, kn = s.particles.material.kn_N_per_m;
   const double omega0 = std::sqrt(kn / (0.5 * m));  // m_ij = m/2
-  s.run.dt_s = M_PI / omega0 / 1000;
+  s.run.dt_s = std::numbers::pi / omega0 / 1000;
   Particles p = make_particles(s, 2);
   const double r = p.radius[0];
   p.pos[0] = {0.01 - r - 1e-7, 0.01, 0.01};
@@ -56,18 +57,18 @@ TEST(Collisions, HeadOnRestitutionAndDuration) {
     std::printf("e_in = %.2f  e_measured = %.6f  rel. error = %+.2e\n", e, h.e_measured, h.e_measured / e - 1);
     if (e == 1.0) {
       // Undamped: overlap lasts exactly half a period, pi / omega_0, omega_0 = sqrt(kn / m_ij).
-      EXPECT_NEAR(h.overlap_time, M_PI / h.omega0, 0.01 * M_PI / h.omega0);
-      std::printf("   contact time %.6e s vs pi/omega_0 = %.6e s\n", h.overlap_time, M_PI / h.omega0);
+      EXPECT_NEAR(h.overlap_time, std::numbers::pi / h.omega0, 0.01 * std::numbers::pi / h.omega0);
+      std::printf("   contact time %.6e s vs pi/omega_0 = %.6e s\n", h.overlap_time, std::numbers::pi / h.omega0);
     } else {
       // Damped with cut-off: the force lasts t* = theta / (omega_0 w) (Schwager & Poeschel), shorter
       // than pi / omega_d, omega_d = omega_0 sqrt(1 - eta^2), of the textbook model.
       const double eta = eta_exact(e), w = std::sqrt(1 - eta * eta);
-      const double th = M_PI - std::atan2(2 * eta * w, 1 - 2 * eta * eta);
+      const double th = std::numbers::pi - std::atan2(2 * eta * w, 1 - 2 * eta * eta);
       const double tstar = th / (w * h.omega0);
       EXPECT_NEAR(h.force_time, tstar, 0.01 * tstar);
-      EXPECT_LT(h.force_time, M_PI / (w * h.omega0));
+      EXPECT_LT(h.force_time, std::numbers::pi / (w * h.omega0));
       std::printf("   force time %.6e s vs t* = %.6e s (pi/omega_d = %.6e s)\n", h.force_time, tstar,
-                  M_PI / (w * h.omega0));
+                  std::numbers::pi / (w * h.omega0));
     }
   }
 }

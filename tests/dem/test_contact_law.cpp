@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "dem/contact_law.h"
 #include "scene/scene.h"
@@ -15,7 +16,7 @@ using namespace bedlab::dem;
 namespace {
 double closed_form_e(double eta) {
   const double w = std::sqrt(1 - eta * eta);
-  const double th = M_PI - std::atan2(2 * eta * w, 1 - 2 * eta * eta);
+  const double th = std::numbers::pi - std::atan2(2 * eta * w, 1 - 2 * eta * eta);
   const double t = th / w;
   return -std::exp(-eta * t) * (std::cos(th) - eta / w * std::sin(th));
 }
@@ -61,7 +62,7 @@ TEST(ContactLaw, ParamsFromScene) {
   EXPECT_EQ(c.eta_t, 0.0);
   // Stable dt: pi sqrt(m_min/2 / kn) / 5 with d_min = 0.95 d (paper sizes by default).
   const double mmin = m * std::pow(0.95, 3);
-  EXPECT_NEAR(c.max_stable_dt_s(), M_PI * std::sqrt(0.5 * mmin / 1000.0) / 5, 1e-12);
+  EXPECT_NEAR(c.max_stable_dt_s(), std::numbers::pi * std::sqrt(0.5 * mmin / 1000.0) / 5, 1e-12);
   s.particles.material.damping_mass = "heavy";
   EXPECT_THROW(make_contact_params(s), InputError);
 }

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "dem/dem_driver.h"
 #include "dem_test_util.h"
@@ -47,11 +48,10 @@ double worst_energy_deviation(double dt_fraction, int seed) {
 }  // namespace
 
 TEST(Energy, ElasticFrictionlessGasConservesEnergy) {
-  const double kPi = 3.14159265358979323846;
   double mean[2] = {0, 0};
   const double fractions[2] = {0.05, 0.025};
   for (int k = 0; k < 2; ++k) {
-    const double bound = std::pow(kPi * fractions[k], 2) / 4;
+    const double bound = std::pow(std::numbers::pi * fractions[k], 2) / 4;
     for (int seed : {7, 8, 9}) {
       const double w = worst_energy_deviation(fractions[k], seed);
       std::printf("energy: dt = %.3f t_c, seed %d: worst relative deviation %.3e (bound %.3e)\n", fractions[k], seed, w, bound);

@@ -12,7 +12,7 @@
 
 #include <algorithm>
 
-#include "dem/bed_metrics.h"
+#include "metrics/bed_metrics.h"
 #include "dem/dem_driver.h"
 #include "scene/scene.h"
 

@@ -1,6 +1,7 @@
 // Summary figures: time averages, the dP(U) table of a sweep and U_mf, on synthetic series
 // whose answers are known by construction.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "engine/run_recorder.h"
 #include "engine_test_util.h"
@@ -48,7 +49,7 @@ TEST(RunRecorder, WeightPerAreaIsBuoyantWeightOverCrossSection) {
   j["gas"] = {{"model", "cfd"}};
   Scene s = parse_scene(j);
   RunRecorder rec(s);
-  double v = 6144 * 3.14159265358979 * std::pow(0.9e-3, 3) / 6;
+  double v = 6144 * std::numbers::pi * std::pow(0.9e-3, 3) / 6;
   EXPECT_NEAR(rec.weight_per_area_Pa(), v * (1000 - 1.14) * 9.81 / (0.0288 * 0.0054), 1e-9);
   EXPECT_NEAR(rec.weight_per_area_Pa(), 147.0, 1.5);
 }

@@ -9,6 +9,7 @@
 #include "engine/simulation.h"
 #include "engine_test_util.h"
 #include "engine/initial_state.h"
+#include "metrics/particle_diagnostics.h"
 #include "io/hdf5_snapshots.h"
 
 using namespace bedlab;

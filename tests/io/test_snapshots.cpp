@@ -1,6 +1,7 @@
 // Snapshot round trips: what is written is what is read back, bit for bit (the independent
 // number is the input itself); masses restored from the density match rho pi d^3 / 6.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "io/hdf5_snapshots.h"
 #include "io_test_util.h"
@@ -72,7 +73,6 @@ TEST(Snapshots, DoubleParticlesRoundTripIsBitwise) {
   const Particles q = r.particles(0, rho);
   ASSERT_EQ(q.size(), p.size());
   EXPECT_EQ(q.n_local, p.size());
-  constexpr double kPi = 3.14159265358979323846;
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (int c = 0; c < 3; ++c) {
       ASSERT_TRUE(same_bits(q.pos[i][c], p.pos[i][c])) << i;
@@ -82,7 +82,7 @@ TEST(Snapshots, DoubleParticlesRoundTripIsBitwise) {
     ASSERT_TRUE(same_bits(q.radius[i], p.radius[i])) << i;
     ASSERT_EQ(q.id[i], p.id[i]);
     const double d = 2 * p.radius[i];
-    EXPECT_NEAR(q.mass[i], rho * kPi * d * d * d / 6.0, 1e-15 * q.mass[i]);
+    EXPECT_NEAR(q.mass[i], rho * std::numbers::pi * d * d * d / 6.0, 1e-15 * q.mass[i]);
     EXPECT_NEAR(1.0 / q.inv_inertia[i], 0.1 * q.mass[i] * d * d, 1e-12 * q.mass[i] * d * d);
   }
   const Frame f = r.frame(0);

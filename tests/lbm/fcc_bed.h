@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <numbers>
 
 #include "model/particles.h"
 #include "model/effect.h"
@@ -24,10 +25,10 @@ struct FccBed {
 
 // `lbm` holds extra gas.lbm keys (solid_term, solid_fraction, ...).
 inline FccBed frozen_fcc_bed(double eps, double nodes_per_cell, Json lbm = Json::object()) {
-  constexpr double kPi = 3.14159265358979323846, kD = 0.9e-3;
+  constexpr double kD = 0.9e-3;
   const int cx = 2, cy = 6, cz = 2, below = 2, above = 3;
   FccBed b;
-  b.a_m = std::cbrt(4 * kPi * kD * kD * kD / 6 / (1 - eps));  // 4 spheres per a^3
+  b.a_m = std::cbrt(4 * std::numbers::pi * kD * kD * kD / 6 / (1 - eps));  // 4 spheres per a^3
   const double a = b.a_m;
   b.height_m = cy * a;
   b.cells_per_diameter = nodes_per_cell * kD / a;
@@ -37,7 +38,7 @@ inline FccBed frozen_fcc_bed(double eps, double nodes_per_cell, Json lbm = Json:
   sc.gas.viscosity_Pa_s = 1.8e-5;
   sc.box_m = {cx * a, (below + cy + above) * a, cz * a};
   sc.walls.face = {"open", "open", "wall", "wall", "open", "open"};
-  sc.gas.model = "lbm";
+  sc.gas.model = GasModel::Lbm;
   lbm["cells_per_diameter"] = b.cells_per_diameter;
   lbm["expected_max_velocity_m_per_s"] = 0.6;
   lbm["coupling_interval"] = 1;

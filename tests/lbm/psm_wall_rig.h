@@ -26,8 +26,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
+#include "common/correlations.h"
 #include "lbm/lattice.h"
 #include "lbm/psm.h"
 #include "lbm/solid_map.h"
@@ -35,7 +37,6 @@
 namespace psm_wall {
 using namespace bedlab::lbm;
 using bedlab::Vec3;
-inline constexpr double kPi = 3.14159265358979323846;
 
 struct WallCase {
   SolidTerm term = SolidTerm::NobleTorczynski;
@@ -107,7 +108,7 @@ inline WallResult run_wall(const WallCase& wc) {
     lat.finish_step();
   };
   // Run in quarters of the slowest decay time until the profile changes by < 1e-9 u_max per quarter.
-  const double T = Wg * Wg / (kPi * kPi * nu);
+  const double T = Wg * Wg / (std::numbers::pi * std::numbers::pi * nu);
   const long chunk = std::max(200L, long(0.25 * T));
   std::vector<double> prev(ny, 1e9), u(ny, 0);
   WallResult r;
@@ -271,7 +272,7 @@ inline InclinedResult run_inclined(int L, double W, double va, double tau, Colli
     const double sv = sfluid(x, y);
     return sv < W ? g / (2 * nu) * sv * (W - sv) : 0.0;
   };
-  Field f = run_geometry(L, L, cover, u0, 1 / r2, 1 / r2, g, tau, col, po, W * W / (kPi * kPi * nu));
+  Field f = run_geometry(L, L, cover, u0, 1 / r2, 1 / r2, g, tau, col, po, W * W / (std::numbers::pi * std::numbers::pi * nu));
   double s0 = 0, s1 = 0, s2 = 0, t0 = 0, t1 = 0, mun = 0;
   for (int y = 0; y < L; ++y)
     for (int x = 0; x < L; ++x) {
@@ -316,7 +317,7 @@ inline double gap_flux_ratio(double G, double ya, int ny, double tau, Collision 
     return (yy > ya && yy < ya + G) ? g / (2 * nu) * (yy - ya) * (ya + G - yy) : 0.0;
   };
   const double Wt = std::max(G, 4.0);
-  Field f = run_geometry(3, ny, cover, u0, 1, 0, g, tau, col, po, Wt * Wt / (kPi * kPi * nu));
+  Field f = run_geometry(3, ny, cover, u0, 1, 0, g, tau, col, po, Wt * Wt / (std::numbers::pi * std::numbers::pi * nu));
   // Flux through the nodes that hold fluid (eps_0 + eps_1 < 1): a fully covered node's u = j + g/2 is
   // the body force's half-step shift, not a flow (the Guo source is off there, keep = 1 - B = 0).
   double Qf = 0;
@@ -333,18 +334,14 @@ inline double gap_flux_ratio(double G, double ya, int ny, double tau, Collision 
 // chi = phi^(1/3): 1/K = 1 - 1.7601 chi + phi - 1.5593 phi^2 + 3.9799 chi^8 - 3.0734 chi^10 (matches
 // Zick & Homsy's 2.810 at phi = 0.064). The hydrodynamic radius a_h solves
 // K_LBM = (a_h / a) K_SA(phi (a_h / a)^3), i.e. the drag of a sphere of radius a_h in the same array.
-inline double k_sangani_acrivos(double phi) {
-  const double c = std::cbrt(phi);
-  return 1 / (1 - 1.7601 * c + phi - 1.5593 * phi * phi + 3.9799 * std::pow(c, 8) - 3.0734 * std::pow(c, 10));
-}
 struct SphereResult {
   double K, K_ref, delta;  // delta = a - a_h (cells), > 0: hydrodynamically smaller
 };
 inline SphereResult sphere_array(double N, double tau, Collision col, const PsmOptions& po, const SolidMapOptions& mo,
                           int L = 0) {
   if (L == 0) L = int(std::lround(2 * N));
-  const double a = 0.5 * N, phi = 4.0 / 3 * kPi * a * a * a / (double(L) * L * L), nu = (tau - 0.5) / 3;
-  const double Kref = k_sangani_acrivos(phi), U0 = 2e-3, g = 6 * kPi * nu * a * Kref * U0 / (double(L) * L * L);
+  const double a = 0.5 * N, phi = 4.0 / 3 * std::numbers::pi * a * a * a / (double(L) * L * L), nu = (tau - 0.5) / 3;
+  const double Kref = sangani_acrivos_K(phi), U0 = 2e-3, g = 6 * std::numbers::pi * nu * a * Kref * U0 / (double(L) * L * L);
   LatticeSpec s;
   s.nx = s.ny = s.nz = L;
   s.collision = col;
@@ -357,7 +354,7 @@ inline SphereResult sphere_array(double N, double tau, Collision col, const PsmO
   SolidNodes nodes;
   mapper.map(s, parts, mo, nodes);
   std::vector<Vec3> F, Tq;
-  const long chunk = std::max(100L, long(0.25 * L * L / (4 * kPi * kPi * nu)));
+  const long chunk = std::max(100L, long(0.25 * L * L / (4 * std::numbers::pi * std::numbers::pi * nu)));
   double Uold = 1e9, U = 0;
   for (int c = 0; c < 400; ++c) {
     for (long k = 0; k < chunk; ++k) {
@@ -373,11 +370,11 @@ inline SphereResult sphere_array(double N, double tau, Collision col, const PsmO
     if (std::abs(U - Uold) < 1e-7 * U && c >= 3) break;
     Uold = U;
   }
-  const double K = g * L * L * L / (6 * kPi * nu * a * U);
+  const double K = g * L * L * L / (6 * std::numbers::pi * nu * a * U);
   double lo = -0.5 * a, hi = 0.9 * a;  // (a_h/a) K_SA(phi (a_h/a)^3) falls monotonically with delta
   for (int it = 0; it < 60; ++it) {
     const double m = 0.5 * (lo + hi), r = (a - m) / a;
-    (r * k_sangani_acrivos(phi * r * r * r) > K ? lo : hi) = m;
+    (r * sangani_acrivos_K(phi * r * r * r) > K ? lo : hi) = m;
   }
   return {K, Kref, 0.5 * (lo + hi)};
 }

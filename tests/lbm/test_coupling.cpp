@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 
-#include "lbm/convection.h"
+#include "common/correlations.h"
+#include "metrics/convection.h"
 #include "lbm/lbm_effect.h"
 #include "scene/scene.h"
 
@@ -14,14 +16,6 @@ using namespace bedlab;
 using namespace bedlab::lbm;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-// Sangani & Acrivos (1982) series for the simple-cubic array (matches Zick & Homsy to 0.1 % at
-// phi = 0.125): K = 1 / (1 - 1.7601 c + c^3 - 1.5593 c^6 + 3.9799 c^8 - 3.0734 c^10), c = phi^(1/3).
-double sangani_acrivos_K(double phi) {
-  const double c = std::cbrt(phi);
-  return 1 / (1 - 1.7601 * c + phi - 1.5593 * phi * phi + 3.9799 * std::pow(c, 8) - 3.0734 * std::pow(c, 10));
-}
 
 // One sphere of d = 0.9 mm at the centre of a periodic cube of n cells at N cells per diameter,
 // gas driven along x by g (Pa/m): the periodic-array scene in code.
@@ -32,7 +26,7 @@ Scene periodic_array_scene(double N, int n, double g) {
   sc.box_m = {L, L, L};
   sc.walls.face = {"periodic", "periodic", "periodic", "periodic", "periodic", "periodic"};
   sc.effects.dem = false;
-  sc.gas.model = "lbm";
+  sc.gas.model = GasModel::Lbm;
   sc.gas.lbm = Json{{"cells_per_diameter", N}, {"expected_max_velocity_m_per_s", 0.3},
                     {"body_force_Pa_per_m", {g, 0, 0}}, {"coupling_interval", 1}};
   return sc;
@@ -128,7 +122,7 @@ TEST(LbmCoupling, PeriodicArrayEffectReportsDragKAndSolidFraction) {
       Kold = K;
     }
   }
-  const double phi = kPi / 6 * std::pow(N / n, 3), Kref = sangani_acrivos_K(phi);
+  const double phi = std::numbers::pi / 6 * std::pow(N / n, 3), Kref = sangani_acrivos_K(phi);
   const double phi_lat = w.diagnostics.at("solid_fraction");
   std::printf("periodic array N=%g: K %.4f, Sangani-Acrivos %.4f at phi %.4f (%.1f %%); solid_fraction %.4f; U %.3e m/s\n",
               N, K, Kref, phi, 100 * (K / Kref - 1), phi_lat, w.diagnostics.at("superficial_velocity_m_per_s"));
@@ -150,11 +144,11 @@ TEST(LbmCoupling, ConvectionProfileOnSyntheticData) {
     p.resize(50000);
     for (std::size_t i = 0; i < p.n_local; ++i) {
       p.pos[i] = {0.01, uy(rng), uz(rng)};
-      p.vel[i] = {0, p.pos[i].y > 0.02 ? 100.0 : -A * std::cos(2 * kPi * p.pos[i].z / L), 0};
+      p.vel[i] = {0, p.pos[i].y > 0.02 ? 100.0 : -A * std::cos(2 * std::numbers::pi * p.pos[i].z / L), 0};
     }
     prof.add(p);
   }
-  const double c = 3 * std::sqrt(3.0) / (2 * kPi) * A, wall = -0.5 * c;
+  const double c = 3 * std::sqrt(3.0) / (2 * std::numbers::pi) * A, wall = -0.5 * c;
   std::printf("convection: rear %.5f centre %.5f front %.5f (expect %.5f %.5f %.5f), index %.5f\n", prof.mean_vy(0),
               prof.mean_vy(1), prof.mean_vy(2), wall, c, wall, prof.convection_index());
   EXPECT_NEAR(prof.centre_vy(), c, 0.01 * A);

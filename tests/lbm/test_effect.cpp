@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
+#include "common/correlations.h"
 #include "common/errors.h"
 #include "lbm/lattice.h"
 #include "lbm/lbm_effect.h"
@@ -15,7 +17,6 @@ using namespace bedlab;
 using namespace bedlab::lbm;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 std::string field_of(const std::function<void()>& f) {
   try {
@@ -42,7 +43,7 @@ TEST(LbmEffect, ValidatesGasLbmSection) {
   Scene sc;
   std::string why;
   EXPECT_FALSE(gas_entry().wanted(sc, why));
-  sc.gas.model = "lbm";
+  sc.gas.model = GasModel::Lbm;
   EXPECT_TRUE(gas_entry().wanted(sc, why));
   EXPECT_EQ(gas_entry().name, "gas:lbm");
 }
@@ -122,11 +123,11 @@ TEST(LbmEffect, FrozenSphereSlabPressureDropNearZickHomsy) {
   // F = 6 pi mu a U K, K = 4.292 (Zick & Homsy 1982). PSM at 6.2 cells per diameter is low by
   // ~15-20 % (periodic test); tolerance 25 %.
   Scene sc;
-  const double d = 0.9e-3, phi = 0.125, Lc = d * std::cbrt(kPi / (6 * phi));
+  const double d = 0.9e-3, phi = 0.125, Lc = d * std::cbrt(std::numbers::pi / (6 * phi));
   sc.particles.diameter_m = d;
   sc.box_m = {2 * Lc, 10 * Lc, 2 * Lc};
   sc.walls.face = {"open", "open", "open", "open", "open", "open"};
-  sc.gas.model = "lbm";
+  sc.gas.model = GasModel::Lbm;
   const double N = 10 * d / Lc;
   sc.gas.lbm = Json{{"cells_per_diameter", N}, {"expected_max_velocity_m_per_s", 0.1}};
   const double U = 0.002;
@@ -156,7 +157,7 @@ TEST(LbmEffect, FrozenSphereSlabPressureDropNearZickHomsy) {
     eff->add_forces(w);
   }
   dp = w.diagnostics["pressure_drop_Pa"];
-  const double mu = sc.gas.viscosity_Pa_s, F = 6 * kPi * mu * 0.5 * d * U * 4.292;
+  const double mu = sc.gas.viscosity_Pa_s, F = 6 * std::numbers::pi * mu * 0.5 * d * U * zick_homsy_simple_cubic_K(phi);
   const double expect = 16 * F / (sc.box_m.x * sc.box_m.z);
   std::printf("slab: pressure_drop %.4f Pa, Zick-Homsy %.4f Pa (%.1f %%), tau %.3f, k %g\n", dp, expect,
               100 * (dp / expect - 1), w.diagnostics["lbm_tau"], w.diagnostics["lbm_dem_steps_per_lbm_step"]);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "lbm/lattice.h"
 #include "lbm/psm.h"
@@ -13,7 +14,6 @@ using bedlab::Vec3;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Plane Poiseuille flow between halfway bounce-back walls at z = 0 and z = H (H = nz nodes),
 // driven by a body force g along x: u(z) = g z (H - z) / (2 nu), nu = (tau - 1/2)/3.
@@ -28,7 +28,7 @@ double poiseuille_error(Collision col, double tau, int H) {
   s.body_force = {g, 0, 0};
   Lattice<T> lat(s);
   lat.fill_equilibrium(0, {});
-  const int steps = int(12 * H * H / (kPi * kPi * nu));  // 12 slowest-mode decay times
+  const int steps = int(12 * H * H / (std::numbers::pi * std::numbers::pi * nu));  // 12 slowest-mode decay times
   for (int k = 0; k < steps; ++k) lat.step();
   double err = 0;
   for (int z = 0; z < H; ++z) {
@@ -91,17 +91,17 @@ TEST(LbmLattice, SquareDuctMatchesSeriesSolution) {
   s.body_force = {g, 0, 0};
   Lattice<double> lat(s);
   lat.fill_equilibrium(0, {});
-  const int steps = int(12 * H * H / (2 * kPi * kPi * nu));
+  const int steps = int(12 * H * H / (2 * std::numbers::pi * std::numbers::pi * nu));
   for (int k = 0; k < steps; ++k) lat.step();
   const double b = 0.5 * H;
   auto exact = [&](double y, double z) {
     double sum = 0;
     for (int n = 1; n < 80; n += 2) {
       double sgn = ((n - 1) / 2) % 2 == 0 ? 1 : -1;
-      sum += sgn / (n * n * n) * (1 - std::cosh(n * kPi * z / (2 * b)) / std::cosh(n * kPi / 2)) *
-             std::cos(n * kPi * y / (2 * b));
+      sum += sgn / (n * n * n) * (1 - std::cosh(n * std::numbers::pi * z / (2 * b)) / std::cosh(n * std::numbers::pi / 2)) *
+             std::cos(n * std::numbers::pi * y / (2 * b));
     }
-    return 16 * b * b * g / (nu * kPi * kPi * kPi) * sum;
+    return 16 * b * b * g / (nu * std::numbers::pi * std::numbers::pi * std::numbers::pi) * sum;
   };
   const double umax = exact(0, 0);
   double err = 0;

@@ -10,8 +10,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
+#include "common/correlations.h"
 #include "model/frame.h"
 #include "lbm/lbm_effect.h"
 #include "scene/scene.h"
@@ -20,20 +22,11 @@
 using namespace bedlab;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846, kD = 0.9e-3, kRho = 1.14, kMu = 1.8e-5;
+constexpr double kD = 0.9e-3, kRho = 1.14, kMu = 1.8e-5;
 
-double ergun_dpdl(double eps, double U) {  // Ergun (1952), Pa/m
-  const double phi = 1 - eps;
-  return 150 * kMu * phi * phi * U / (eps * eps * eps * kD * kD) + 1.75 * phi * kRho * U * U / (eps * eps * eps * kD);
-}
-// Beetstra, van der Hoef & Kuipers (2007) eq. 11, uniform-bed gradient n F_d / eps (Pa/m).
-double beetstra_dpdl(double eps, double U) {
-  const double phi = 1 - eps, re = kRho * U * kD / kMu, vp = kPi * kD * kD * kD / 6;
-  const double F = 10 * phi / (eps * eps) + eps * eps * (1 + 1.5 * std::sqrt(phi)) +
-                   0.413 * re / (24 * eps * eps) * (1 / eps + 3 * phi * eps + 8.4 * std::pow(re, -0.343)) /
-                       (1 + std::pow(10, 3 * phi) * std::pow(re, -(1 + 4 * phi) / 2));
-  return phi / vp * 3 * kPi * kMu * kD * U * F / eps;
-}
+double ergun_dpdl(double eps, double U) { return ergun_pressure_gradient_Pa_per_m(U, eps, kD, kMu, kRho); }
+// Beetstra's uniform-bed gradient n F_d / eps (Pa/m).
+double beetstra_dpdl(double eps, double U) { return beetstra_pressure_gradient_Pa_per_m(U, eps, kD, kMu, kRho); }
 struct BedPoint {
   double U, force_per_area, ergun, beetstra;
   double fluid_dp;  // gas pressure one FCC cell below the bed minus 1.5 cells above it (Pa)
@@ -149,7 +142,7 @@ TEST(LbmPackedBed, DensitySwingIsBedWeightOverLatticePressureScale) {
   eff->add_forces(w);
   const double dx = kD / bed.cells_per_diameter, nu = kMu / kRho;
   const double dt = (w.diagnostics.at("lbm_tau") - 0.5) * dx * dx / (3 * nu);
-  const double W = 96 * (1000 - kRho) * kPi * kD * kD * kD / 6 * 9.81, A = 4 * bed.a_m * bed.a_m;
+  const double W = 96 * (1000 - kRho) * std::numbers::pi * kD * kD * kD / 6 * 9.81, A = 4 * bed.a_m * bed.a_m;
   const double expected = W / A / (kRho * dx * dx / (3 * dt * dt));
   std::printf("lbm_density_swing %.4f (expected %.4f)\n", w.diagnostics.at("lbm_density_swing"), expected);
   EXPECT_NEAR(w.diagnostics.at("lbm_density_swing") / expected, 1, 1e-6);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "lbm/lattice.h"
 #include "lbm/psm.h"
@@ -13,7 +14,6 @@ using namespace bedlab::lbm;
 using bedlab::Vec3;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 struct DragResult {
   double K, momentum_balance, d_cells;
@@ -26,11 +26,11 @@ struct DragResult {
 // remap < 0: the solid fractions are re-mapped every step; >= 0: map_if_moved with that distance.
 DragResult periodic_drag(double phi, double N, double us = 0, double tau = 0.8, Collision col = Collision::BGK,
                          double remap = -1, double trt_magic = 3.0 / 16, int max_blocks = 60) {
-  const int L = int(std::lround(N * std::cbrt(kPi / (6 * phi))));
-  const double d = L * std::cbrt(6 * phi / kPi), a = 0.5 * d, nu = (tau - 0.5) / 3;
+  const int L = int(std::lround(N * std::cbrt(std::numbers::pi / (6 * phi))));
+  const double d = L * std::cbrt(6 * phi / std::numbers::pi), a = 0.5 * d, nu = (tau - 0.5) / 3;
   const double Kguess = 1 / (1 - 1.7601 * std::cbrt(phi) + phi);
   const double Utarget = 2e-3 / N * 8;  // keeps the particle Reynolds number ~ 0.1
-  const double g = 6 * kPi * nu * a * Kguess * Utarget / (double(L) * L * L);
+  const double g = 6 * std::numbers::pi * nu * a * Kguess * Utarget / (double(L) * L * L);
   LatticeSpec s;
   s.nx = s.ny = s.nz = L;
   s.collision = col;
@@ -74,7 +74,7 @@ DragResult periodic_drag(double phi, double N, double us = 0, double tau = 0.8, 
         usum += 25 * u / (double(L) * L * L);
       }
     }
-    K = (fsum / period) / (6 * kPi * nu * a * (usum / period));
+    K = (fsum / period) / (6 * std::numbers::pi * nu * a * (usum / period));
     bal = std::abs(bsum / period) / (g * L * L * L);
     if (block > 3 && std::abs(K - Kold) < 2e-5 * K) break;
     Kold = K;
@@ -99,7 +99,7 @@ TEST(LbmPsm, SolidFractionVolumeMatchesSphere) {
     SolidMapper mapper;
     SolidNodes nodes;
     mapper.map(s, {{{8.3, 7.9, 8.17}, {}, {}, 4.0}}, o, nodes);
-    double v = nodes.volume(0), exact = 4.0 / 3 * kPi * 64;
+    double v = nodes.volume(0), exact = 4.0 / 3 * std::numbers::pi * 64;
     std::printf("solid fraction %s: volume %.3f vs %.3f (%.2e)\n", m == FractionMethod::ClosedForm ? "closed_form" : "sampling",
                 v, exact, v / exact - 1);
     EXPECT_NEAR(v / exact, 1, m == FractionMethod::ClosedForm ? 0.01 : 0.005);
@@ -182,7 +182,7 @@ TEST(LbmPsm, DenseArrayDragAtBedTauApproachesZickHomsyAndTrtLambdaSetsTheError) 
   struct Variant { const char* name; Collision c; double magic; double err[2]; };
   Variant v[] = {{"BGK", Collision::BGK, 3.0 / 16, {}}, {"TRT 0.01", Collision::TRT, 0.01, {}},
                  {"TRT 3/16", Collision::TRT, 3.0 / 16, {}}};
-  const double sizes[2] = {9 * std::cbrt(6 * phi / kPi), 13 * std::cbrt(6 * phi / kPi)};
+  const double sizes[2] = {9 * std::cbrt(6 * phi / std::numbers::pi), 13 * std::cbrt(6 * phi / std::numbers::pi)};
   for (auto& x : v)
     for (int k = 0; k < 2; ++k) {
       DragResult r = periodic_drag(phi, sizes[k], 0, tau, x.c, -1, x.magic, 600);

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "common/correlations.h"
 #include "model/frame.h"
 #include "lbm/lbm_effect.h"
 #include "scene/scene.h"
@@ -63,8 +64,7 @@ TEST(LbmPsmWall, DISABLED_FrozenFccBedOptions) {
   const char* me = std::getenv("PSM_BED_MIN_STEPS");  // no convergence test before this many steps (1000)
   const double dp = test::run_to_steady_pressure_drop(*eff, w, P, max_steps, &s, me ? std::atoll(me) : 1000);
   const double phi = 1 - eps, H = cy * a;
-  const double ergun = (150 * kMu * phi * phi * U / (eps * eps * eps * kD * kD) +
-                        1.75 * phi * kRho * U * U / (eps * eps * eps * kD)) * H;
+  const double ergun = ergun_pressure_gradient_Pa_per_m(U, eps, kD, kMu, kRho) * H;
   std::printf("| %.2f | %s | %s | %.4f | %.3f | %.3f | %.3f | %lld |\n", N, term.c_str(), frac.c_str(), w.diagnostics.at("lbm_tau"), dp,
               ergun, dp / ergun, s + 1);
 }

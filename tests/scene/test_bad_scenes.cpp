@@ -1,5 +1,6 @@
 // Bad scenes are refused with a message that names the field and the allowed range.
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "scene/scene.h"
 
@@ -120,11 +121,11 @@ INSTANTIATE_TEST_SUITE_P(Scenes, BadScene, ::testing::ValuesIn(kCases), [](const
 TEST(Scene, ValidSceneParsesWithDefaults) {
   bedlab::Scene s = bedlab::parse_scene(valid_scene());
   EXPECT_EQ(s.particles.count, 100);
-  EXPECT_EQ(s.gas.model, "none");
+  EXPECT_EQ(s.gas.model, bedlab::GasModel::None);
   EXPECT_EQ(s.particles.sizes.kind, "paper");
   // Default dt = collision time / 20 (t_c = pi / sqrt(kn / m_ij) of the smallest pair).
-  double m = 1000 * 3.14159265358979 * std::pow(0.9e-3 * 0.95, 3) / 6;
-  double tc = 3.14159265358979 / std::sqrt(1000 / (m / 2));
+  double m = 1000 * std::numbers::pi * std::pow(0.9e-3 * 0.95, 3) / 6;
+  double tc = std::numbers::pi / std::sqrt(1000 / (m / 2));
   EXPECT_NEAR(bedlab::time_step_s(s), tc / 20, 1e-12);
 }
 

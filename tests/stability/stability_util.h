@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -16,13 +17,12 @@
 
 namespace bedlab::stability {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kD = 1e-3;      // m, default diameter
 constexpr double kRho = 1000;    // kg/m^3
 constexpr double kKn = 1000;     // N/m
 constexpr double kG = 9.81;      // m/s^2
 
-inline double sphere_mass(double d = kD, double rho = kRho) { return rho * kPi * d * d * d / 6; }
+inline double sphere_mass(double d = kD, double rho = kRho) { return rho * std::numbers::pi * d * d * d / 6; }
 
 // A DEM scene: mono spheres, kn = 1000 N/m, kt = kn / 2, all faces walls unless changed.
 inline Json dem_scene(const Vec3& box, int n, double e = 0.9, double mu = 0.0, bool gravity = true,

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "stability_util.h"
 
@@ -103,7 +104,7 @@ TEST(StabilityDem, StrongDampingAtLargeExplicitDtIsRefused) {
   const InputError err = expect_input_error([&] { Simulation sim(s, place({{0.004, 0.005, 0.005}, {0.006, 0.005, 0.005}})); });
   EXPECT_EQ(err.field(), "run.dt_s");
   const double t_c = collision_time_s(s.particles), limit = 1.0 / normal_damping_rate_per_s(s.particles);
-  EXPECT_NEAR(limit / t_c, 1.0 / (2 * 1.945 * kPi), 0.01 / (2 * 1.945 * kPi));
+  EXPECT_NEAR(limit / t_c, 1.0 / (2 * 1.945 * std::numbers::pi), 0.01 / (2 * 1.945 * std::numbers::pi));
   EXPECT_NE(std::string(err.what()).find("stable limit"), std::string::npos) << err.what();
   // The default dt for the same material is accepted (t_c / 306).
   j["run"].erase("dt_fraction_of_collision_time");

@@ -1,4 +1,4 @@
-// Quality presets (app/cli/study_presets.h), applied as the GUI does: one set_parameter command
+// Quality presets (core/scene/quality_presets.h), applied as the GUI does: one set_parameter command
 // on the live stepper. Checks: the gas is rebuilt at the preset's resolution (lattice nodes per
 // axis = box / (d / N), CFD cells = floor(box / (cell size d)), both analytic) and the packing
 // carries over unchanged (positions bitwise equal, the step count kept).
@@ -8,7 +8,7 @@
 
 #include "runner/simulation_stepper.h"
 #include "scene/scene.h"
-#include "study_presets.h"
+#include "scene/quality_presets.h"
 
 using namespace bedlab;
 
@@ -28,7 +28,7 @@ Json small_gas_scene(const std::string& model) {
   return j;
 }
 
-void check_preset(const std::string& model, const cli::study::QualityPreset& p) {
+void check_preset(const std::string& model, const QualityPreset& p) {
   SCOPED_TRACE(model + " / " + p.name);
   Scene sc = parse_scene(small_gas_scene(model));
   runner::SimulationStepper st(sc);
@@ -36,7 +36,7 @@ void check_preset(const std::string& model, const cli::study::QualityPreset& p) 
   const Particles before = st.simulation().particles();
   const long long steps = st.step_count();
   Scene applied = sc;
-  ASSERT_TRUE(cli::study::apply_preset(applied, p));
+  ASSERT_TRUE(apply_preset(applied, p));
   const bool lbm = model == "lbm";
   st.set_parameter(lbm ? "gas.lbm" : "gas.cfd", (lbm ? applied.gas.lbm : applied.gas.cfd).dump());
   const Particles& after = st.simulation().particles();
@@ -68,24 +68,24 @@ void check_preset(const std::string& model, const cli::study::QualityPreset& p) 
 }  // namespace
 
 TEST(QualityPresets, RebuildTheGasOnTheCurrentPacking) {
-  ASSERT_EQ(cli::study::quality_presets().size(), 3u);
-  for (const auto& p : cli::study::quality_presets()) {
+  ASSERT_EQ(quality_presets().size(), 3u);
+  for (const auto& p : quality_presets()) {
     check_preset("lbm", p);
     check_preset("cfd", p);
   }
 }
 
 TEST(QualityPresets, ResolutionRisesFromDraftToAccurate) {
-  const auto* d = cli::study::find_preset("draft");
-  const auto* s = cli::study::find_preset("standard");
-  const auto* a = cli::study::find_preset("accurate");
+  const auto* d = find_preset("draft");
+  const auto* s = find_preset("standard");
+  const auto* a = find_preset("accurate");
   ASSERT_TRUE(d && s && a);
   EXPECT_LT(d->lbm_cells_per_diameter, s->lbm_cells_per_diameter);
   EXPECT_LT(s->lbm_cells_per_diameter, a->lbm_cells_per_diameter);
   EXPECT_GT(d->cfd_cell_size_diameters, s->cfd_cell_size_diameters);
   EXPECT_GT(s->cfd_cell_size_diameters, a->cfd_cell_size_diameters);
-  EXPECT_EQ(cli::study::find_preset("ultra"), nullptr);
+  EXPECT_EQ(find_preset("ultra"), nullptr);
   Scene dem = parse_scene({{"version", 1}, {"domain", {{"size_m", {0.01, 0.01, 0.01}}}},
                            {"particles", {{"count", 1}, {"diameter_m", 1e-3}}}, {"run", {{"duration_s", 0.1}}}});
-  EXPECT_FALSE(cli::study::apply_preset(dem, *d));  // no gas model: nothing to change
+  EXPECT_FALSE(apply_preset(dem, *d));  // no gas model: nothing to change
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <numbers>
 
 #include "model/frame.h"
 
@@ -34,7 +35,7 @@ inline Frame synthetic_frame(std::size_t n = 6144, double t = 0.25, double u_inl
     const double z = (iz + 0.5) * 1.0e-3 + 0.5e-3 * (hash01(i, 4) - 0.5);
     f.pos[3 * i] = float(x); f.pos[3 * i + 1] = float(y); f.pos[3 * i + 2] = float(z);
     // A rising column in the middle, sinking at the walls.
-    const double s = std::sin(3.14159265 * x / f.box.x);
+    const double s = std::sin(std::numbers::pi * x / f.box.x);
     f.vel[3 * i] = float(0.02 * std::sin(6.283 * y / 0.04));
     f.vel[3 * i + 1] = float(0.15 * (s * s - 0.5) * std::exp(-y / 0.05));
     f.vel[3 * i + 2] = 0.f;

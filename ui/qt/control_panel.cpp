@@ -11,7 +11,7 @@
 #include <QSlider>
 #include <QVBoxLayout>
 
-#include "../../app/cli/study_presets.h"
+#include "scene/quality_presets.h"
 
 namespace bedlab::gui {
 namespace {
@@ -54,7 +54,7 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
   preset_ = new QComboBox(live_box_);
   preset_->setObjectName("qualityPreset");
   preset_->addItem("scene's own", QString());
-  for (const auto& q : cli::study::quality_presets()) preset_->addItem(q.name, QString(q.name));
+  for (const auto& q : quality_presets()) preset_->addItem(q.name, QString(q.name));
   preset_->setToolTip("Quality preset of the gas model (settings from docs/accuracy-cost.md): restarts the gas on the "
                       "current packing");
   quality->addWidget(preset_, 1);

@@ -1,6 +1,6 @@
 // The GUI's control panel: scene preset, live U slider, play/pause/step/reset, speed readout,
 // colour-by, slice field and position, camera presets, replay scrubber, PNG export, and the gas
-// model's quality preset (draft / standard / accurate, app/cli/study_presets.h).
+// model's quality preset (draft / standard / accurate, core/scene/quality_presets.h).
 // Emits signals only; MainWindow connects them to the runner and the views.
 #pragma once
 #include <QWidget>

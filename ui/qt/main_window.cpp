@@ -18,7 +18,7 @@
 
 #include <vtkGenericOpenGLRenderWindow.h>
 
-#include "../../app/cli/study_presets.h"
+#include "scene/quality_presets.h"
 #include "qt/control_panel.h"
 #include "qt/replay_source.h"
 #include "qt/vtk_view_widget.h"
@@ -163,11 +163,11 @@ void MainWindow::start_live(runner::StepperFactory factory, const QString& title
 }
 
 std::uint64_t MainWindow::apply_quality_preset(const QString& name) {
-  const auto* p = cli::study::find_preset(name.toStdString());
+  const auto* p = find_preset(name.toStdString());
   if (!runner_ || !live_scene_ || !p) return 0;
   Scene s = *live_scene_;
-  if (!cli::study::apply_preset(s, *p)) return 0;
-  const bool lbm = s.gas.model == "lbm";
+  if (!apply_preset(s, *p)) return 0;
+  const bool lbm = s.gas.model == GasModel::Lbm;
   const std::uint64_t seq = runner_->set_parameter(lbm ? "gas.lbm" : "gas.cfd", (lbm ? s.gas.lbm : s.gas.cfd).dump());
   preset_ = name;
   return seq;
@@ -176,14 +176,12 @@ std::uint64_t MainWindow::apply_quality_preset(const QString& name) {
 void MainWindow::load_scene(const QString& path, const std::vector<std::string>& overrides) {
   try {
     Scene s = load_scene_file(path.toStdString(), overrides);
-    double u_max = 1.0;  // slider range: twice the largest scheduled U, at least 1 m/s
-    u_max = std::max(u_max, 2.0 * s.gas.inlet.velocity_m_per_s);
-    u_max = std::max(u_max, 2.0 * s.gas.inlet.sweep_max_m_per_s * (s.gas.inlet.kind == "sweep"));
-    for (double v : s.gas.inlet.velocities_m_per_s) u_max = std::max(u_max, 2.0 * v);
+    // Slider range: twice the largest scheduled U, at least 1 m/s, at most the live-U bound.
+    const double u_max = std::max(1.0, 2.0 * s.gas.inlet.max_velocity_m_per_s());
     const QString name = QString::fromStdString(s.name.empty() ? QFileInfo(path).baseName().toStdString() : s.name);
     auto keep = std::make_unique<Scene>(s);
-    start_live(runner::simulation_factory(std::move(s)), name, std::min(u_max, 20.0));
-    const bool gas = keep->gas.model != "none";
+    start_live(runner::simulation_factory(std::move(s)), name, std::min(u_max, kMaxInletVelocity_m_per_s));
+    const bool gas = keep->gas.model != GasModel::None;
     live_scene_ = std::move(keep);
     panel_->set_presets_enabled(gas);
   } catch (const std::exception& e) {
@@ -316,7 +314,7 @@ void MainWindow::refresh_status() {
                             .arg(st.sim_speed, 0, 'g', 3)
                             .arg(st.step_cost_ms, 0, 'f', 2)
                             .arg(st.dt_s, 0, 'g', 3)
-                            .arg(live_scene_ && live_scene_->gas.model != "none"
+                            .arg(live_scene_ && live_scene_->gas.model != GasModel::None
                                      ? "\ngas quality: " + (preset_.isEmpty() ? QString("scene's own") : preset_)
                                      : QString()));
   } else if (replay_ && shown_) {

@@ -38,7 +38,7 @@ class MainWindow : public QMainWindow {
 
   void set_playing(bool play);
   void set_inlet_velocity(double u);  // as if the slider moved
-  // Quality preset of the gas model ("draft", "standard", "accurate"; app/cli/study_presets.h):
+  // Quality preset of the gas model ("draft", "standard", "accurate"; core/scene/quality_presets.h):
   // posts one set_parameter command that rebuilds the gas model with the preset's settings on
   // the current packing (particle state, time and step carry over). Returns the command's
   // sequence number, 0 if there is no live scene with a gas model or the name is unknown.

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "common/ergun.h"
+#include "common/correlations.h"
 
 namespace bedlab::views {
 

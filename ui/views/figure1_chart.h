@@ -1,5 +1,5 @@
 // The seed's Figure 1 as chart series: the swept pressure drop dP(U), rising and falling
-// branches as markers, and the Ergun equation dP = H * Ergun(U, eps) (common/ergun.h) as one
+// branches as markers, and the Ergun equation dP = H * Ergun(U, eps) (common/correlations.h) as one
 // curve per bed state (initial, re-packed). Used by `bedlab-cli run --png-every` and by the
 // bedlab-cfd-figure1 tool for runs made without PNGs.
 #pragma once

@@ -9,7 +9,7 @@
 #include "common/vec3.h"
 #include "model/particles.h"
 
-namespace bedlab::dem {
+namespace bedlab {
 
 struct BedMetrics {
   double bed_height_m = 0;
@@ -20,4 +20,4 @@ struct BedMetrics {
 
 BedMetrics bed_metrics(const Particles& p, const Vec3& box);
 
-}  // namespace bedlab::dem
+}  // namespace bedlab

@@ -1,13 +1,13 @@
-#include "dem/bed_metrics.h"
+#include "metrics/bed_metrics.h"
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
-namespace bedlab::dem {
+namespace bedlab {
 
 BedMetrics bed_metrics(const Particles& p, const Vec3& box) {
-  constexpr double kPi = 3.14159265358979323846;
   BedMetrics m;
   const std::size_t n = p.n_local;
   if (n == 0) return m;
@@ -16,7 +16,7 @@ BedMetrics bed_metrics(const Particles& p, const Vec3& box) {
   for (std::size_t i = 0; i < n; ++i) {
     const double d = 2 * p.radius[i];
     dsum += d;
-    m.particle_volume_m3 += kPi * d * d * d / 6.0;
+    m.particle_volume_m3 += std::numbers::pi * d * d * d / 6.0;
     m.top_centre_m = std::max(m.top_centre_m, p.pos[i].y);
   }
   const double col = 2 * dsum / n;
@@ -38,4 +38,4 @@ BedMetrics bed_metrics(const Particles& p, const Vec3& box) {
   return m;
 }
 
-}  // namespace bedlab::dem
+}  // namespace bedlab

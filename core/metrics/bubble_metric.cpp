@@ -1,13 +1,13 @@
-#include "engine/bubble_metric.h"
+#include "metrics/bubble_metric.h"
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace bedlab {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kSub = 8;  // sub-columns per particle diameter and axis
 }  // namespace
 
@@ -36,7 +36,7 @@ BubbleMetric bubble_metric(const Particles& p, const Vec3& box, double d, double
         parts.emplace_back(iy * nx + ix, v);
         sum += v;
       }
-    const double scale = 4.0 / 3.0 * kPi * r * r * r / sum;
+    const double scale = 4.0 / 3.0 * std::numbers::pi * r * r * r / sum;
     for (const auto& [c, v] : parts) solid[c] += v * scale;
   }
   const double window_volume = 4 * cx * cy * box.z;

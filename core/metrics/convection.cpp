@@ -1,12 +1,12 @@
 // Time-averaged particle vertical velocity across the bed thickness (definition in convection.h).
-#include "lbm/convection.h"
+#include "metrics/convection.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace bedlab::lbm {
+namespace bedlab {
 
 ConvectionProfile::ConvectionProfile(double thickness_m, int bins, double y_lo_m, double y_hi_m)
     : L_(thickness_m), ylo_(y_lo_m), yhi_(y_hi_m), sum_(std::max(1, bins), 0.0), count_(std::max(1, bins), 0) {
@@ -41,4 +41,4 @@ double ConvectionProfile::walls_vy() const {
 
 double ConvectionProfile::convection_index() const { return centre_vy() - walls_vy(); }
 
-}  // namespace bedlab::lbm
+}  // namespace bedlab

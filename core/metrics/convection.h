@@ -13,7 +13,7 @@
 
 #include "model/particles.h"
 
-namespace bedlab::lbm {
+namespace bedlab {
 
 class ConvectionProfile {
  public:
@@ -34,4 +34,4 @@ class ConvectionProfile {
   long long samples_ = 0;
 };
 
-}  // namespace bedlab::lbm
+}  // namespace bedlab

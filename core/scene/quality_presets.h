@@ -1,6 +1,6 @@
 // Quality presets (draft / standard / accurate) of the gas models, chosen from the accuracy study
 // (docs/accuracy-cost.md, "GUI quality presets"). Header-only and free of Qt so that both the GUI
-// (ui/qt/control_panel) and `bedlab-cli study accuracy` (which documents them) use one table.
+// (ui/qt/control_panel, main_window) and `bedlab-cli study accuracy` (which documents them) use one table.
 // A preset only touches the gas model's settings (scene.gas.lbm / scene.gas.cfd); the DEM and the
 // packing are left alone, so applying one restarts the gas on the current packing.
 #pragma once
@@ -10,7 +10,7 @@
 
 #include "scene/scene.h"
 
-namespace bedlab::cli::study {
+namespace bedlab {
 
 struct QualityPreset {
   const char* name;
@@ -50,13 +50,13 @@ inline const QualityPreset* find_preset(const std::string& name) {
 // Set the preset's gas settings on the scene (other gas keys are kept). Returns false for a scene
 // without a gas model (nothing to change).
 inline bool apply_preset(Scene& s, const QualityPreset& p) {
-  if (s.gas.model == "lbm") {
+  if (s.gas.model == GasModel::Lbm) {
     s.gas.lbm["cells_per_diameter"] = p.lbm_cells_per_diameter;
     s.gas.lbm["precision"] = p.lbm_precision;
     s.gas.lbm["collision"] = p.lbm_collision;
     return true;
   }
-  if (s.gas.model == "cfd") {
+  if (s.gas.model == GasModel::Cfd) {
     s.gas.cfd.erase("cells");  // explicit cell counts would override the cell size
     s.gas.cfd["cell_size_diameters"] = p.cfd_cell_size_diameters;
     s.gas.cfd["void_fraction_mapping"] = p.cfd_mapping;
@@ -67,7 +67,7 @@ inline bool apply_preset(Scene& s, const QualityPreset& p) {
 
 inline std::string presets_markdown() {
   std::string s =
-      "Control panel of the GUI (`ui/qt/control_panel.cpp`, table in `app/cli/study_presets.h`). Choosing a preset "
+      "Control panel of the GUI (`ui/qt/control_panel.cpp`, table in `core/scene/quality_presets.h`). Choosing a preset "
       "rebuilds the gas model with these settings on the current packing (particles keep their state).\n\n"
       "| preset | LBM cells/d | LBM precision | LBM collision | CFD cell size | CFD mapping | chosen from |\n"
       "|---|---|---|---|---|---|---|\n";
@@ -80,4 +80,4 @@ inline std::string presets_markdown() {
   return s;
 }
 
-}  // namespace bedlab::cli::study
+}  // namespace bedlab
