@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Installs bedlab's build and runtime dependencies from Debian bookworm (idempotent, as root).
 # --no-install-recommends matters: with recommends some packages remove libvtk9-dev.
+# ffmpeg encodes the movies (bedlab-cli movie, run --movie, the GUI's replay export); without
+# recommends it installs only the program and its codec libraries.
 set -euo pipefail
 PKGS=(
   build-essential cmake pkg-config
   libvtk9-dev qt6-base-dev libqt6opengl6-dev libeigen3-dev libhdf5-dev libosmesa6-dev
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool imagemagick fonts-dejavu-core hdf5-tools
+  ffmpeg
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -26,6 +26,7 @@ target_include_directories(bedlab_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(bedlab_views PRIVATE -Wall -Wextra)
 target_compile_definitions(bedlab_views PRIVATE BEDLAB_FONT_FILE="${BEDLAB_FONT_FILE}")
 target_link_libraries(bedlab_views PUBLIC bedlab_base ${bedlab_vtk_modules})
+target_link_libraries(bedlab_views PUBLIC bedlab_io)  # run_track.cpp reads saved runs
 vtk_module_autoinit(TARGETS bedlab_views MODULES ${bedlab_vtk_modules})
 
 # --- headless: OSMesa, no X at all ---------------------------------------------------------

@@ -16,10 +16,11 @@ namespace bedlab::cli {
 namespace {
 const char* kRunHelp =
     "usage: bedlab-cli run SCENE [--set path.to.key=value ...] [--out DIR] [--threads N]\n"
-    "                  [--png-every DT] [--png-size WxH] [--quiet]\n"
+    "                  [--png-every DT] [--png-size WxH] [--movie] [--fps F] [--quiet]\n"
     "Writes into DIR (default out/<scene name>): snapshots.h5 (+ .xmf for ParaView),\n"
     "timeseries.csv, png/*.png (with --png-every or output.png_every_s), checkpoint.h5, summary.json.\n"
-    "--set overrides any scene field, e.g. --set gas.inlet.velocity_m_per_s=0.25\n";
+    "--set overrides any scene field, e.g. --set gas.inlet.velocity_m_per_s=0.25\n"
+    "--movie: afterwards render every snapshot into DIR/movie.mp4 (bedlab-cli movie DIR [--fps F]).\n";
 const char* kResumeHelp =
     "usage: bedlab-cli resume DIR [--threads N] [--png-every DT] [--png-size WxH] [--quiet]\n"
     "Continues the run whose outputs are in DIR from DIR/checkpoint.h5 to the scene's end.\n"
@@ -31,7 +32,7 @@ void set_threads(int threads) {
 }  // namespace
 
 int cmd_run(const ArgList& argv) {
-  Args a(argv, {"--set", "--out", "--threads", "--png-every", "--png-size"}, {"--help", "--quiet"});
+  Args a(argv, {"--set", "--out", "--threads", "--png-every", "--png-size", "--fps"}, {"--help", "--quiet", "--movie"});
   if (a.has("--help")) { std::fputs(kRunHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1) throw InputError("run", std::string("expects one SCENE file\n") + kRunHelp);
   Scene scene = load_scene_file(a.positional()[0], a.values("--set"));
@@ -41,8 +42,14 @@ int cmd_run(const ArgList& argv) {
   o.png = parse_png_size(a.value("--png-size"));
   o.quiet = a.has("--quiet");
   o.out = a.value("--out").value_or((std::filesystem::path("out") / scene.name).string());
+  ArgList movie = {o.out};
+  for (const char* f : {"--fps", "--png-size"})
+    if (auto v = a.value(f)) movie.insert(movie.end(), {f, *v});
+  if (o.quiet) movie.push_back("--quiet");
+  if (a.has("--fps") && !a.has("--movie")) throw InputError("--fps", "only with --movie");
   Simulation sim(scene);
-  return drive(sim, o);
+  const int rc = drive(sim, o);
+  return rc == kExitOk && a.has("--movie") ? cmd_movie(movie) : rc;
 }
 
 int cmd_resume(const ArgList& argv) {

@@ -11,6 +11,7 @@ int cmd_resume(const ArgList& args);
 int cmd_scene(const ArgList& args);
 int cmd_bench(const ArgList& args);
 int cmd_render(const ArgList& args);
+int cmd_movie(const ArgList& args);  // movie RUN_DIR (app/cli/cmd_movie.cpp)
 int cmd_study(const ArgList& args);  // study accuracy (app/cli/cmd_study.cpp)
 
 }  // namespace bedlab::cli

@@ -1,4 +1,4 @@
-// bedlab-cli: headless front end. Subcommands: run, scene check|explain, bench dem, render.
+// bedlab-cli: headless front end. Subcommands: run, scene check|explain, bench dem, render, movie.
 // Exit status: 0 success, 2 bad input (message on stderr names the field), 3 numerical failure.
 #include <cstdio>
 #include <cstring>
@@ -18,12 +18,18 @@ const char* kUsage =
     "  scene explain SCENE    list the effects built for the scene, why, and their cost per step\n"
     "  bench dem [--threads N] [--steps N]   DEM particle-steps/s on the Table 1 bed\n"
     "  render FILE.h5 [--time T] [--out PNG] render a saved snapshot headless\n"
+    "  render --compare RUN_A RUN_B [--time T] two runs side by side, one clock\n"
+    "  movie RUN_DIR [--fps F] [--out FILE.mp4] render every snapshot and encode an MP4 (ffmpeg)\n"
     "  study accuracy [--quick] [--out DIR]  error vs wall time of every accuracy knob\n"
-    "Each command takes --help.\n";
+    "Each command takes --help; --version prints the version.\n";
 }
 
 int main(int argc, char** argv) {
   using namespace bedlab;
+  if (argc >= 2 && (!std::strcmp(argv[1], "--version") || !std::strcmp(argv[1], "-v"))) {
+    std::printf("bedlab-cli %s\n", BEDLAB_VERSION);
+    return kExitOk;
+  }
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? kExitBadInput : kExitOk;
@@ -36,6 +42,7 @@ int main(int argc, char** argv) {
     if (cmd == "scene") return cli::cmd_scene(rest);
     if (cmd == "bench") return cli::cmd_bench(rest);
     if (cmd == "render") return cli::cmd_render(rest);
+    if (cmd == "movie") return cli::cmd_movie(rest);
     if (cmd == "study") return cli::cmd_study(rest);
     std::fprintf(stderr, "bedlab-cli: unknown command \"%s\"\n%s", cmd.c_str(), kUsage);
     return kExitBadInput;

@@ -29,7 +29,8 @@ GuiOptions parse_gui_options(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription("bedlab: fluidised-bed simulator GUI");
   p.addHelpOption();
-  p.addOption({"scene", "Scene file or name in resources/scenes (default demo-settle).", "S"});
+  p.addVersionOption();
+  p.addOption({"scene", "Scene file or name in resources/scenes (default demo-bubbling, opened paused).", "S"});
   p.addOption({"set", "Scene override a.b.c=value (repeatable).", "A=V"});
   p.addOption({"particles", "Override particles.count.", "N"});
   p.addOption({"open", "Replay a saved HDF5 run.", "FILE.h5"});
@@ -40,11 +41,15 @@ GuiOptions parse_gui_options(const QStringList& args) {
   p.addOption({"measure-fps", "Play for SECONDS, print view fps and slider-to-frame latency, quit.", "SECONDS"});
   p.addOption({"measure-paused", "With --measure-fps: keep the solver paused (drawing cost alone)."});
   p.addOption({"self-test", "Play, move the U slider, check the solver's U and the picture, quit (exit 0 = pass)."});
-  p.addOption({"size", "Window size WxH (default 1280x800).", "WxH"});
+  p.addOption({"size", "Window size WxH (default 1280x800; 1600x1000 with --compare).", "WxH"});
+  p.addOption({"compare", "Show two saved runs side by side, one clock: bedlab --compare RUN_A RUN_B "
+                          "(run directories or their snapshots.h5)."});
+  p.addOption({"export-movie", "With --open or --compare: render every snapshot into FILE.mp4 (ffmpeg) and quit.", "FILE"});
+  p.addPositionalArgument("runs", "With --compare: the two runs RUN_A RUN_B.", "[RUN_A RUN_B]");
   p.process(args);
 
   GuiOptions o;
-  QString scene = p.isSet("scene") ? p.value("scene") : "demo-settle";
+  QString scene = p.isSet("scene") ? p.value("scene") : kDefaultScene;
   if (!QFileInfo::exists(scene)) scene = QString(BEDLAB_SCENES_DIR) + "/" + scene + (scene.endsWith(".json") ? "" : ".json");
   if (!QFileInfo::exists(scene)) throw InputError("--scene", "no scene file " + scene.toStdString());
   o.scene = QFileInfo(scene).absoluteFilePath();
@@ -52,6 +57,21 @@ GuiOptions parse_gui_options(const QStringList& args) {
   if (p.isSet("particles"))
     o.overrides.push_back("particles.count=" + std::to_string(long(number(p.value("particles"), "--particles", 1, 1e7))));
   o.replay = p.value("open");
+  if (p.isSet("compare")) {
+    o.compare = p.positionalArguments();
+    if (o.compare.size() != 2)
+      throw InputError("--compare", "expects two runs RUN_A RUN_B (run directories or snapshots.h5), got " +
+                                        std::to_string(o.compare.size()));
+    if (!o.replay.isEmpty()) throw InputError("--compare", "cannot be combined with --open");
+    o.width = 1600;
+    o.height = 1000;
+  } else if (!p.positionalArguments().isEmpty()) {
+    throw InputError(p.positionalArguments().front().toStdString(), "unexpected argument (runs are given with --compare)");
+  }
+  o.export_movie = p.value("export-movie");
+  if (!o.export_movie.isEmpty() && o.replay.isEmpty() && o.compare.isEmpty())
+    throw InputError("--export-movie", "needs a saved run: --open RUN or --compare RUN_A RUN_B");
+  o.default_scene = !p.isSet("scene") && o.replay.isEmpty() && o.compare.isEmpty();
   o.play = p.isSet("play");
   if (p.isSet("u")) o.u = number(p.value("u"), "--u", 0, 20);
   o.screenshot = p.value("screenshot");

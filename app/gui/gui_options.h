@@ -8,13 +8,19 @@
 
 namespace bedlab::gui {
 
+// The scene a GUI started without --scene or --open shows (paused, with a hint to press Play).
+inline constexpr const char* kDefaultScene = "demo-bubbling";
+
 struct GuiOptions {
   QString scene;                    // path to a scene JSON (resolved from a name too)
   std::vector<std::string> overrides;  // --set a.b=c, --particles N
+  bool default_scene = false;       // neither --scene nor --open was given
   QString replay;                   // --open FILE.h5
+  QStringList compare;              // --compare RUN_A RUN_B (HDF5 files or run directories)
   bool play = false;
   std::optional<double> u;
   QString screenshot;
+  QString export_movie;             // --export-movie FILE.mp4 (replay / compare), then quit
   double quit_after_s = -1;
   double measure_s = -1;            // --measure-fps SECONDS
   bool self_test = false;

@@ -29,6 +29,21 @@ double percentile(std::vector<double> v, double q) {
 }
 }  // namespace
 
+void schedule_movie_export_and_quit(MainWindow& w, const QString& file) {
+  QTimer::singleShot(300, &w, [&w, file] {
+    int rc = 0;
+    try {
+      const std::size_t n = w.export_movie(file);
+      std::printf("movie: %zu frames -> %s\n", n, file.toUtf8().constData());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "movie: %s\n", e.what());
+      rc = 1;
+    }
+    std::fflush(stdout);
+    QApplication::exit(rc);
+  });
+}
+
 void schedule_screenshot_and_quit(MainWindow& w, const QString& file, double after_s) {
   QTimer::singleShot(int(after_s * 1000), &w, [&w, file] {
     int rc = 0;

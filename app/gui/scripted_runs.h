@@ -14,5 +14,8 @@ void schedule_measurement(MainWindow& w, double seconds, bool solver_paused = fa
 // Plays, moves the U slider, checks the running solver took the new U and that the window
 // picture is not blank; prints the result and quits with 0 (pass) or 1 (fail).
 void schedule_self_test(MainWindow& w, const QString& screenshot);
+// Once the window is shown: exports the replay / comparison as a movie, prints
+// "movie: N frames -> FILE" and quits (exit 0; 1 with the encoder's error).
+void schedule_movie_export_and_quit(MainWindow& w, const QString& file);
 
 }  // namespace bedlab::gui

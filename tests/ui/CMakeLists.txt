@@ -9,6 +9,21 @@ target_link_libraries(test_headless PRIVATE bedlab_headless GTest::gtest)
 target_compile_definitions(test_headless PRIVATE BEDLAB_UI_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 gtest_discover_tests(test_headless PROPERTIES LABELS "ui" ENVIRONMENT "DISPLAY=")
 
+# Movies: bedlab-cli movie on a synthetic run, decoded back with ffprobe/ffmpeg.
+find_program(FFMPEG ffmpeg)
+if(TARGET bedlab-cli AND FFMPEG)
+  add_executable(test_movie test_movie.cpp)
+  target_link_libraries(test_movie PRIVATE bedlab_views bedlab_io GTest::gtest_main)
+  target_compile_definitions(test_movie PRIVATE BEDLAB_CLI="$<TARGET_FILE:bedlab-cli>")
+  add_test(NAME movie.cli_decodes COMMAND test_movie --gtest_filter=Movie.Cli*)
+  set_tests_properties(movie.cli_decodes PROPERTIES LABELS "ui;movie" TIMEOUT 300)
+endif()
+
+if(TARGET bedlab-cli)
+  add_test(NAME cli.version COMMAND $<TARGET_FILE:bedlab-cli> --version)
+  set_tests_properties(cli.version PROPERTIES LABELS "ui" PASS_REGULAR_EXPRESSION "bedlab-cli ${PROJECT_VERSION}")
+endif()
+
 # Dev tool: synthetic-frame PNGs of every layout (screenshots/ and eyeballing).
 add_executable(ui_render_probe render_probe.cpp)
 target_link_libraries(ui_render_probe PRIVATE bedlab_headless)
@@ -24,6 +39,15 @@ if(TARGET bedlab_qt AND XVFB_RUN)
     BEDLAB_UI_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/../../resources/scenes")
   set(xvfb ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
   add_test(NAME gui.driven_under_xvfb COMMAND ${xvfb} $<TARGET_FILE:test_gui>)
+  # --help / --version print without any display (no Qt platform plugin is loaded).
+  if(TARGET bedlab)
+    add_test(NAME gui.help_without_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
+             $<TARGET_FILE:bedlab> --help)
+    set_tests_properties(gui.help_without_display PROPERTIES LABELS "ui" PASS_REGULAR_EXPRESSION "--compare")
+    add_test(NAME gui.version_without_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
+             $<TARGET_FILE:bedlab> --version)
+    set_tests_properties(gui.version_without_display PROPERTIES LABELS "ui" PASS_REGULAR_EXPRESSION "bedlab ${PROJECT_VERSION}")
+  endif()
   set_tests_properties(gui.driven_under_xvfb PROPERTIES LABELS "ui;gui" TIMEOUT 300)
   if(TARGET bedlab)
     add_test(NAME gui.self_test COMMAND ${xvfb} $<TARGET_FILE:bedlab> --scene demo-settle
@@ -43,6 +67,22 @@ if(TARGET bedlab_qt AND XVFB_RUN)
              --open ${CMAKE_CURRENT_BINARY_DIR}/replay_run/snapshots.h5
              --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_replay.png --quit-after 3)
     set_tests_properties(gui.replay_saved_run PROPERTIES FIXTURES_REQUIRED replay_run LABELS "ui;gui" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "screenshot: ")
+    # The replay's movie export (the GUI's own rendering), decoded back like the CLI's movie.
+    add_test(NAME gui.replay_movie_export COMMAND ${xvfb} $<TARGET_FILE:bedlab>
+             --open ${CMAKE_CURRENT_BINARY_DIR}/replay_run --export-movie ${CMAKE_CURRENT_BINARY_DIR}/gui_replay.mp4)
+    set_tests_properties(gui.replay_movie_export PROPERTIES FIXTURES_REQUIRED replay_run FIXTURES_SETUP gui_movie
+                         LABELS "ui;gui;movie" TIMEOUT 300 PASS_REGULAR_EXPRESSION "movie: 5 frames")
+    if(TARGET test_movie)
+      add_test(NAME gui.replay_movie_decodes COMMAND test_movie --gtest_filter=Movie.MovieNamedInTheEnvironment*)
+      set_tests_properties(gui.replay_movie_decodes PROPERTIES FIXTURES_REQUIRED gui_movie LABELS "ui;gui;movie"
+                           ENVIRONMENT "BEDLAB_CHECK_MOVIE=${CMAKE_CURRENT_BINARY_DIR}/gui_replay.mp4:5")
+    endif()
+    # Two runs side by side: the GUI's --compare on two short runs, one clock, two beds.
+    add_test(NAME gui.compare_two_runs COMMAND ${xvfb} $<TARGET_FILE:bedlab> --compare
+             ${CMAKE_CURRENT_BINARY_DIR}/replay_run ${CMAKE_CURRENT_BINARY_DIR}/replay_run/snapshots.h5
+             --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_compare.png --quit-after 3)
+    set_tests_properties(gui.compare_two_runs PROPERTIES FIXTURES_REQUIRED replay_run LABELS "ui;gui" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "screenshot: ")
   endif()
 endif()

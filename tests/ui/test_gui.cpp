@@ -21,7 +21,13 @@
 #include "qt/gl_surface_format.h"
 #include "qt/main_window.h"
 #include "qt/vtk_view_widget.h"
+#include "io/hdf5_snapshots.h"
+#include "synthetic_frame.h"
+#include "views/compare_scene.h"
 #include "views/image_stats.h"
+
+#include <filesystem>
+#include <unistd.h>
 
 using namespace bedlab;
 
@@ -107,6 +113,66 @@ TEST(Gui, SliderPlayAndMouseDriveTheRunningSolver) {
   QTest::keyClick(w.view_widget(), Qt::Key_Space);
   EXPECT_TRUE(QTest::qWaitFor([&] { return !w.runner()->latest()->stats.running; }, 10000));
   EXPECT_FALSE(w.panel()->play_button()->isChecked());
+}
+
+TEST(Gui, CompareShowsTwoBedsUnderOneClockAndOneScrubber) {
+  // Two saved runs (HDF5, as bedlab-cli writes them): 5 snapshots of a CFD-DEM bed and 3 of an
+  // LBM-DEM bed at other times; the scrubber runs over the union of their times.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("bedlab_gui_compare_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "a");
+  fs::create_directories(dir / "b");
+  {
+    SnapshotWriter a((dir / "a" / "snapshots.h5").string(), Json{{"name", "bubbles"}}, Json::object());
+    for (int k = 0; k < 5; ++k) {
+      Frame f = synth::synthetic_frame(1200, 0.1 * k, 0.3);
+      f.diagnostics["bubble_area_fraction"] = 0.02 * k;
+      f.diagnostics["convection_index_m_per_s"] = 0.001;
+      a.write(f);
+    }
+    SnapshotWriter b((dir / "b" / "snapshots.h5").string(), Json{{"name", "convection"}}, Json::object());
+    for (int k = 0; k < 3; ++k) {
+      Frame f = synth::synthetic_frame(900, 0.05 + 0.2 * k, 0.3);
+      f.method = "lbm-dem";
+      for (std::size_t i = 0; i < f.count(); ++i) f.vel[3 * i + 1] *= -1;
+      f.diagnostics["bubble_area_fraction"] = 0;
+      f.diagnostics["convection_index_m_per_s"] = 0.004 * k;
+      b.write(f);
+    }
+  }
+  gui::MainWindow w;
+  w.open_compare(QString::fromStdString((dir / "a").string()), QString::fromStdString((dir / "b" / "snapshots.h5").string()));
+  w.resize(1400, 900);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(w.comparing());
+  const views::CompareScene* cs = w.compare_scene();
+  ASSERT_NE(cs, nullptr);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !cs->clock_text().empty(); }, 10000));
+  EXPECT_EQ(cs->clock_text(), "t = 0.000 s");
+  EXPECT_EQ(cs->title(0), "CFD-DEM   U = 0.300 m/s   (bubbles)");
+  EXPECT_EQ(cs->title(1), "LBM-DEM   U = 0.300 m/s   (convection)");
+  EXPECT_EQ(w.panel()->scrubber()->maximum() + 1, 8);  // 5 + 3 distinct times
+
+  // Two beds drawn: each half of the view is a picture, and they differ.
+  const QImage gl = w.view_widget()->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+  const QImage left = gl.copy(0, 0, gl.width() / 2, gl.height()), right = gl.copy(gl.width() / 2, 0, gl.width() / 2, gl.height());
+  EXPECT_TRUE(views::looks_rendered(stats_of(left)));
+  EXPECT_TRUE(views::looks_rendered(stats_of(right)));
+  const auto d = views::rms_difference(left.constBits(), right.constBits(), left.width(), left.height(), 3,
+                                       std::size_t(left.bytesPerLine()), std::size_t(right.bytesPerLine()));
+  EXPECT_GT(std::max({d[0], d[1], d[2]}), 5.0);
+  EXPECT_EQ(const_cast<views::CompareScene*>(cs)->bed(0).particles_drawn(), 1200u);
+  EXPECT_EQ(const_cast<views::CompareScene*>(cs)->bed(1).particles_drawn(), 900u);
+  gl.save("gui_compare.png");
+
+  // One scrubber drives one clock: the last position shows t = 0.45 s (the union's last time),
+  // both beds at their snapshot nearest that time.
+  w.panel()->set_scrub_index(w.panel()->scrubber()->maximum());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return cs->clock_text() == "t = 0.450 s"; }, 10000));
+  w.grab();
+  EXPECT_FALSE(const_cast<views::CompareScene*>(cs)->bed(0).time_text_shown());
+  fs::remove_all(dir);
 }
 
 int main(int argc, char** argv) {

@@ -216,3 +216,153 @@ TEST(Headless, GasSliceCoversTheWholeBoxCrossSection) {
   EXPECT_NEAR(colour.y0, outline.y0, 2.5);
   EXPECT_NEAR(colour.y1, outline.y1, 2.5);
 }
+
+namespace {
+// A frame with one particle of radius r at distance h from the slice plane (z = box/2) and a
+// uniform gas field (one colour under the particle), for the cut-circle checks.
+Frame cut_frame(double r, double h) {
+  Frame f = one_particle(float(2 * r));
+  f.method = "cfd-dem";
+  f.pos[2] = float(0.01 + h);
+  auto s = std::make_shared<GasSlice>();
+  s->normal_axis = 2; s->position_m = 0.01; s->u_axis = 0; s->v_axis = 1;
+  s->nu = 10; s->nv = 10; s->du = 0.002; s->dv = 0.002;
+  s->values["void_fraction"].assign(100, 0.5f);
+  f.slice = s;
+  return f;
+}
+// Inside the gas plane (the bounding box of its yellow pixels, less 3 px for the box outline
+// drawn on its edge): pixels that are light (the disc) or dark (the outline).
+struct CutPixels { std::size_t light = 0, dark = 0; };
+CutPixels cut_pixels(const std::vector<unsigned char>& rgb, int w, int h) {
+  int x0 = w, x1 = -1, y0 = h, y1 = -1;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const unsigned char* p = &rgb[(std::size_t(y) * w + x) * 3];
+      if (p[0] > 200 && p[2] < 100) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  CutPixels c;
+  for (int y = y0 + 3; y <= y1 - 3; ++y)
+    for (int x = x0 + 3; x <= x1 - 3; ++x) {
+      const unsigned char* p = &rgb[(std::size_t(y) * w + x) * 3];
+      if (p[2] > 150) ++c.light;
+      if (p[0] + p[1] + p[2] < 3 * 110) ++c.dark;
+    }
+  return c;
+}
+bool inside(const std::array<int, 4>& r, int x, int y_from_bottom) {
+  return x >= r[0] && x < r[2] && y_from_bottom >= r[1] && y_from_bottom < r[3];
+}
+}  // namespace
+
+TEST(Headless, SliceDrawsTheCutCircleOfEachParticle) {
+  // Figure 2 of the seed: a sphere of radius r cut by the plane at distance h shows a disc of
+  // radius sqrt(r^2 - h^2). Disc area at h = 0.8 r over the area at h = 0: 1 - 0.64 = 0.36.
+  headless::HeadlessRenderer r(500, 500);
+  views::ViewOptions o;
+  o.layout = views::Layout::Slice;
+  o.overlays = false;
+  o.slice_field = views::SliceField::VoidFraction;
+  o.slice_range = views::ColourRange{0, 0.1};  // the uniform field at the top of viridis (yellow)
+  o.cut_style = views::CutStyle::Disc;
+  const double rad = 0.002;
+  const auto c0 = cut_pixels(r.render_rgb(cut_frame(rad, 0), o), 500, 500);
+  EXPECT_EQ(r.cut_particles_drawn(), 1u);
+  const auto c8 = cut_pixels(r.render_rgb(cut_frame(rad, 0.8 * rad), o), 500, 500);
+  const double a0 = double(c0.light + c0.dark), a8 = double(c8.light + c8.dark);  // disc + its rim
+  std::printf("disc px: h = 0: %.0f, h = 0.8 r: %.0f (ratio %.3f)\n", a0, a8, a8 / a0);
+  ASSERT_GT(a0, 500.0);
+  EXPECT_NEAR(a8 / a0, 0.36, 0.05);
+  // Beyond the radius the plane misses the particle: nothing is drawn.
+  const auto miss = cut_pixels(r.render_rgb(cut_frame(rad, 1.05 * rad), o), 500, 500);
+  EXPECT_EQ(r.cut_particles_drawn(), 0u);
+  EXPECT_EQ(miss.light + miss.dark, 0u);
+  // Outline style: only the rim (~1.5 px wide) of the same circle, no filled disc.
+  o.cut_style = views::CutStyle::Outline;
+  const auto ring = cut_pixels(r.render_rgb(cut_frame(rad, 0), o), 500, 500);
+  const double circumference = 2 * 3.14159265 * std::sqrt(a0 / 3.14159265);
+  std::printf("ring px %zu, circumference %.0f px\n", ring.dark, circumference);
+  EXPECT_GT(double(ring.dark), 0.7 * circumference);
+  EXPECT_LT(double(ring.dark), 3.0 * circumference);
+  EXPECT_EQ(ring.light, 0u);
+}
+
+TEST(Headless, ColourBarsAndTextStayOutsideThePictureAtTwoSizes) {
+  // The overlays are the pixels that change when they are switched off (the picture stays in
+  // place, see BedScene): none of them may fall inside a picture rectangle, and the box outline
+  // (the picture) must lie inside it.
+  Frame f = synth::synthetic_frame();
+  f.box = {0.036, 0.043, 0.006};  // a wide bed (the LBM Table 1 box): the old layout put the bar on it
+  for (auto [w, h] : {std::pair{640, 360}, std::pair{1600, 900}}) {
+    headless::HeadlessRenderer r(w, h);
+    views::ViewOptions o;
+    o.layout = views::Layout::SideBySide;
+    o.camera = views::CameraPreset::Front;
+    const auto with = r.render_rgb(f, o);
+    o.overlays = false;
+    const auto without = r.render_rgb(f, o);
+    const auto pics = {r.particle_picture_px(), r.slice_picture_px()};
+    std::size_t overlay = 0, overlay_inside = 0, outline = 0, outline_outside = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const std::size_t i = (std::size_t(y) * w + x) * 3;
+        const int yb = h - 1 - y;  // rows come top first; the rectangles count from the bottom
+        bool in = false;
+        for (const auto& p : pics) in = in || inside(p, x, yb);
+        if (std::abs(int(with[i]) - int(without[i])) + std::abs(int(with[i + 1]) - int(without[i + 1])) > 30) {
+          ++overlay;
+          overlay_inside += in;
+        }
+        const unsigned char* p = &without[i];
+        if (p[0] < 70 && p[1] < 70 && p[2] < 70) {  // the dark box outline (particles are coloured)
+          ++outline;
+          outline_outside += !in;
+        }
+      }
+    std::printf("%dx%d: overlay px %zu (inside the pictures %zu), outline px %zu (outside %zu)\n", w, h, overlay,
+                overlay_inside, outline, outline_outside);
+    EXPECT_GT(overlay, std::size_t(w * h / 200));
+    EXPECT_EQ(overlay_inside, 0u);
+    EXPECT_GT(outline, 100u);
+    EXPECT_EQ(outline_outside, 0u);
+  }
+}
+
+TEST(Headless, CompareDrawsTwoBedsUnderOneClock) {
+  Frame a = synth::synthetic_frame(2000, 0.5, 0.3), b = synth::synthetic_frame(1500, 0.5, 0.3);
+  b.method = "lbm-dem";
+  for (std::size_t i = 0; i < b.count(); ++i) b.vel[3 * i + 1] *= -1;  // a different picture
+  views::CompareSide sa, sb;
+  sa.title = views::compare_title(a, "run A");
+  sb.title = views::compare_title(b, "");
+  for (double t : {0.0, 0.25, 0.5}) {
+    sa.convection.x.push_back(t); sa.convection.y.push_back(1 + t);
+    sa.bubbles.x.push_back(t); sa.bubbles.y.push_back(10 * t);
+    sb.convection.x.push_back(t); sb.convection.y.push_back(5 * t);
+    sb.bubbles.x.push_back(t); sb.bubbles.y.push_back(0);
+  }
+  const int w = 1200, h = 800;
+  headless::CompareRenderer r(w, h);
+  views::ViewOptions o;
+  o.camera = views::CameraPreset::Front;
+  const auto rgb = r.render_rgb(0.5, a, b, {sa, sb}, o);
+  EXPECT_EQ(r.scene().clock_text(), "t = 0.500 s");
+  EXPECT_EQ(r.scene().title(0), "CFD-DEM   U = 0.300 m/s   (run A)");
+  EXPECT_EQ(r.scene().title(1), "LBM-DEM   U = 0.300 m/s");
+  EXPECT_EQ(r.scene().bed(0).particles_drawn(), 2000u);
+  EXPECT_EQ(r.scene().bed(1).particles_drawn(), 1500u);
+  // Each half is a rendered picture, and the halves differ (two beds, not one drawn twice).
+  std::vector<unsigned char> left, right;
+  for (int y = 0; y < h; ++y) {
+    const auto* row = &rgb[std::size_t(y) * w * 3];
+    left.insert(left.end(), row, row + w / 2 * 3);
+    right.insert(right.end(), row + w / 2 * 3, row + w * 3);
+  }
+  EXPECT_TRUE(views::looks_rendered(stats(left, w / 2, h)));
+  EXPECT_TRUE(views::looks_rendered(stats(right, w / 2, h)));
+  const auto d = views::rms_difference(left.data(), right.data(), w / 2, h, 3, std::size_t(w / 2) * 3, std::size_t(w / 2) * 3);
+  EXPECT_GT(std::max({d[0], d[1], d[2]}), 5.0);
+  // The beds' own time lines are off: the header's clock is the only one.
+  EXPECT_FALSE(r.scene().bed(0).time_text_shown());
+  EXPECT_FALSE(r.scene().bed(1).time_text_shown());
+}

@@ -45,6 +45,44 @@ int HeadlessRenderer::height() const { return impl_->win.height(); }
 std::size_t HeadlessRenderer::particles_drawn() const { return impl_->scene.particles_drawn(); }
 bool HeadlessRenderer::slice_drawn() const { return impl_->scene.slice_visible(); }
 std::string HeadlessRenderer::overlay_text() const { return impl_->scene.overlay_text(); }
+std::size_t HeadlessRenderer::cut_particles_drawn() const { return impl_->scene.cut_particles_drawn(); }
+std::array<int, 4> HeadlessRenderer::particle_picture_px() const { return impl_->scene.particle_picture_px(); }
+std::array<int, 4> HeadlessRenderer::slice_picture_px() const { return impl_->scene.slice_picture_px(); }
+
+struct CompareRenderer::Impl {
+  Impl(int w, int h) : win(w, h) {}
+  OffscreenWindow win;
+  views::CompareScene scene;
+  bool attached = false;
+  views::Layout layout = views::Layout::SideBySide;
+  void draw(double t, const Frame& a, const Frame& b, const std::array<views::CompareSide, 2>& sides,
+            const views::ViewOptions& o) {
+    if (!attached || layout != o.layout) {
+      scene.attach(win.window(), o.layout);
+      attached = true;
+      layout = o.layout;
+    }
+    scene.update(t, a, b, sides, o);
+    win.render();
+  }
+};
+
+CompareRenderer::CompareRenderer(int width, int height) : impl_(std::make_unique<Impl>(width, height)) {}
+CompareRenderer::~CompareRenderer() = default;
+views::CompareScene& CompareRenderer::scene() { return impl_->scene; }
+
+std::vector<unsigned char> CompareRenderer::render_rgb(double t, const Frame& a, const Frame& b,
+                                                       const std::array<views::CompareSide, 2>& sides,
+                                                       const views::ViewOptions& o) {
+  impl_->draw(t, a, b, sides, o);
+  return impl_->win.read_rgb();
+}
+
+void CompareRenderer::render_png(double t, const Frame& a, const Frame& b, const std::array<views::CompareSide, 2>& sides,
+                                 const views::ViewOptions& o, const std::string& path) {
+  impl_->draw(t, a, b, sides, o);
+  impl_->win.write_png(path);
+}
 
 namespace {
 void draw_chart(OffscreenWindow& win, views::ChartScene& chart, const std::vector<views::Series>& series,

@@ -13,12 +13,14 @@
 //                                     "out/dp.png");
 // Errors: std::runtime_error (no context, cannot write the file).
 #pragma once
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/frame.h"
 #include "views/chart_scene.h"
+#include "views/compare_scene.h"
 #include "views/view_options.h"
 
 namespace bedlab::headless {
@@ -40,6 +42,24 @@ class HeadlessRenderer {
   std::size_t particles_drawn() const;
   bool slice_drawn() const;
   std::string overlay_text() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Two runs side by side (views::CompareScene) at one clock time.
+class CompareRenderer {
+ public:
+  CompareRenderer(int width, int height);
+  ~CompareRenderer();
+  CompareRenderer(const CompareRenderer&) = delete;
+  CompareRenderer& operator=(const CompareRenderer&) = delete;
+  std::vector<unsigned char> render_rgb(double t_s, const Frame& a, const Frame& b,
+                                        const std::array<views::CompareSide, 2>& sides, const views::ViewOptions& o);
+  void render_png(double t_s, const Frame& a, const Frame& b, const std::array<views::CompareSide, 2>& sides,
+                  const views::ViewOptions& o, const std::string& path);
+  views::CompareScene& scene();
 
  private:
   struct Impl;

@@ -68,6 +68,9 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
   scrub_->setObjectName("timeScrubber");
   replay->addWidget(scrub_label_);
   replay->addWidget(scrub_);
+  movie_ = button("Export movie…", "Render every snapshot and encode an MP4 with ffmpeg (as bedlab-cli movie)", replay_box_);
+  movie_->setObjectName("movieButton");
+  replay->addWidget(movie_);
   replay_box_->setVisible(false);
   layout->addWidget(replay_box_);
 
@@ -92,6 +95,12 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
   slice_pos_->setRange(0, 100);
   slice_pos_->setValue(50);
   form->addRow("Slice position", slice_pos_);
+  cut_ = new QComboBox(view);
+  cut_->setObjectName("cutPicker");
+  cut_->addItem("outlines", int(views::CutStyle::Outline));
+  cut_->addItem("solid discs", int(views::CutStyle::Disc));
+  cut_->setToolTip("How the slice view draws the particles the plane cuts (circles of their cut radius)");
+  form->addRow("Cut particles", cut_);
   clip_ = new QCheckBox("only mid-z third", view);
   form->addRow("Clip", clip_);
   slice3d_ = new QCheckBox("gas plane in 3-D view", view);
@@ -131,7 +140,8 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     scrub_label_->setText(QString("snapshot %1 / %2").arg(i + 1).arg(scrub_->maximum() + 1));
     emit scrub_changed(i);
   });
-  for (QComboBox* c : {colour_, slice_field_})
+  connect(movie_, &QPushButton::clicked, this, &ControlPanel::movie_clicked);
+  for (QComboBox* c : {colour_, slice_field_, cut_})
     connect(c, &QComboBox::currentIndexChanged, this, &ControlPanel::view_options_changed);
   connect(slice_pos_, &QSlider::valueChanged, this, &ControlPanel::view_options_changed);
   for (QCheckBox* c : {clip_, slice3d_}) connect(c, &QCheckBox::toggled, this, &ControlPanel::view_options_changed);
@@ -184,6 +194,7 @@ void ControlPanel::apply_to(views::ViewOptions& o, double slice_extent_m) const 
   o.slice_field = views::SliceField(slice_field_->currentData().toInt());
   o.clip_to_slab = clip_->isChecked();
   o.slice_in_3d = slice3d_->isChecked();
+  o.cut_style = views::CutStyle(cut_->currentData().toInt());
   if (slice_pos_->isEnabled() && slice_pos_->value() != 50)
     o.slice_position_m = slice_extent_m * slice_pos_->value() / 100.0;
   else

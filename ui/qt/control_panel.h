@@ -1,5 +1,6 @@
 // The GUI's control panel: scene preset, live U slider, play/pause/step/reset, speed readout,
-// colour-by, slice field and position, camera presets, replay scrubber, PNG export, and the gas
+// colour-by, slice field and position, cut-particle style, camera presets, replay scrubber with
+// movie export, PNG export, and the gas
 // model's quality preset (draft / standard / accurate, app/cli/study_presets.h).
 // Emits signals only; MainWindow connects them to the runner and the views.
 #pragma once
@@ -35,6 +36,7 @@ class ControlPanel : public QWidget {
   QPushButton* play_button() { return play_; }
   QSlider* scrubber() { return scrub_; }
   QComboBox* colour_picker() { return colour_; }
+  QComboBox* cut_picker() { return cut_; }
   QComboBox* preset_picker() { return preset_; }
   // Enabled only for a live scene with a gas model (presets change only the gas settings).
   void set_presets_enabled(bool on);
@@ -49,6 +51,7 @@ class ControlPanel : public QWidget {
   void view_options_changed();
   void camera_clicked(bedlab::views::CameraPreset p);
   void export_clicked();
+  void movie_clicked();
   void scrub_changed(int index);
   void preset_chosen(const QString& name);  // "draft", "standard", "accurate"
 
@@ -63,7 +66,8 @@ class ControlPanel : public QWidget {
   QLabel* u_label_;
   QPushButton *play_, *step_, *reset_;
   QLabel* readout_;
-  QComboBox *colour_, *slice_field_;
+  QComboBox *colour_, *slice_field_, *cut_;
+  QPushButton* movie_;
   QSlider* slice_pos_;
   QCheckBox *clip_, *slice3d_;
   QSlider* scrub_;

@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QImage>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMessageBox>
@@ -14,18 +15,38 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <optional>
 #include <thread>
 
 #include <vtkGenericOpenGLRenderWindow.h>
 
 #include "../../app/cli/study_presets.h"
+#include "common/errors.h"
 #include "qt/control_panel.h"
 #include "qt/replay_source.h"
 #include "qt/vtk_view_widget.h"
 #include "runner/simulation_stepper.h"
+#include "views/movie_encoder.h"
+#include "views/run_files.h"
+#include "views/run_track.h"
 #include "scene/scene.h"
 
 namespace bedlab::gui {
+
+struct MainWindow::Compare {
+  Compare(const QString& a, const QString& b) : run{views::RunTrack(a.toStdString(), "RUN_A"), views::RunTrack(b.toStdString(), "RUN_B")} {
+    times = views::merged_times(run[0], run[1]);
+  }
+  std::array<views::RunTrack, 2> run;
+  std::vector<double> times;
+  views::CompareScene scene;
+  double t = 0;
+  bool attached = false;
+  views::Layout layout = views::Layout::SideBySide;
+  views::ColourBy ranged_colour{};
+  views::SliceField ranged_field{};
+  std::optional<views::ColourRange> particle_range, slice_range;
+};
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* split = new QSplitter(Qt::Vertical, this);
@@ -56,7 +77,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       scene_.apply_camera(camera_request_);
       camera_pending_ = false;
     }
-    if (scene_dirty_ && shown_) {
+    if (compare_ && scene_dirty_) {
+      auto& c = *compare_;
+      if (!c.attached) {
+        scene_.detach();
+        c.scene.attach(view_->render_window(), c.layout);
+        c.attached = true;
+      }
+      views::ViewOptions o = opts_;
+      o.layout = c.layout;
+      o.particle_range = c.particle_range;
+      o.slice_range = c.slice_range;
+      const Frame fa = c.run[0].frame_at(c.t);  // a copy: each track caches one frame
+      c.scene.update(c.t, fa, c.run[1].frame_at(c.t), {c.run[0].side_at(c.t), c.run[1].side_at(c.t)}, o);
+      scene_dirty_ = false;
+    } else if (scene_dirty_ && shown_) {
       scene_.update(*shown_, opts_);
       scene_dirty_ = false;
     }
@@ -83,9 +118,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   status_timer_->start(500);
   replay_timer_ = new QTimer(this);
   connect(replay_timer_, &QTimer::timeout, this, [this] {
-    if (!replay_) return;
+    const int count = compare_ ? int(compare_->times.size()) : replay_ ? int(replay_->count()) : 0;
     const int next = panel_->scrubber()->value() + 1;
-    if (next >= int(replay_->count())) set_playing(false);
+    if (next >= count) set_playing(false);
     else panel_->set_scrub_index(next);
   });
 
@@ -111,9 +146,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(panel_, &ControlPanel::preset_chosen, this, [this](const QString& name) { apply_quality_preset(name); });
   connect(panel_, &ControlPanel::export_clicked, this, &MainWindow::export_png);
-  connect(panel_, &ControlPanel::scrub_changed, this, [this](int i) {
-    if (replay_ && i >= 0 && std::size_t(i) < replay_->count()) show_frame(replay_->frame(std::size_t(i)));
-  });
+  connect(panel_, &ControlPanel::scrub_changed, this, &MainWindow::show_index);
+  connect(panel_, &ControlPanel::movie_clicked, this, &MainWindow::export_movie_dialog);
 
   auto* space = new QShortcut(QKeySequence(Qt::Key_Space), this);
   connect(space, &QShortcut::activated, this, [this] { set_playing(!panel_->play_button()->isChecked()); });
@@ -125,6 +159,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() { stop_live(); }
 
 void MainWindow::stop_live() {
+  if (compare_) {  // back to the single-bed scene
+    compare_->scene.detach();
+    compare_.reset();
+    scene_.attach(view_->render_window(), views::Layout::SideBySide);
+    chart_view_->show();
+  }
   runner_.reset();  // joins the solver thread
   shown_snap_.reset();
   pending_snap_.reset();
@@ -191,8 +231,92 @@ void MainWindow::load_scene(const QString& path, const std::vector<std::string>&
   }
 }
 
+const views::CompareScene* MainWindow::compare_scene() const { return compare_ ? &compare_->scene : nullptr; }
+
+void MainWindow::open_compare(const QString& run_a, const QString& run_b) {
+  auto c = std::make_unique<Compare>(run_a, run_b);  // throws InputError naming the run
+  stop_live();
+  replay_.reset();
+  compare_ = std::move(c);
+  const Frame& a = compare_->run[0].frame(0);
+  const bool slices = bool(a.slice) && bool(compare_->run[1].frame(0).slice);
+  compare_->layout = slices ? views::Layout::SideBySide : views::Layout::Particles;
+  opts_.camera = views::CameraPreset::Front;
+  camera_request_ = opts_.camera;
+  title_ = QString::fromStdString(compare_->run[0].scene_name() + " | " + compare_->run[1].scene_name());
+  setWindowTitle("bedlab — compare " + title_);
+  chart_view_->hide();  // the comparison draws its own charts under each bed
+  panel_->set_replay(true, int(compare_->times.size()));
+  panel_->set_playing(false);
+  refresh_compare_ranges();
+  show_index(0);
+}
+
+void MainWindow::refresh_compare_ranges() {
+  if (!compare_) return;
+  auto& c = *compare_;
+  views::ViewOptions o = opts_;
+  o.particle_range.reset();
+  o.slice_range.reset();
+  views::RangeAccumulator acc;  // one colour range over both runs, as bedlab-cli render --compare
+  for (auto& r : c.run)
+    for (std::size_t i = 0; i < r.count(); ++i) acc.add(r.frame(i), o);
+  acc.apply_to(o);
+  c.particle_range = o.particle_range;
+  c.slice_range = o.slice_range;
+  c.ranged_colour = o.colour_by;
+  c.ranged_field = o.slice_field;
+}
+
+void MainWindow::show_index(int i) {
+  if (compare_) {
+    if (i < 0 || std::size_t(i) >= compare_->times.size()) return;
+    compare_->t = compare_->times[std::size_t(i)];
+    shown_ = nullptr;
+    scene_dirty_ = true;
+    view_->update();
+    return;
+  }
+  if (replay_ && i >= 0 && std::size_t(i) < replay_->count()) show_frame(replay_->frame(std::size_t(i)));
+}
+
+std::size_t MainWindow::export_movie(const QString& path, double fps) {
+  const int count = compare_ ? int(compare_->times.size()) : replay_ ? int(replay_->count()) : 0;
+  if (count == 0) throw InputError("movie", "open a saved run (replay) or a comparison first");
+  set_playing(false);
+  const int keep = panel_->scrubber()->value();
+  const QImage first = view_->grabFramebuffer();
+  views::MovieEncoder movie(path.toStdString(), first.width(), first.height(), fps);
+  for (int i = 0; i < count; ++i) {
+    panel_->set_scrub_index(i);
+    show_index(i);  // set_scrub_index emits only on a change
+    const QImage img = view_->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+    std::vector<unsigned char> rgb(std::size_t(img.width()) * img.height() * 3);
+    for (int y = 0; y < img.height(); ++y)
+      std::copy_n(img.constScanLine(y), std::size_t(img.width()) * 3, rgb.data() + std::size_t(y) * img.width() * 3);
+    movie.add_frame(rgb);
+    status_->setText(QString("movie: frame %1 / %2").arg(i + 1).arg(count));
+  }
+  movie.finish();
+  panel_->set_scrub_index(keep);
+  show_index(keep);
+  return movie.frames();
+}
+
+void MainWindow::export_movie_dialog() {
+  const QString f = QFileDialog::getSaveFileName(this, "Export movie", QDir::currentPath() + "/bedlab.mp4", "MP4 (*.mp4)");
+  if (f.isEmpty()) return;
+  try {
+    const std::size_t n = export_movie(f);
+    status_->setText(QString("movie: %1 frames written to %2").arg(n).arg(f));
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, "bedlab", e.what());
+  }
+}
+
 void MainWindow::open_replay(const QString& h5_path) {
-  auto src = std::make_unique<ReplaySource>(h5_path.toStdString());  // throws InputError
+  auto src = std::make_unique<ReplaySource>(
+      views::run_snapshots_file(h5_path.toStdString(), "--open"));  // throws InputError
   stop_live();
   replay_ = std::move(src);
   title_ = QFileInfo(h5_path).fileName();
@@ -215,12 +339,20 @@ void MainWindow::choose_replay_file() {
   }
 }
 
+void MainWindow::set_hint(const QString& line) {
+  hint_ = line;
+  scene_.set_extra_text(line.toStdString());
+  scene_dirty_ = true;
+  view_->update();
+}
+
 void MainWindow::set_playing(bool play) {
+  if (play && !hint_.isEmpty()) set_hint(QString());
   panel_->set_playing(play);
   if (runner_) {
     if (play) runner_->resume();
     else runner_->pause();
-  } else if (replay_) {
+  } else if (replay_ || compare_) {
     if (play) replay_timer_->start(100);
     else replay_timer_->stop();
   }
@@ -259,6 +391,8 @@ void MainWindow::view_options_changed() {
     extent = shown_->box[axis];
   }
   panel_->apply_to(opts_, extent);
+  if (compare_ && (compare_->ranged_colour != opts_.colour_by || compare_->ranged_field != opts_.slice_field))
+    refresh_compare_ranges();
   scene_dirty_ = true;
   view_->update();
 }
@@ -319,6 +453,9 @@ void MainWindow::refresh_status() {
                             .arg(live_scene_ && live_scene_->gas.model != "none"
                                      ? "\ngas quality: " + (preset_.isEmpty() ? QString("scene's own") : preset_)
                                      : QString()));
+  } else if (compare_) {
+    text = QString("compare %1 | t = %2 s | view %3 fps").arg(title_).arg(compare_->t, 0, 'f', 4).arg(metrics_.fps(), 0, 'f', 1);
+    panel_->set_readout(QString::fromStdString(compare_->scene.title(0) + "\n" + compare_->scene.title(1)));
   } else if (replay_ && shown_) {
     text = QString("replay %1 | t = %2 s | view %3 fps").arg(title_).arg(shown_->time_s, 0, 'f', 4).arg(metrics_.fps(), 0, 'f', 1);
     panel_->set_readout(QString::fromStdString(replay_->note()));

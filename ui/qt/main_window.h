@@ -11,6 +11,7 @@
 #include "scene/scene.h"
 #include "views/bed_scene.h"
 #include "views/chart_scene.h"
+#include "views/compare_scene.h"
 #include "views/view_options.h"
 
 class QLabel;
@@ -34,9 +35,19 @@ class MainWindow : public QMainWindow {
   // Loads a scene file (resources/scenes/*.json) and starts it live, paused.
   void load_scene(const QString& path, const std::vector<std::string>& overrides = {});
   void open_replay(const QString& h5_path);
+  // Two saved runs side by side (run directories or snapshots.h5), one clock and one
+  // scrubber over both (views/compare_scene.h). Throws InputError naming the run.
+  void open_compare(const QString& run_a, const QString& run_b);
+  bool comparing() const { return bool(compare_); }
+  const views::CompareScene* compare_scene() const;
+  // Replay / compare: renders every snapshot in the view and encodes `path` (MP4, ffmpeg).
+  // Returns the number of frames written; throws on an encoder error.
+  std::size_t export_movie(const QString& path, double fps = 20);
   void set_scene_list(const QStringList& paths, const QString& current);
 
   void set_playing(bool play);
+  // One line over the 3-D view until the first Play (e.g. how to start the default scene).
+  void set_hint(const QString& line);
   void set_inlet_velocity(double u);  // as if the slider moved
   // Quality preset of the gas model ("draft", "standard", "accurate"; app/cli/study_presets.h):
   // posts one set_parameter command that rebuilds the gas model with the preset's settings on
@@ -67,6 +78,9 @@ class MainWindow : public QMainWindow {
   void show_frame(std::shared_ptr<const Frame> f);
   void view_options_changed();
   void export_png();
+  void export_movie_dialog();
+  void show_index(int i);  // replay / compare scrubber position
+  void refresh_compare_ranges();
   void choose_replay_file();
   void stop_live();
 
@@ -82,6 +96,8 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<Scene> live_scene_;  // the scene load_scene started (null for a test stepper)
   QString preset_;                     // last quality preset applied ("" = the scene's own)
   std::unique_ptr<ReplaySource> replay_;
+  struct Compare;
+  std::unique_ptr<Compare> compare_;
   std::shared_ptr<const Frame> shown_;
   std::shared_ptr<const runner::Published> shown_snap_, pending_snap_;
   bool continuous_ = false;
@@ -92,6 +108,7 @@ class MainWindow : public QMainWindow {
   views::Series dp_series_;
   ViewMetrics metrics_;
   QString title_;
+  QString hint_;
 };
 
 }  // namespace bedlab::gui

@@ -49,7 +49,15 @@ void camera_pose(const Vec3& box, CameraPreset p, Vec3& position, Vec3& focal) {
   position = focal + (3.0 * extent) * dir;
 }
 
+namespace {
+constexpr double kPictureWidth = 0.77;  // of a view's region; the scalar bar sits right of it
+}  // namespace
+
 BedScene::BedScene() {
+  for (vtkRenderer* r : {ov3d_.Get(), ov2d_.Get()}) {
+    r->SetLayer(1);  // drawn over the picture renderer without clearing it
+    r->InteractiveOff();
+  }
   for (vtkRenderer* r : {ren3d_.Get(), ren2d_.Get()}) {
     r->SetBackground(0.97, 0.97, 0.96);
     r->SetBackground2(0.82, 0.86, 0.90);
@@ -60,44 +68,84 @@ BedScene::BedScene() {
   ren2d_->GetActiveCamera()->ParallelProjectionOn();
   style_outline(outline3d_, outline_);
   style_outline(outline2d_, outline_);
-  p3d_.add_to(ren3d_, true);
+  p3d_.add_to(ren3d_, false);
+  ov3d_->AddActor2D(p3d_.scalar_bar());
   s3d_.add_to(ren3d_, false);
   ren3d_->AddActor(outline3d_);
-  s2d_.add_to(ren2d_, true);
+  s2d_.add_to(ren2d_, false);
+  ov2d_->AddActor2D(s2d_.scalar_bar());
   p2d_.add_to(ren2d_, false);
-  p2d_.set_solid_colour(0.93, 0.93, 0.90);  // the gas colours the slice view, not the grains
+  // The plane's cut through each particle, unshaded (the gas colours the slice view).
+  p2d_.actor()->GetProperty()->SetAmbient(1.0);
+  p2d_.actor()->GetProperty()->SetDiffuse(0.0);
   ren2d_->AddActor(outline2d_);
   style_text(text3d_, 0.02, 0.98, 15);
   style_text(text2d_, 0.02, 0.98, 15);
   style_text(empty2d_, 0.30, 0.55, 16);
   empty2d_->SetInput("no gas in this run");
-  ren3d_->AddActor2D(text3d_);
-  ren2d_->AddActor2D(text2d_);
-  ren2d_->AddActor2D(empty2d_);
+  ov3d_->AddActor2D(text3d_);
+  ov2d_->AddActor2D(text2d_);
+  ov2d_->AddActor2D(empty2d_);
 }
 
-BedScene::~BedScene() = default;
+BedScene::~BedScene() { detach(); }
 
-void BedScene::attach(vtkRenderWindow* win, Layout layout) {
-  win->RemoveRenderer(ren3d_);
-  win->RemoveRenderer(ren2d_);
-  switch (layout) {
-    case Layout::Particles:
-      ren3d_->SetViewport(0, 0, 1, 1);
-      win->AddRenderer(ren3d_);
-      break;
-    case Layout::Slice:
-      ren2d_->SetViewport(0, 0, 1, 1);
-      win->AddRenderer(ren2d_);
-      break;
-    case Layout::SideBySide:
-      ren3d_->SetViewport(0, 0, 0.5, 1);
-      ren2d_->SetViewport(0.5, 0, 1, 1);
-      win->AddRenderer(ren3d_);
-      win->AddRenderer(ren2d_);
-      break;
+void BedScene::detach() {
+  if (!win_) return;
+  for (vtkRenderer* r : {ren3d_.Get(), ren2d_.Get(), ov3d_.Get(), ov2d_.Get()}) win_->RemoveRenderer(r);
+  win_ = nullptr;
+}
+
+void BedScene::attach(vtkRenderWindow* win, Layout layout, double x0, double y0, double x1, double y1) {
+  detach();
+  win_ = win;
+  layout_ = layout;
+  region_[0] = x0;
+  region_[1] = y0;
+  region_[2] = x1;
+  region_[3] = y1;
+  if (win->GetNumberOfLayers() < 2) win->SetNumberOfLayers(2);
+  const double xm = layout == Layout::SideBySide ? 0.5 * (x0 + x1) : x1;
+  if (layout != Layout::Slice) {
+    ov3d_->SetViewport(x0, y0, xm, y1);
+    win->AddRenderer(ren3d_);
+    win->AddRenderer(ov3d_);
+  }
+  if (layout != Layout::Particles) {
+    ov2d_->SetViewport(layout == Layout::Slice ? x0 : xm, y0, x1, y1);
+    win->AddRenderer(ren2d_);
+    win->AddRenderer(ov2d_);
+  }
+  place_pictures(2, 1, 15);
+}
+
+void BedScene::place_pictures(int lines3d, int lines2d, int font_px) {
+  int wh[2] = {1000, 600};
+  if (win_) {
+    const int* sz = win_->GetSize();
+    if (sz[0] > 0 && sz[1] > 0) wh[0] = sz[0], wh[1] = sz[1];
+  }
+  const int lines = std::max(layout_ != Layout::Slice ? lines3d : 0, layout_ != Layout::Particles ? lines2d : 0);
+  const double h = std::max(1.0, (region_[3] - region_[1]) * wh[1]);
+  // Text block height: lines at ~1.3 x the font size, the 2 % inset of style_text, a little air.
+  const double top_px = lines * 1.3 * font_px + 0.02 * h + 6;
+  const double top = std::min(0.4, top_px / h) * (region_[3] - region_[1]);
+  for (auto [pic, ov] : {std::pair{ren3d_.Get(), ov3d_.Get()}, std::pair{ren2d_.Get(), ov2d_.Get()}}) {
+    const double* v = ov->GetViewport();
+    pic->SetViewport(v[0], v[1], v[0] + kPictureWidth * (v[2] - v[0]), v[3] - top);
   }
 }
+
+namespace {
+std::array<int, 4> pixels_of(vtkRenderer* r) {
+  const int* o = r->GetOrigin();
+  const int* s = r->GetSize();
+  return {o[0], o[1], o[0] + s[0], o[1] + s[1]};
+}
+}  // namespace
+bool BedScene::time_text_shown() const { return text3d_->GetVisibility() != 0; }
+std::array<int, 4> BedScene::particle_picture_px() const { return pixels_of(ren3d_.Get()); }
+std::array<int, 4> BedScene::slice_picture_px() const { return pixels_of(ren2d_.Get()); }
 
 void BedScene::apply_camera(CameraPreset p) {
   Vec3 pos, focal;
@@ -114,8 +162,11 @@ void BedScene::apply_camera(CameraPreset p) {
 
 void BedScene::update_slice_camera(const Frame& f, const GasSlice* s) {
   const int axis = s ? s->normal_axis : 2;
-  if (axis == slice_axis_ && camera_set_) return;
+  const int* px = ren2d_->GetSize();
+  const double aspect = px[1] > 0 ? double(px[0]) / px[1] : 1.0;
+  if (axis == slice_axis_ && camera_set_ && std::abs(aspect - slice_aspect_) < 1e-3) return;
   slice_axis_ = axis;
+  slice_aspect_ = aspect;
   vtkCamera* c = ren2d_->GetActiveCamera();
   Vec3 focal = 0.5 * f.box, dir;
   dir[axis] = 1.0;
@@ -124,7 +175,9 @@ void BedScene::update_slice_camera(const Frame& f, const GasSlice* s) {
   c->SetPosition(pos.x, pos.y, pos.z);
   c->SetViewUp(0, 1, 0);
   ren2d_->ResetCamera(0, f.box.x, 0, f.box.y, 0, f.box.z);
-  c->SetParallelScale(0.55 * f.box.y);
+  // The whole plane in view: half its height, or half its width over the aspect, plus 4 %.
+  const int u_axis = axis == 0 ? 2 : 0;
+  c->SetParallelScale(0.52 * std::max(f.box.y, f.box[u_axis] / aspect));
 }
 
 void BedScene::update(const Frame& f, const ViewOptions& o) {
@@ -133,32 +186,48 @@ void BedScene::update(const Frame& f, const ViewOptions& o) {
   outline_->SetBounds(0, f.box.x, 0, f.box.y, 0, f.box.z);
 
   int vp[2] = {500, 500};
-  if (ren3d_->GetRenderWindow()) {
-    const int* sz = ren3d_->GetSize();  // this renderer's viewport, pixels
+  vtkRenderer* ov = layout_ == Layout::Slice ? ov2d_.Get() : ov3d_.Get();
+  if (ov->GetRenderWindow()) {
+    const int* sz = ov->GetSize();  // this view's whole region, pixels
     vp[0] = sz[0];
     vp[1] = sz[1];
   }
   const double ts = text_scale_for(std::min(vp[0], vp[1]));
-  for (vtkTextActor* t : {text3d_.Get(), text2d_.Get()}) t->GetTextProperty()->SetFontSize(int(std::lround(14 * ts)));
+  const int font_px = int(std::lround(14 * ts));
+  for (vtkTextActor* t : {text3d_.Get(), text2d_.Get()}) t->GetTextProperty()->SetFontSize(font_px);
   p3d_.update(f, visible_particles(f, o.clip_to_slab), o, ts);
   const auto slice = slice_for(f, o);
   s3d_.update(o.slice_in_3d ? slice.get() : nullptr, o);
-  // 2-D view: the plane drawn behind the particles it cuts (|centre - plane| < radius).
+  // 2-D view: the plane drawn behind the circles where it cuts the particles: at distance h
+  // from the centre a sphere of radius r meets the plane in a circle of radius sqrt(r^2 - h^2).
   std::vector<std::size_t> cut;
+  std::vector<float> cut_r;
   if (slice) {
-    for (std::size_t i = 0; i < f.count(); ++i)
-      if (std::abs(f.pos[3 * i + slice->normal_axis] - slice->position_m) < 0.5 * f.diameter[i]) cut.push_back(i);
+    for (std::size_t i = 0; i < f.count(); ++i) {
+      const double h = f.pos[3 * i + slice->normal_axis] - slice->position_m, r = 0.5 * f.diameter[i];
+      if (std::abs(h) < r) {
+        cut.push_back(i);
+        cut_r.push_back(float(std::sqrt(r * r - h * h)));
+      }
+    }
   }
-  p2d_.update(f, cut, o);
+  const bool discs = o.cut_style == CutStyle::Disc;
+  p2d_.set_splat(discs ? ParticleLayer::Splat::Disc : ParticleLayer::Splat::Ring);
+  p2d_.set_solid_colour(discs ? 0.95 : 0.08, discs ? 0.95 : 0.08, discs ? 0.93 : 0.08);
+  p2d_.update(f, cut, o, 1, &cut_r);
   const double thickness = slice ? (slice->normal_axis == 0 ? f.box.x : slice->normal_axis == 1 ? f.box.y : f.box.z) : 0;
   s2d_.update(slice.get(), o, thickness, ts);
-  p2d_.scalar_bar()->SetVisibility(false);
+  p3d_.scalar_bar()->SetVisibility(o.overlays);
+  s2d_.scalar_bar()->SetVisibility(o.overlays && s2d_.visible());
   empty2d_->SetVisibility(!s2d_.visible());
 
+  update_overlays(f, slice.get(), o);
+  // The margins do not depend on o.overlays: switching the text off leaves the picture in place.
+  const int lines3d = text_on_ ? 1 + int(std::count(overlay_.begin(), overlay_.end(), '\n')) : 0;
+  place_pictures(lines3d, 1, font_px);
   if (box_changed || !camera_set_ || camera_ != o.camera) apply_camera(o.camera);
   if (box_changed) slice_axis_ = -1;
   update_slice_camera(f, slice.get());
-  update_overlays(f, slice.get(), o);
 }
 
 void BedScene::update_overlays(const Frame& f, const GasSlice* s, const ViewOptions& o) {
@@ -173,7 +242,7 @@ void BedScene::update_overlays(const Frame& f, const GasSlice* s, const ViewOpti
   }
   if (!extra_text_.empty()) overlay_ += "\n" + extra_text_;
   text3d_->SetInput(overlay_.c_str());
-  text3d_->SetVisibility(o.overlays);
+  text3d_->SetVisibility(o.overlays && text_on_);
   if (s) {
     std::snprintf(buf, sizeof buf, "gas slice %s = %.2f mm", axis_name(s->normal_axis), 1e3 * s->position_m);
   } else {

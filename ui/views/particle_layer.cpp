@@ -31,6 +31,31 @@ const char* sphere_splat_shader() {
          "diffuseColor *= shade;\n";
 }
 
+const char* disc_splat_shader() {
+  // Flat disc; the outer ~1.5 px (fwidth: the radius change per pixel) darker, so touching
+  // discs stay apart.
+  return "//VTK::Color::Impl\n"
+         "float r = length(offsetVCVSOutput.xy);\n"
+         "if (r > 1.0) { discard; }\n"
+         "if (r > 1.0 - 1.5 * fwidth(r)) { ambientColor *= 0.3; diffuseColor *= 0.3; }\n";
+}
+
+const char* ring_splat_shader() {
+  // Only the circle itself, about 1.5 px wide whatever the disc's size on screen.
+  return "//VTK::Color::Impl\n"
+         "float r = length(offsetVCVSOutput.xy);\n"
+         "if (r > 1.0 || r < 1.0 - 1.5 * fwidth(r)) { discard; }\n";
+}
+
+void ParticleLayer::set_splat(Splat s) {
+  if (s == splat_) return;
+  splat_ = s;
+  mapper_->SetSplatShaderCode(s == Splat::Sphere ? sphere_splat_shader()
+                              : s == Splat::Disc ? disc_splat_shader()
+                                                 : ring_splat_shader());
+  mapper_->Modified();
+}
+
 ParticleLayer::ParticleLayer() {
   points_->SetDataTypeToFloat();
   radius_->SetName("radius");
@@ -68,7 +93,7 @@ void ParticleLayer::set_solid_colour(double r, double g, double b) {
 }
 
 void ParticleLayer::update(const Frame& f, const std::vector<std::size_t>& which, const ViewOptions& o,
-                           double text_scale) {
+                           double text_scale, const std::vector<float>* radii) {
   const auto values = particle_values(f, o.colour_by, o.id_stripes);
   const vtkIdType n = vtkIdType(which.size());
   points_->SetNumberOfPoints(n);
@@ -83,7 +108,7 @@ void ParticleLayer::update(const Frame& f, const std::vector<std::size_t>& which
     p[3 * k] = f.pos[3 * i];
     p[3 * k + 1] = f.pos[3 * i + 1];
     p[3 * k + 2] = f.pos[3 * i + 2];
-    r[k] = 0.5f * f.diameter[i];
+    r[k] = radii ? (*radii)[k] : 0.5f * f.diameter[i];
     v[k] = drawn_values[k] = values[i];
   }
   points_->Modified();

@@ -1,13 +1,13 @@
 #include "views/slice_layer.h"
 
+#include <vtkActor.h>
+#include <vtkCellData.h>
 #include <vtkFloatArray.h>
-#include <vtkImageActor.h>
-#include <vtkImageData.h>
-#include <vtkImageMapper3D.h>
-#include <vtkImageProperty.h>
 #include <vtkLookupTable.h>
-#include <vtkMatrix4x4.h>
-#include <vtkPointData.h>
+#include <vtkPlaneSource.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 
@@ -20,15 +20,13 @@ namespace bedlab::views {
 
 SliceLayer::SliceLayer() {
   values_->SetName("gas");
-  image_->GetPointData()->SetScalars(values_);
-  actor_->GetMapper()->SetInputData(image_);
-  // Points sit at cell centres; the border draws the outer half cells too, so the picture
-  // spans the cell faces (the box) instead of stopping half a cell inside it.
-  actor_->GetMapper()->BorderOn();
-  actor_->GetProperty()->SetLookupTable(lut_);
-  actor_->GetProperty()->UseLookupTableScalarRangeOn();
-  actor_->GetProperty()->SetInterpolationTypeToNearest();
-  actor_->SetUserMatrix(placement_);
+  mapper_->SetInputData(poly_);
+  mapper_->SetScalarModeToUseCellData();
+  mapper_->SetLookupTable(lut_);
+  mapper_->UseLookupTableScalarRangeOn();
+  mapper_->ScalarVisibilityOn();
+  actor_->SetMapper(mapper_);
+  actor_->GetProperty()->LightingOff();  // the colour bar's colours, unshaded
   actor_->VisibilityOff();
   bar_->SetLookupTable(lut_);
   bar_->VisibilityOff();
@@ -37,7 +35,7 @@ SliceLayer::SliceLayer() {
 SliceLayer::~SliceLayer() = default;
 
 void SliceLayer::add_to(vtkRenderer* r, bool with_scalar_bar) {
-  r->AddViewProp(actor_);
+  r->AddActor(actor_);
   if (with_scalar_bar) r->AddActor2D(bar_);
 }
 
@@ -49,28 +47,32 @@ void SliceLayer::update(const GasSlice* s, const ViewOptions& o, double depth_of
   bar_->SetVisibility(visible_);
   if (!visible_) return;
 
-  // Image points sit at cell centres (with the border on, each pixel covers exactly one cell).
-  image_->SetDimensions(s->nu, s->nv, 1);
-  image_->SetSpacing(s->du, s->dv, 1.0);
-  image_->SetOrigin(s->origin_u + 0.5 * s->du, s->origin_v + 0.5 * s->dv, 0.0);
+  // nu x nv quads from the first cell's lower faces to the last cell's upper faces; quad
+  // (iu, iv) is cell iv * nu + iu (vtkPlaneSource numbers cells along Point1 first).
+  double o0[3] = {0, 0, 0}, p1[3], p2[3];
+  o0[s->u_axis] = s->origin_u;
+  o0[s->v_axis] = s->origin_v;
+  o0[s->normal_axis] = s->position_m - depth_offset_m;
+  std::copy(o0, o0 + 3, p1);
+  std::copy(o0, o0 + 3, p2);
+  p1[s->u_axis] += s->nu * s->du;
+  p2[s->v_axis] += s->nv * s->dv;
+  plane_->SetOrigin(o0);
+  plane_->SetPoint1(p1);
+  plane_->SetPoint2(p2);
+  plane_->SetResolution(s->nu, s->nv);
+  plane_->Update();
+  poly_->ShallowCopy(plane_->GetOutput());
+  poly_->GetPointData()->Initialize();  // plane normals/texture coordinates are not needed
   values_->SetNumberOfTuples(vtkIdType(v.size()));
   std::copy(v.begin(), v.end(), values_->GetPointer(0));
   values_->Modified();
-  image_->Modified();
-
-  // Image (x, y, z) -> world: x along u_axis, y along v_axis, z along the normal.
-  placement_->Zero();
-  placement_->SetElement(s->u_axis, 0, 1.0);
-  placement_->SetElement(s->v_axis, 1, 1.0);
-  placement_->SetElement(s->normal_axis, 2, 1.0);
-  placement_->SetElement(s->normal_axis, 3, s->position_m - depth_offset_m);
-  placement_->SetElement(3, 3, 1.0);
-  placement_->Modified();
+  poly_->GetCellData()->SetScalars(values_);
+  poly_->Modified();
 
   const ColourRange cr = o.slice_range ? *o.slice_range : data_range(v, is_signed(o.slice_field));
   fill_lut(lut_, is_signed(o.slice_field) ? ColourMap::CoolWarm : ColourMap::Viridis, cr.lo, cr.hi);
   lut_->Modified();
-  actor_->GetProperty()->Modified();
   if (label(o.slice_field) != bar_title_ || text_scale != bar_scale_) {
     bar_title_ = label(o.slice_field);
     bar_scale_ = text_scale;

@@ -1,5 +1,6 @@
-// A gas slice (Frame::slice or one resampled from Frame::field) drawn as an image placed on
-// its plane in world coordinates, coloured by a gas quantity, with its own scalar bar.
+// A gas slice (Frame::slice or one resampled from Frame::field) drawn on its plane in world
+// coordinates as one flat quad per gas cell (cell colours, so the picture covers the plane
+// out to the cell faces), coloured by a gas quantity, with its own scalar bar.
 #pragma once
 #include <string>
 
@@ -8,11 +9,12 @@
 #include "engine/frame.h"
 #include "views/view_options.h"
 
+class vtkActor;
 class vtkFloatArray;
-class vtkImageActor;
-class vtkImageData;
 class vtkLookupTable;
-class vtkMatrix4x4;
+class vtkPlaneSource;
+class vtkPolyData;
+class vtkPolyDataMapper;
 class vtkRenderer;
 class vtkScalarBarActor;
 
@@ -31,10 +33,11 @@ class SliceLayer {
   vtkScalarBarActor* scalar_bar() { return bar_; }
 
  private:
-  vtkNew<vtkImageData> image_;
+  vtkNew<vtkPlaneSource> plane_;
+  vtkNew<vtkPolyData> poly_;
   vtkNew<vtkFloatArray> values_;
-  vtkNew<vtkImageActor> actor_;
-  vtkNew<vtkMatrix4x4> placement_;
+  vtkNew<vtkPolyDataMapper> mapper_;
+  vtkNew<vtkActor> actor_;
   vtkNew<vtkLookupTable> lut_;
   vtkNew<vtkScalarBarActor> bar_;
   bool visible_ = false;

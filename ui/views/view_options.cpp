@@ -50,6 +50,8 @@ std::string to_string(Layout l) {
   return "?";
 }
 
+std::string to_string(CutStyle c) { return c == CutStyle::Disc ? "disc" : "outline"; }
+
 std::vector<ColourBy> all_colour_by() {
   return {ColourBy::VerticalVelocity, ColourBy::Speed, ColourBy::Size, ColourBy::IdStripes};
 }
@@ -72,6 +74,10 @@ CameraPreset parse_camera(const std::string& s, const std::string& field) {
 }
 Layout parse_layout(const std::string& s, const std::string& field) {
   return parse_enum(s, std::vector<Layout>{Layout::Particles, Layout::Slice, Layout::SideBySide}, field);
+}
+
+CutStyle parse_cut_style(const std::string& s, const std::string& field) {
+  return parse_enum(s, std::vector<CutStyle>{CutStyle::Outline, CutStyle::Disc}, field);
 }
 
 std::string label(ColourBy c) {

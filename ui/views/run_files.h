@@ -1,0 +1,32 @@
+// Saved runs as the views open them: a run directory (bedlab-cli run --out DIR) or its
+// snapshots file, and one colour range over all of a run's snapshots (so a movie or a
+// comparison keeps one colour bar instead of rescaling every frame). No VTK.
+#pragma once
+#include <optional>
+#include <string>
+
+#include "engine/frame.h"
+#include "views/view_options.h"
+
+namespace bedlab::views {
+
+// DIR -> DIR/snapshots.h5; FILE.h5 -> itself. Throws InputError(field) naming the path
+// when neither exists.
+std::string run_snapshots_file(const std::string& path, const std::string& field = "RUN");
+// The directory a run's outputs go to (the folder holding its snapshots file).
+std::string run_directory(const std::string& snapshots_file);
+
+// Collects the colour ranges of several frames: for each quantity the largest of the frames'
+// 99th percentiles (of |value| for signed quantities, giving a range symmetric about 0), so a
+// lone fast particle does not wash out the colours.
+class RangeAccumulator {
+ public:
+  void add(const Frame& f, const ViewOptions& o);
+  // Sets o.particle_range / o.slice_range when they are unset and a range was seen.
+  void apply_to(ViewOptions& o) const;
+
+ private:
+  std::optional<ColourRange> particles_, slice_;
+};
+
+}  // namespace bedlab::views
