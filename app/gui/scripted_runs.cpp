@@ -48,8 +48,17 @@ void schedule_screenshot_and_quit(MainWindow& w, const QString& file, double aft
   QTimer::singleShot(int(after_s * 1000), &w, [&w, file] {
     int rc = 0;
     if (!file.isEmpty()) {
-      if (w.save_screenshot(file)) std::printf("screenshot: %s\n", file.toUtf8().constData());
-      else { std::fprintf(stderr, "screenshot: cannot write %s\n", file.toUtf8().constData()); rc = 1; }
+      if (w.save_screenshot(file)) {
+        std::printf("screenshot: %s", file.toUtf8().constData());
+        // What is on screen: simulated time and the bubble metric of the shown frame.
+        if (auto f = w.shown_frame()) {
+          std::printf(" (t = %.4f s", f->time_s);
+          for (const char* k : {"bubble_present", "bubble_area_fraction"})
+            if (auto it = f->diagnostics.find(k); it != f->diagnostics.end()) std::printf(", %s = %.3g", k, it->second);
+          std::printf(")");
+        }
+        std::printf("\n");
+      } else { std::fprintf(stderr, "screenshot: cannot write %s\n", file.toUtf8().constData()); rc = 1; }
     }
     std::fflush(stdout);
     QApplication::exit(rc);

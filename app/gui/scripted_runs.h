@@ -6,7 +6,8 @@ namespace bedlab::gui {
 
 class MainWindow;
 
-// Saves the window to `file` (if not empty) after `after_s` seconds, then quits.
+// Saves the window to `file` (if not empty) after `after_s` seconds, prints the shown frame's
+// time and bubble metric, then quits.
 void schedule_screenshot_and_quit(MainWindow& w, const QString& file, double after_s);
 // Plays for `seconds` while redrawing continuously; moves the U slider twice a second;
 // prints view fps, draw time and slider-to-frame latency; quits (exit code 0).

@@ -42,6 +42,11 @@ class HeadlessRenderer {
   std::size_t particles_drawn() const;
   bool slice_drawn() const;
   std::string overlay_text() const;
+  std::size_t cut_particles_drawn() const;
+  // Pixel rectangles (x0, y0, x1, y1; origin bottom left) of the last render's pictures, without
+  // their colour bars and text (views::BedScene).
+  std::array<int, 4> particle_picture_px() const;
+  std::array<int, 4> slice_picture_px() const;
 
  private:
   struct Impl;

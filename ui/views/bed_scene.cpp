@@ -54,20 +54,21 @@ constexpr double kPictureWidth = 0.77;  // of a view's region; the scalar bar si
 }  // namespace
 
 BedScene::BedScene() {
+  // The frame renderers (layer 0) clear the whole region with the background and carry the bars
+  // and text; the picture renderers (layer 1) draw over them without clearing the colour.
+  for (vtkRenderer* r : {ren3d_.Get(), ren2d_.Get()}) r->SetLayer(1);
   for (vtkRenderer* r : {ov3d_.Get(), ov2d_.Get()}) {
-    r->SetLayer(1);  // drawn over the picture renderer without clearing it
     r->InteractiveOff();
-  }
-  for (vtkRenderer* r : {ren3d_.Get(), ren2d_.Get()}) {
     r->SetBackground(0.97, 0.97, 0.96);
     r->SetBackground2(0.82, 0.86, 0.90);
     r->GradientBackgroundOn();
     r->SetBackgroundAlpha(1.0);  // opaque: Qt composes the widget's FBO with its alpha
   }
-  ren2d_->GradientBackgroundOff();
+  ov2d_->GradientBackgroundOff();
   ren2d_->GetActiveCamera()->ParallelProjectionOn();
   style_outline(outline3d_, outline_);
   style_outline(outline2d_, outline_);
+  for (vtkRenderer* r : {ren3d_.Get(), ren2d_.Get()}) r->SetBackgroundAlpha(1.0);
   p3d_.add_to(ren3d_, false);
   ov3d_->AddActor2D(p3d_.scalar_bar());
   s3d_.add_to(ren3d_, false);

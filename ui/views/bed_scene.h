@@ -1,9 +1,9 @@
 // The scene both hosts draw: a 3-D particle view (splats, box outline, optional gas plane,
 // overlay text) and a 2-D gas-slice view (the gas plane with the circles where it cuts the
 // particles, as the seed's Figure 2), each in its own vtkRenderer. Colour bars and text live
-// in a second renderer per view (layer 1) covering the view's whole region, while the picture
-// renderer gets the region less a right margin (bar) and a top margin (text lines): they never
-// overlap the picture, at any window size. The host owns the render window and calls
+// in a second renderer per view (layer 0: it also clears the background) covering the view's
+// whole region, while the picture renderer (layer 1) gets the region less a right margin (bar)
+// and a top margin (text lines): they never overlap the picture, at any window size. The host owns the render window and calls
 // attach() + update().
 #pragma once
 #include <array>
@@ -61,7 +61,7 @@ class BedScene {
   void update_slice_camera(const Frame& f, const GasSlice* s);
   void place_pictures(int text_lines_3d, int text_lines_2d, int font_px);
 
-  vtkNew<vtkRenderer> ren3d_, ren2d_, ov3d_, ov2d_;  // pictures; their bars and text (layer 1)
+  vtkNew<vtkRenderer> ren3d_, ren2d_, ov3d_, ov2d_;  // pictures (layer 1); background, bars, text (layer 0)
   vtkRenderWindow* win_ = nullptr;
   Layout layout_ = Layout::SideBySide;
   double region_[4] = {0, 0, 1, 1};

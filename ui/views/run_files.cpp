@@ -43,23 +43,35 @@ std::optional<ColourRange> robust_range(std::vector<float> v, bool symmetric) {
   const double lo = quantile(0.01), hi = quantile(0.99);
   return ColourRange{lo, hi};
 }
-void widen(std::optional<ColourRange>& acc, const std::optional<ColourRange>& r) {
-  if (!r) return;
-  if (!acc) acc = r;
-  else acc = ColourRange{std::min(acc->lo, r->lo), std::max(acc->hi, r->hi)};
+double quantile_of(std::vector<double> v, double q) {
+  const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+  return v[k];
+}
+std::optional<ColourRange> run_range(const std::vector<double>& lo, const std::vector<double>& hi) {
+  if (lo.empty()) return std::nullopt;
+  ColourRange r{quantile_of(lo, 0.2), quantile_of(hi, 0.8)};
+  if (!(r.hi > r.lo)) return std::nullopt;
+  return r;
 }
 }  // namespace
 
 void RangeAccumulator::add(const Frame& f, const ViewOptions& o) {
   if (o.colour_by != ColourBy::IdStripes)
-    widen(particles_, robust_range(particle_values(f, o.colour_by, o.id_stripes), is_signed(o.colour_by)));
-  if (auto s = slice_for(f, o)) widen(slice_, robust_range(slice_values(*s, o.slice_field), is_signed(o.slice_field)));
+    if (auto r = robust_range(particle_values(f, o.colour_by, o.id_stripes), is_signed(o.colour_by))) {
+      p_lo_.push_back(r->lo);
+      p_hi_.push_back(r->hi);
+    }
+  if (auto s = slice_for(f, o))
+    if (auto r = robust_range(slice_values(*s, o.slice_field), is_signed(o.slice_field))) {
+      s_lo_.push_back(r->lo);
+      s_hi_.push_back(r->hi);
+    }
 }
 
 void RangeAccumulator::apply_to(ViewOptions& o) const {
-  auto valid = [](const ColourRange& r) { return r.hi > r.lo; };
-  if (!o.particle_range && particles_ && valid(*particles_)) o.particle_range = particles_;
-  if (!o.slice_range && slice_ && valid(*slice_)) o.slice_range = slice_;
+  if (!o.particle_range) o.particle_range = run_range(p_lo_, p_hi_);
+  if (!o.slice_range) o.slice_range = run_range(s_lo_, s_hi_);
 }
 
 }  // namespace bedlab::views

@@ -4,6 +4,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/frame.h"
 #include "views/view_options.h"
@@ -16,9 +17,10 @@ std::string run_snapshots_file(const std::string& path, const std::string& field
 // The directory a run's outputs go to (the folder holding its snapshots file).
 std::string run_directory(const std::string& snapshots_file);
 
-// Collects the colour ranges of several frames: for each quantity the largest of the frames'
-// 99th percentiles (of |value| for signed quantities, giving a range symmetric about 0), so a
-// lone fast particle does not wash out the colours.
+// Collects the colour ranges of several frames: each frame's range is its 1st..99th percentile
+// (|value| up to the 99th for signed quantities, symmetric about 0), and the run's range is the
+// 80th percentile of those over the frames. A lone fast particle or a few violent frames (a
+// pour) then do not wash out the colours of the rest; values beyond it take the end colours.
 class RangeAccumulator {
  public:
   void add(const Frame& f, const ViewOptions& o);
@@ -26,7 +28,7 @@ class RangeAccumulator {
   void apply_to(ViewOptions& o) const;
 
  private:
-  std::optional<ColourRange> particles_, slice_;
+  std::vector<double> p_lo_, p_hi_, s_lo_, s_hi_;
 };
 
 }  // namespace bedlab::views

@@ -5,6 +5,7 @@
 #include <vtkFloatArray.h>
 #include <vtkLookupTable.h>
 #include <vtkPlaneSource.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
