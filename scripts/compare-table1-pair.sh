@@ -3,7 +3,7 @@
 # settled bed, then opens both side by side (bedlab --compare) and writes a headless picture of
 # the last snapshot (out/table1-pair/compare.png).
 #
-# Duration on the 2-core machine (docs/cfd-dem.md, paper-lbm-dem-bubbling.json's description):
+# Duration on the 2-core machine (docs/validation.md, docs/performance.md):
 #   settle (paper-table1-settle)         a few minutes
 #   CFD-DEM (paper-cfd-dem-bubbling)     about 18 min (1083 s wall with dt = 0.1 t_c)
 #   LBM-DEM (paper-lbm-dem-bubbling)     about 17 h (0.30 s per LBM step on one thread, ~207 000 steps)

@@ -18,7 +18,7 @@ namespace bedlab::cli {
 
 namespace {
 const char* kHelp =
-    "usage: bedlab-cli render FILE.h5 [--time T] [--out PNG] [--png-size WxH]\n"
+    "usage: bedlab-cli render FILE.h5|RUN_DIR [--time T] [--out PNG] [--png-size WxH]\n"
     "          [--camera front|side|iso] [--colour-by vy|speed|size|id] [--layout particles|slice|both]\n"
     "          [--cut outline|disc]\n"
     "       bedlab-cli render --compare RUN_A RUN_B [--time T] [--out PNG] [--png-size WxH] [same view flags]\n"
@@ -66,8 +66,12 @@ int cmd_render(const ArgList& argv) {
 #else
   if (a.has("--compare")) throw InputError("render", "this build has no headless renderer (configure with -DBEDLAB_WITH_VIEWS=ON)");
 #endif
-  if (a.positional().size() != 1) throw InputError("render", std::string("expects one FILE.h5\n") + kHelp);
+  if (a.positional().size() != 1) throw InputError("render", std::string("expects one FILE.h5 or run directory\n") + kHelp);
+#ifdef BEDLAB_HAVE_HEADLESS
+  SnapshotReader reader(views::run_snapshots_file(a.positional()[0], "render"));
+#else
   SnapshotReader reader(a.positional()[0]);
+#endif
   if (reader.count() == 0) throw InputError("render", "\"" + a.positional()[0] + "\" holds no snapshot");
   if (reader.salvaged()) std::fprintf(stderr, "render: warning: %s\n", reader.salvage_note().c_str());
   auto times = reader.times();

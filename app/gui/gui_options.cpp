@@ -33,7 +33,7 @@ GuiOptions parse_gui_options(const QStringList& args) {
   p.addOption({"scene", "Scene file or name in resources/scenes (default demo-bubbling, opened paused).", "S"});
   p.addOption({"set", "Scene override a.b.c=value (repeatable).", "A=V"});
   p.addOption({"particles", "Override particles.count.", "N"});
-  p.addOption({"open", "Replay a saved HDF5 run.", "FILE.h5"});
+  p.addOption({"open", "Replay a saved run (run directory or its snapshots.h5).", "RUN"});
   p.addOption({"play", "Start running at once."});
   p.addOption({"u", "Initial inlet velocity (m/s), as if the slider were moved.", "U"});
   p.addOption({"screenshot", "Save the window as PNG (at --quit-after, else after 2 s) and quit.", "FILE"});

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
       w.load_scene(o.scene, o.overrides);
       if (o.u) w.set_inlet_velocity(*o.u);
       if (o.default_scene && !o.play)
-        w.set_hint("Paused: press Play (or Space) to fluidise the bed; other scenes are in the list at the right.");
+        w.set_hint("Paused: press Play (or Space) to start.");
     }
   } catch (const InputError& e) {
     std::fprintf(stderr, "bedlab: %s\n", e.what());

@@ -157,6 +157,20 @@ void BedScene::apply_camera(CameraPreset p) {
   c->SetViewUp(0, 1, 0);
   c->SetViewAngle(30);
   ren3d_->ResetCamera(0, box_.x, 0, box_.y, 0, box_.z);  // fits the bounding sphere
+  if (p != CameraPreset::Iso) {
+    // Looking square at a face: fit that face (plus 8 %) instead of the bounding sphere, which
+    // leaves a tall bed small. Distance to the near face d = 0.54 H / tan(view angle / 2), with
+    // H the face's height or its width over the picture's aspect, whichever needs more.
+    const int* px = ren3d_->GetSize();
+    const double aspect = px[1] > 0 ? double(px[0]) / px[1] : 1.0;
+    const double width = p == CameraPreset::Front ? box_.x : box_.z, depth = p == CameraPreset::Front ? box_.z : box_.x;
+    const double h = std::max(box_.y, width / aspect);
+    const double d = 0.54 * h / std::tan(0.5 * 30.0 * 3.14159265358979 / 180.0) + 0.5 * depth;
+    c->SetPosition(focal.x + d * (pos.x - focal.x) / norm(pos - focal), focal.y + d * (pos.y - focal.y) / norm(pos - focal),
+                   focal.z + d * (pos.z - focal.z) / norm(pos - focal));
+    c->SetFocalPoint(focal.x, focal.y, focal.z);
+    ren3d_->ResetCameraClippingRange(0, box_.x, 0, box_.y, 0, box_.z);
+  }
   camera_ = p;
   camera_set_ = true;
 }

@@ -72,7 +72,7 @@ void ChartScene::set(const std::vector<Series>& series, const ChartLabels& label
     plot->SetWidth(s.points ? 1.0f : 2.0f);
     if (s.points) static_cast<vtkPlotPoints*>(plot)->SetMarkerStyle(vtkPlotPoints::CIRCLE);
   }
-  chart_->SetShowLegend(series.size() > 1);
+  chart_->SetShowLegend(labels.legend && series.size() > 1);
   chart_->GetLegend()->SetHorizontalAlignment(labels.legend_top_left ? vtkChartLegend::LEFT : vtkChartLegend::RIGHT);
   chart_->RecalculateBounds();
   // Data range plus 4 % on each side, so markers at the extremes (e.g. the highest U of a sweep) are

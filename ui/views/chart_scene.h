@@ -23,6 +23,7 @@ struct Series {
 struct ChartLabels {
   std::string title, x, y;
   bool legend_top_left = false;  // e.g. dP(U) rising from the origin: the top-right corner holds data
+  bool legend = true;            // false: no legend (the title names the series)
 };
 
 class ChartScene {

@@ -124,9 +124,12 @@ void CompareScene::update(double t_s, const Frame& a, const Frame& b, const std:
     conv.name = "convection index";
     bub.name = "bubble area";
     bub.rgb = series_colour(1);
-    charts_[std::size_t(2 * i)].set({conv, cursor_at(t_s, clo, chi)},
-                                    {"Convection index", "t (s)", "centre - wall v_y (mm/s)"});
-    charts_[std::size_t(2 * i + 1)].set({bub, cursor_at(t_s, blo, bhi)}, {"Bubble metric", "t (s)", "void area (% of bed)"});
+    // No legend (it would cover data): the title names the line, the grey bar is the clock.
+    views::ChartLabels lc{"Convection index (grey: now)", "t (s)", "centre - wall v_y (mm/s)"};
+    views::ChartLabels lb{"Bubble metric (grey: now)", "t (s)", "void area (% of bed)"};
+    lc.legend = lb.legend = false;
+    charts_[std::size_t(2 * i)].set({conv, cursor_at(t_s, clo, chi)}, lc);
+    charts_[std::size_t(2 * i + 1)].set({bub, cursor_at(t_s, blo, bhi)}, lb);
   }
 }
 
