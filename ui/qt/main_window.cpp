@@ -386,9 +386,10 @@ void MainWindow::poll_runner() {
 
 void MainWindow::view_options_changed() {
   double extent = 0;
-  if (shown_) {
-    const int axis = shown_->slice ? shown_->slice->normal_axis : 2;
-    extent = shown_->box[axis];
+  const Frame* f = compare_ ? &compare_->run[0].frame_at(compare_->t) : shown_.get();
+  if (f) {
+    const int axis = f->slice ? f->slice->normal_axis : 2;
+    extent = f->box[axis];
   }
   panel_->apply_to(opts_, extent);
   if (compare_ && (compare_->ranged_colour != opts_.colour_by || compare_->ranged_field != opts_.slice_field))

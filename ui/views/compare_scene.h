@@ -10,7 +10,7 @@
 
 #include <vtkNew.h>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 #include "views/bed_scene.h"
 #include "views/chart_scene.h"
 #include "views/view_options.h"

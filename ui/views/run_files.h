@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 #include "views/view_options.h"
 
 namespace bedlab::views {
