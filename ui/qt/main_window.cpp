@@ -67,6 +67,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   status_ = new QLabel(this);
   statusBar()->addWidget(status_, 1);
 
+  // Front view: the beds are thin slabs, and voids spanning the thickness show best face on.
+  opts_.camera = views::CameraPreset::Front;
   scene_.attach(view_->render_window(), views::Layout::SideBySide);
   chart_view_->render_window()->AddRenderer(chart_.renderer());
   dp_series_.name = "pressure drop";

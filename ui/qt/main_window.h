@@ -103,7 +103,7 @@ class MainWindow : public QMainWindow {
   bool continuous_ = false;
   bool chart_is_dp_ = true;  // false: the chart shows the bed height (no gas)
   bool scene_dirty_ = false, camera_pending_ = false, slice_movable_ = true;
-  views::CameraPreset camera_request_ = views::CameraPreset::Iso;
+  views::CameraPreset camera_request_ = views::CameraPreset::Front;
   std::uint64_t seen_serial_ = 0, history_cursor_ = 0, history_generation_ = 0;
   views::Series dp_series_;
   ViewMetrics metrics_;
