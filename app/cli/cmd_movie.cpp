@@ -67,8 +67,9 @@ int cmd_movie(const ArgList& argv) {
     }
   }
   movie.finish();
-  std::printf("movie: %zu frames (%dx%d, %.3g frames/s, %.2f s) -> %s\n", movie.frames(), size.width, size.height, fps,
-              double(movie.frames()) / fps, out.c_str());
+  // H.264 4:2:0 needs even sizes: an odd width or height is padded by one pixel.
+  std::printf("movie: %zu frames (%dx%d, %.3g frames/s, %.2f s) -> %s\n", movie.frames(), size.width + size.width % 2,
+              size.height + size.height % 2, fps, double(movie.frames()) / fps, out.c_str());
   return kExitOk;
 #else
   throw InputError("movie", "this build has no headless renderer (configure with -DBEDLAB_WITH_VIEWS=ON)");
