@@ -68,15 +68,17 @@ if(TARGET bedlab_qt AND XVFB_RUN)
              --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_replay.png --quit-after 3)
     set_tests_properties(gui.replay_saved_run PROPERTIES FIXTURES_REQUIRED replay_run LABELS "ui;gui" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "screenshot: ")
-    # The replay's movie export (the GUI's own rendering), decoded back like the CLI's movie.
-    add_test(NAME gui.replay_movie_export COMMAND ${xvfb} $<TARGET_FILE:bedlab>
-             --open ${CMAKE_CURRENT_BINARY_DIR}/replay_run --export-movie ${CMAKE_CURRENT_BINARY_DIR}/gui_replay.mp4)
-    set_tests_properties(gui.replay_movie_export PROPERTIES FIXTURES_REQUIRED replay_run FIXTURES_SETUP gui_movie
-                         LABELS "ui;gui;movie" TIMEOUT 300 PASS_REGULAR_EXPRESSION "movie: 5 frames")
-    if(TARGET test_movie)
-      add_test(NAME gui.replay_movie_decodes COMMAND test_movie --gtest_filter=Movie.MovieNamedInTheEnvironment*)
-      set_tests_properties(gui.replay_movie_decodes PROPERTIES FIXTURES_REQUIRED gui_movie LABELS "ui;gui;movie"
-                           ENVIRONMENT "BEDLAB_CHECK_MOVIE=${CMAKE_CURRENT_BINARY_DIR}/gui_replay.mp4:5")
+    if(FFMPEG)  # the movie export needs the ffmpeg program (scripts/setup.sh)
+      # The replay's movie export (the GUI's own rendering), decoded back like the CLI's movie.
+      add_test(NAME gui.replay_movie_export COMMAND ${xvfb} $<TARGET_FILE:bedlab>
+               --open ${CMAKE_CURRENT_BINARY_DIR}/replay_run --export-movie ${CMAKE_CURRENT_BINARY_DIR}/gui_replay.mp4)
+      set_tests_properties(gui.replay_movie_export PROPERTIES FIXTURES_REQUIRED replay_run FIXTURES_SETUP gui_movie
+                           LABELS "ui;gui;movie" TIMEOUT 300 PASS_REGULAR_EXPRESSION "movie: 5 frames")
+      if(TARGET test_movie)
+        add_test(NAME gui.replay_movie_decodes COMMAND test_movie --gtest_filter=Movie.MovieNamedInTheEnvironment*)
+        set_tests_properties(gui.replay_movie_decodes PROPERTIES FIXTURES_REQUIRED gui_movie LABELS "ui;gui;movie"
+                             ENVIRONMENT "BEDLAB_CHECK_MOVIE=${CMAKE_CURRENT_BINARY_DIR}/gui_replay.mp4:5")
+      endif()
     endif()
     # Two runs side by side: the GUI's --compare on two short runs, one clock, two beds.
     add_test(NAME gui.compare_two_runs COMMAND ${xvfb} $<TARGET_FILE:bedlab> --compare
