@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <numbers>
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -280,7 +281,7 @@ TEST(Headless, SliceDrawsTheCutCircleOfEachParticle) {
   // Outline style: only the rim (~1.5 px wide) of the same circle, no filled disc.
   o.cut_style = views::CutStyle::Outline;
   const auto ring = cut_pixels(r.render_rgb(cut_frame(rad, 0), o), 500, 500);
-  const double circumference = 2 * 3.14159265 * std::sqrt(a0 / 3.14159265);
+  const double circumference = 2 * std::numbers::pi * std::sqrt(a0 / std::numbers::pi);
   std::printf("ring px %zu, circumference %.0f px\n", ring.dark, circumference);
   EXPECT_GT(double(ring.dark), 0.7 * circumference);
   EXPECT_LT(double(ring.dark), 3.0 * circumference);

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "views/frame_quantities.h"
 #include "views/style.h"
@@ -165,7 +166,7 @@ void BedScene::apply_camera(CameraPreset p) {
     const double aspect = px[1] > 0 ? double(px[0]) / px[1] : 1.0;
     const double width = p == CameraPreset::Front ? box_.x : box_.z, depth = p == CameraPreset::Front ? box_.z : box_.x;
     const double h = std::max(box_.y, width / aspect);
-    const double d = 0.54 * h / std::tan(0.5 * 30.0 * 3.14159265358979 / 180.0) + 0.5 * depth;
+    const double d = 0.54 * h / std::tan(0.5 * 30.0 * std::numbers::pi / 180.0) + 0.5 * depth;
     c->SetPosition(focal.x + d * (pos.x - focal.x) / norm(pos - focal), focal.y + d * (pos.y - focal.y) / norm(pos - focal),
                    focal.z + d * (pos.z - focal.z) / norm(pos - focal));
     c->SetFocalPoint(focal.x, focal.y, focal.z);
