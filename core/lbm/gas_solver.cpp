@@ -1,15 +1,19 @@
 // GasSolver for float and double lattices.
 #include "lbm/gas_solver.h"
 
+#include <optional>
+#include <stdexcept>
+
 namespace bedlab::lbm {
 namespace {
 
 template <class T>
 class GasSolverT final : public GasSolver {
  public:
-  GasSolverT(const LatticeSpec& spec, const SolidMapOptions& fr, const PsmOptions& psm)
+  GasSolverT(const LatticeSpec& spec, const SolidMapOptions& fr, const PsmOptions& psm, bool split)
       : lat_(spec), fraction_(fr), psm_(psm) {
     lat_.fill_equilibrium(0, {});
+    if (split) split_.emplace(spec.ny);
   }
   void advance(const std::vector<ParticleState>& parts, const Vec3& u_in, std::vector<Vec3>& force,
                std::vector<Vec3>& torque) override {
@@ -18,6 +22,12 @@ class GasSolverT final : public GasSolver {
     lat_.stream_collide();
     psm_collide(lat_, nodes_, parts, psm_, force, torque);
     lat_.finish_step();
+    if (split_ && split_->step()) {
+      lat_.layer_mean_density(layer_drho_);
+      split_->transfer(layer_drho_);
+      lat_.shift_layer_density(split_->shift());
+      lat_.set_reference_density(split_->reference_density());
+    }
   }
   void probe_forces(const std::vector<ParticleState>& parts, const Vec3& u_in, std::vector<Vec3>& force,
                     std::vector<Vec3>& torque) override {
@@ -52,6 +62,12 @@ class GasSolverT final : public GasSolver {
   void import_state(const std::vector<double>& g, long long steps) override { lat_.import_state(g, steps); }
   void remap(const std::vector<ParticleState>& parts) override { map(parts); }
   const std::vector<ParticleState>& mapped_particles() const override { return mapper_.last_mapped(); }
+  const PressureSplit* pressure_split() const override { return split_ ? &*split_ : nullptr; }
+  void import_split_state(const std::vector<double>& s) override {
+    if (!split_) throw std::invalid_argument("the lattice has no pressure split");
+    split_->import_state(s);
+    lat_.set_reference_density(split_->reference_density());
+  }
 
  private:
   // The solid fractions depend only on the centres and radii: the map is rebuilt only when they
@@ -62,14 +78,19 @@ class GasSolverT final : public GasSolver {
   PsmOptions psm_;
   SolidMapper mapper_;
   SolidNodes nodes_;
+  std::optional<PressureSplit> split_;
+  std::vector<double> layer_drho_;
 };
 
 }  // namespace
 
 std::unique_ptr<GasSolver> make_gas_solver(const LatticeSpec& spec, bool single_precision,
-                                           const SolidMapOptions& fraction, const PsmOptions& psm) {
-  if (single_precision) return std::make_unique<GasSolverT<float>>(spec, fraction, psm);
-  return std::make_unique<GasSolverT<double>>(spec, fraction, psm);
+                                           const SolidMapOptions& fraction, const PsmOptions& psm,
+                                           bool pressure_split) {
+  if (pressure_split && (spec.bc[2] != Bc::VelocityInlet || spec.bc[3] != Bc::PressureOutlet))
+    throw std::invalid_argument("the pressure split needs a y inlet and a y outlet");
+  if (single_precision) return std::make_unique<GasSolverT<float>>(spec, fraction, psm, pressure_split);
+  return std::make_unique<GasSolverT<double>>(spec, fraction, psm, pressure_split);
 }
 
 }  // namespace bedlab::lbm

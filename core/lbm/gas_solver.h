@@ -7,6 +7,7 @@
 
 #include "common/vec3.h"
 #include "lbm/lattice.h"
+#include "lbm/pressure_split.h"
 #include "lbm/psm.h"
 #include "lbm/solid_map.h"
 
@@ -36,9 +37,16 @@ class GasSolver {
   virtual void remap(const std::vector<ParticleState>& parts) = 0;
   // The particles the current solid map was built from (what a checkpoint must restore).
   virtual const std::vector<ParticleState>& mapped_particles() const = 0;
+  // The pressure split (pressure_split.h) when built with one, else null; its state restored
+  // with import_split_state (which also puts G(y) back on the lattice).
+  virtual const PressureSplit* pressure_split() const = 0;
+  virtual void import_split_state(const std::vector<double>& s) = 0;
 };
 
+// pressure_split: carry the x-z-mean pressure gradient by a layer body force (needs the y inlet
+// and outlet of a column).
 std::unique_ptr<GasSolver> make_gas_solver(const LatticeSpec& spec, bool single_precision,
-                                           const SolidMapOptions& fraction, const PsmOptions& psm);
+                                           const SolidMapOptions& fraction, const PsmOptions& psm,
+                                           bool pressure_split = false);
 
 }  // namespace bedlab::lbm

@@ -57,6 +57,7 @@ Lattice<T>::Lattice(const LatticeSpec& s) : spec_(s) {
           const int j = resolve(x, y, z, i, sc, op);
           pc.off[i] = std::ptrdiff_t(std::size_t(j) * stride_) + (std::ptrdiff_t(sc) - std::ptrdiff_t(cell(x, y, z)));
           if (op) pc.open |= 1u << i;
+          pc.dy[i] = std::int8_t(int(sc / std::size_t(s.nx) % std::size_t(s.ny)) - y);
         }
       }
 }
@@ -165,6 +166,54 @@ Moments<double> Lattice<T>::macroscopic(int x, int y, int z) const {
   gather(x, y, z, g);
   Moments<T> m = moments<T>(g, T(spec_.body_force.x), T(spec_.body_force.y), T(spec_.body_force.z));
   return {double(m.drho), double(m.ux), double(m.uy), double(m.uz)};
+}
+
+template <class T>
+void Lattice<T>::set_reference_density(const std::vector<double>& d) {
+  if (!d.empty() && d.size() != std::size_t(spec_.ny))
+    throw std::invalid_argument("reference density has " + std::to_string(d.size()) + " layers, the lattice " +
+                                std::to_string(spec_.ny));
+  dref_ = d;
+}
+
+template <class T>
+void Lattice<T>::shift_layer_density(const std::vector<double>& d) {
+  const int nx = spec_.nx, ny = spec_.ny, nz = spec_.nz;
+  if (d.size() != std::size_t(ny)) throw std::invalid_argument("layer density shift needs one value per layer");
+#pragma omp parallel for collapse(2) schedule(static) if (ncell_ >= kParallelCells)
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y) {
+      if (d[std::size_t(y)] == 0) continue;
+      const std::size_t c0 = cell(0, y, z);
+      for (int i = 0; i < Q; ++i) {
+        T* p = cur_ + std::size_t(i) * stride_ + c0;
+        const T s = T(W[i] * d[std::size_t(y)]);
+#pragma omp simd
+        for (int x = 0; x < nx; ++x) p[x] -= s;
+      }
+    }
+}
+
+template <class T>
+void Lattice<T>::layer_mean_density(std::vector<double>& m) const {
+  const int nx = spec_.nx, ny = spec_.ny, nz = spec_.nz;
+  m.assign(std::size_t(ny), 0.0);
+  double* out = m.data();
+#pragma omp parallel for schedule(static) if (ncell_ >= kParallelCells)
+  for (int y = 0; y < ny; ++y) {
+    double s = 0;
+    for (int z = 0; z < nz; ++z) {
+      const std::size_t c0 = cell(0, y, z);
+      for (int i = 0; i < Q; ++i) {
+        const T* p = cur_ + std::size_t(i) * stride_ + c0;
+        T r = 0;
+#pragma omp simd reduction(+ : r)
+        for (int x = 0; x < nx; ++x) r += p[x];
+        s += double(r);
+      }
+    }
+    out[y] = s / (double(nx) * nz);
+  }
 }
 
 template <class T>

@@ -18,6 +18,10 @@
 //               with u_x = u_z = 0. Where a population comes through both a no-slip face and an open
 //               face (edge nodes), the no-slip face wins.
 // Body force: Guo forcing (collide.h), uniform, in lattice units (momentum per cell per step).
+// Reference density (pressure split, pressure_split.h): with a layer profile d(y) set, every pulled
+// population gets + w_i (d(y_src) - d(y)), y_src the layer it is pulled from: the lattice then
+// evolves exactly as if d(y) were added to its density (every collision here is affine in drho with
+// offset w_i, and Zou-He is too), without storing it.
 //
 // Speed: every node falls in one of 27 classes (min face / interior / max face per axis); within a
 // class the source of population i is always the same direction at the same relative offset
@@ -73,6 +77,13 @@ class Lattice {
   void set_inlet_velocity(const Vec3& u) { u_in_ = u; }   // lattice units (u.y > 0 enters)
   void set_outlet_density(double drho) { drho_out_ = drho; }
   void set_body_force(const Vec3& f) { spec_.body_force = f; }
+  // Reference density per layer d[y] (size ny, lattice units; see above); empty removes it.
+  void set_reference_density(const std::vector<double>& d);
+  // x-z mean of drho on each layer y (from the stored populations, = the last step's drho), size ny.
+  void layer_mean_density(std::vector<double>& m) const;
+  // g_i -= w_i d[y] on every node of layer y (the stored populations): removes a density d[y] from
+  // the layer and leaves j and the non-equilibrium parts unchanged (He-Luo equilibrium).
+  void shift_layer_density(const std::vector<double>& d);
   const Vec3& inlet_velocity() const { return u_in_; }
 
   // Every node at equilibrium with drho, u.
@@ -94,7 +105,9 @@ class Lattice {
   void gather(int x, int y, int z, T* g) const {
     const std::size_t c = cell(x, y, z);
     const PullClass& pc = pull_class(x, y, z);
-    for (int i = 0; i < Q; ++i) g[i] = cur_[std::ptrdiff_t(c) + pc.off[i]];
+    T add[Q];
+    const bool a = pull_source(pc, y, add);
+    for (int i = 0; i < Q; ++i) g[i] = cur_[std::ptrdiff_t(c) + pc.off[i]] + (a ? add[i] : T(0));
     if (pc.open) zou_he(g, pc.open, y == 0);
   }
   // drho and u (lattice units) of node (x, y, z), from gather() (so u includes the Guo shift).
@@ -121,7 +134,15 @@ class Lattice {
   struct PullClass {
     std::ptrdiff_t off[Q];
     unsigned open = 0;
+    std::int8_t dy[Q];  // layer of the source minus the node's layer
   };
+  // The reference-density source of class pc on layer y into add (false, add untouched, if none).
+  bool pull_source(const PullClass& pc, int y, T* add) const {
+    if (dref_.empty()) return false;
+    const double d0 = dref_[std::size_t(y)];
+    for (int i = 0; i < Q; ++i) add[i] = T(W[i] * (dref_[std::size_t(y + pc.dy[i])] - d0));
+    return true;
+  }
   static int axis_class(int v, int n) { return v == 0 ? 0 : (v == n - 1 ? 2 : 1); }
   const PullClass& pull_class(int x, int y, int z) const {
     return cls_[axis_class(x, spec_.nx) + 3 * axis_class(y, spec_.ny) + 9 * axis_class(z, spec_.nz)];
@@ -136,7 +157,8 @@ class Lattice {
   void fluid_sweep();
   // One node c of class pc through kern.node(), written to out[i * ostride].
   template <class K>
-  void node_to(const K& kern, std::size_t c, const PullClass& pc, bool at_min, T* out, std::size_t ostride) const;
+  void node_to(const K& kern, std::size_t c, const PullClass& pc, bool at_min, T* out, std::size_t ostride,
+               const T* add) const;
 
   LatticeSpec spec_;
   std::size_t ncell_ = 0, stride_ = 0, pad_ = 0;
@@ -147,6 +169,7 @@ class Lattice {
   bool pending_ = false;
   T* cur_ = nullptr;
   T* nxt_ = nullptr;
+  std::vector<double> dref_;
   Vec3 u_in_;
   double drho_out_ = 0;
   long long steps_ = 0;

@@ -3,8 +3,9 @@
 //
 // A kernel K provides
 //   void run(const T* src, T* dst, std::size_t dstride, int n, const std::ptrdiff_t* off,
-//            std::size_t c0, int lo, int hi) const;
-//       cells c0 .. c0 + n - 1 (n <= kSweepChunk<T>) of one pull class: g_i = src[k + off_i],
+//            std::size_t c0, int lo, int hi, const T* add) const;
+//       cells c0 .. c0 + n - 1 (n <= kSweepChunk<T>) of one pull class: g_i = src[k + off_i]
+//       (+ add[i], the row's reference-density source, when add is not null; lattice.h),
 //       collide, dst[i * dstride + k] = g_i. Lanes outside [lo, hi) may belong to another row
 //       (their populations are dropped); side outputs (node moments) only for lanes in [lo, hi).
 //   void node(T* g, std::size_t c) const;   one node c, g gathered with every boundary rule, in place.
@@ -54,12 +55,17 @@ inline void store_fence() {
 
 // Fused pull stream + collide of n consecutive fluid cells: g_i(c) = src[c + off_i]. Branch-free
 // body, vectorised by `omp simd`.
-template <class T, Collision C, bool F>
+template <class T, Collision C, bool F, bool A = false>
 __attribute__((noinline)) void fluid_run(const T* __restrict src, T* __restrict dst, std::size_t dstride, int n,
-                                         const std::ptrdiff_t* __restrict offs, T wp, T wm, T fx, T fy, T fz) {
+                                         const std::ptrdiff_t* __restrict offs, T wp, T wm, T fx, T fy, T fz,
+                                         const T* __restrict add = nullptr) {
   std::ptrdiff_t o[Q];
+  T ad[Q];
 #pragma GCC unroll 19
-  for (int i = 0; i < Q; ++i) o[i] = offs[i];
+  for (int i = 0; i < Q; ++i) {
+    o[i] = offs[i];
+    ad[i] = A ? add[i] : T(0);
+  }
   // g is declared outside the loop on purpose: an array declared inside an `omp simd` body becomes
   // an "omp simd array" that GCC 12 cannot vectorise ("no vectype"); outside, SRA turns it into
   // 19 scalars after the unrolling.
@@ -67,7 +73,7 @@ __attribute__((noinline)) void fluid_run(const T* __restrict src, T* __restrict 
 #pragma omp simd
   for (int k = 0; k < n; ++k) {
 #pragma GCC unroll 19
-    for (int i = 0; i < Q; ++i) g[i] = src[k + o[i]];
+    for (int i = 0; i < Q; ++i) g[i] = A ? src[k + o[i]] + ad[i] : src[k + o[i]];
     relax<T, C, F>(g, wp, wm, fx, fy, fz);
 #pragma GCC unroll 19
     for (int i = 0; i < Q; ++i) dst[i * dstride + k] = g[i];
@@ -79,8 +85,10 @@ __attribute__((noinline)) void fluid_run(const T* __restrict src, T* __restrict 
 template <class T, Collision C, bool F>
 struct FluidKernel {
   T wp, wm, fx, fy, fz;
-  void run(const T* src, T* dst, std::size_t dstride, int n, const std::ptrdiff_t* off, std::size_t, int, int) const {
-    detail::fluid_run<T, C, F>(src, dst, dstride, n, off, wp, wm, fx, fy, fz);
+  void run(const T* src, T* dst, std::size_t dstride, int n, const std::ptrdiff_t* off, std::size_t, int, int,
+           const T* add) const {
+    if (add) detail::fluid_run<T, C, F, true>(src, dst, dstride, n, off, wp, wm, fx, fy, fz, add);
+    else detail::fluid_run<T, C, F>(src, dst, dstride, n, off, wp, wm, fx, fy, fz);
   }
   void node(T* g, std::size_t) const { relax<T, C, F>(g, wp, wm, fx, fy, fz); }
   void row_begin(std::size_t) const {}
@@ -90,9 +98,9 @@ struct FluidKernel {
 template <class T>
 template <class K>
 void Lattice<T>::node_to(const K& kern, std::size_t c, const PullClass& pc, bool at_min, T* out,
-                         std::size_t ostride) const {
+                         std::size_t ostride, const T* add) const {
   T g[Q];
-  for (int i = 0; i < Q; ++i) g[i] = cur_[std::ptrdiff_t(c) + pc.off[i]];
+  for (int i = 0; i < Q; ++i) g[i] = cur_[std::ptrdiff_t(c) + pc.off[i]] + (add ? add[i] : T(0));
   if (pc.open) zou_he(g, pc.open, at_min);
   kern.node(g, c);
   for (int i = 0; i < Q; ++i) out[std::size_t(i) * ostride] = g[i];
@@ -120,20 +128,27 @@ void Lattice<T>::sweep_with(const Kern& kern) {
         const PullClass& lo = pull_class(0, y, z);
         const PullClass& hi = pull_class(nx - 1, y, z);
         kern.row_begin(rb);
+        // The row's reference-density sources (lattice.h), one per pull class, or none.
+        T am[Q], al[Q], ah[Q];
+        const bool src = pull_source(mid, y, am);
+        if (src) { pull_source(lo, y, al); pull_source(hi, y, ah); }
+        const T* sm = src ? am : nullptr;
+        const T* sl = src ? al : nullptr;
+        const T* sh = src ? ah : nullptr;
         if (mid.open) {  // Zou-He row
-          node_to(kern, rb, lo, y == 0, nxt + rb, stride);
-          for (std::size_t c = rb + 1; c < re - 1; ++c) node_to(kern, c, mid, y == 0, nxt + c, stride);
-          node_to(kern, re - 1, hi, y == 0, nxt + re - 1, stride);
+          node_to(kern, rb, lo, y == 0, nxt + rb, stride, sl);
+          for (std::size_t c = rb + 1; c < re - 1; ++c) node_to(kern, c, mid, y == 0, nxt + c, stride, sm);
+          node_to(kern, re - 1, hi, y == 0, nxt + re - 1, stride, sh);
           kern.row_end();
           continue;
         }
         if (!nt) {  // the row with the interior offsets straight into the next copy, then the x edges again
           for (std::size_t c = rb; c < re; c += K) {
             const int m = int(std::min<std::size_t>(K, re - c));
-            kern.run(cur + c, nxt + c, stride, m, mid.off, c, 0, m);
+            kern.run(cur + c, nxt + c, stride, m, mid.off, c, 0, m, sm);
           }
-          node_to(kern, rb, lo, false, nxt + rb, stride);
-          node_to(kern, re - 1, hi, false, nxt + re - 1, stride);
+          node_to(kern, rb, lo, false, nxt + rb, stride, sl);
+          node_to(kern, re - 1, hi, false, nxt + re - 1, stride, sh);
           kern.row_end();
           continue;
         }
@@ -144,9 +159,9 @@ void Lattice<T>::sweep_with(const Kern& kern) {
         for (std::size_t c = rb / V * V; c < end; c += K) {
           const std::size_t e = std::min(end, c + K);
           const std::size_t s0 = std::max(c, rb), s1 = std::min(e, re);
-          kern.run(cur + c, buf, K, int(e - c), mid.off, c, int(s0 - c), int(s1 - c));
-          if (rb >= c && rb < e) node_to(kern, rb, lo, false, buf + (rb - c), K);
-          if (re - 1 >= c && re - 1 < e) node_to(kern, re - 1, hi, false, buf + (re - 1 - c), K);
+          kern.run(cur + c, buf, K, int(e - c), mid.off, c, int(s0 - c), int(s1 - c), sm);
+          if (rb >= c && rb < e) node_to(kern, rb, lo, false, buf + (rb - c), K, sl);
+          if (re - 1 >= c && re - 1 < e) node_to(kern, re - 1, hi, false, buf + (re - 1 - c), K, sh);
           for (int i = 0; i < Q; ++i)
             detail::stream_copy(nxt + std::size_t(i) * stride + s0, buf + i * K + (s0 - c), int(s1 - s0));
         }

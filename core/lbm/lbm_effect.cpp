@@ -37,6 +37,10 @@ UnitInputs unit_inputs(const Scene& sc, const LbmParams& p, double dem_dt) {
   return in;
 }
 
+// Columns (y inlet and outlet) carry the mean pressure gradient by the pressure split unless the
+// scene says gas.lbm.pressure_split = "none".
+constexpr bool kSplitColumnsByDefault = false;
+
 class LbmEffect final : public Effect {
  public:
   LbmEffect(const Scene& sc, LbmParams p)
@@ -61,6 +65,14 @@ class LbmEffect final : public Effect {
     const double box[3] = {sc.box_m.x, sc.box_m.y, sc.box_m.z};
     int n[3];
     for (int a = 0; a < 3; ++a) n[a] = std::max(3, int(std::lround(box[a] / u_.dx_m)));
+    if (p_.outlet_height_m > 0) {
+      // The gas lattice ends below the box top; the freeboard above it is plug flow.
+      if (p_.outlet_height_m > sc.box_m.y * (1 + 1e-12))
+        throw InputError("gas.lbm.outlet_height_m", "= " + format_number(p_.outlet_height_m) +
+                                                        " m is above the box top; allowed (0, " +
+                                                        format_number(sc.box_m.y) + "] m, or 0 for the box top");
+      n[1] = std::max(3, int(std::lround(p_.outlet_height_m / u_.dx_m)));
+    }
     s.nx = n[0]; s.ny = n[1]; s.nz = n[2];
     const Bc wall = p_.free_slip_walls ? Bc::FreeSlip : Bc::NoSlip;
     for (int f = 0; f < 6; ++f) {
@@ -85,7 +97,18 @@ class LbmEffect final : public Effect {
     s.body_force = p_.body_force_Pa_per_m * (u_.dx_m * u_.dx_m * u_.dx_m / u_.force_to_si());
     all_periodic_ = true;
     for (int f = 0; f < 6; ++f) all_periodic_ = all_periodic_ && s.bc[f] == Bc::Periodic;
-    solver_ = make_gas_solver(s, p_.single_precision, p_.fraction, p_.psm);
+    const bool column = s.bc[2] == Bc::VelocityInlet && s.bc[3] == Bc::PressureOutlet;
+    if (p_.pressure_split.value_or(false) && !column)
+      throw InputError("gas.lbm.pressure_split",
+                       "\"feedback\" needs a column (a gas inlet at y_min and an outlet at y_max; y is periodic here); "
+                       "allowed here: \"none\"");
+    if (p_.outlet_height_m > 0 && !column)
+      throw InputError("gas.lbm.outlet_height_m", "needs a column (gas inlet at y_min, outlet at y_max); allowed here: 0");
+    split_ = p_.pressure_split.value_or(column && kSplitColumnsByDefault);
+    outlet_top_m_ = n[1] * u_.dx_m;
+    trimmed_ = p_.outlet_height_m > 0 && outlet_top_m_ < sc.box_m.y * (1 - 1e-9);
+    if (trimmed_) check_below_outlet(w.particles, w.time_s, true);
+    solver_ = make_gas_solver(s, p_.single_precision, p_.fraction, p_.psm, split_);
     area_ = sc.box_m.x * sc.box_m.z;
     density_swing_ = bed_density_swing(sc, w.particles);
     first_step_ = w.step;
@@ -114,6 +137,10 @@ class LbmEffect final : public Effect {
     w.diagnostics["lbm_tau"] = u_.tau;
     w.diagnostics["lbm_mach"] = u_.mach();
     w.diagnostics["lbm_density_swing"] = density_swing_;
+    if (const PressureSplit* ps = solver_->pressure_split()) {
+      w.diagnostics["lbm_pressure_ref_Pa"] = u_.pressure_to_si(3 * ps->p_ref(0));
+      w.diagnostics["lbm_lattice_density_range"] = ps->lattice_density_range();
+    }
     w.diagnostics["lbm_dem_steps_per_lbm_step"] = u_.dem_steps_per_lbm_step;
     w.diagnostics["lbm_solid_nodes"] = double(solver_->solids().size());
     w.diagnostics["solid_fraction"] = solid_fraction_;
@@ -138,6 +165,7 @@ class LbmEffect final : public Effect {
     lp.clear();
     for (const ParticleState& p : solver_->mapped_particles())
       lp.insert(lp.end(), {p.x.x, p.x.y, p.x.z, p.v.x, p.v.y, p.v.z, p.w.x, p.w.y, p.w.z, p.r});
+    if (const PressureSplit* ps = solver_->pressure_split()) ps->export_state(st["gas:lbm/pressure_split"]);
   }
 
   void load_state(const EffectState& st) override {
@@ -174,6 +202,13 @@ class LbmEffect final : public Effect {
       parts_[i] = {{q[0], q[1], q[2]}, {q[3], q[4], q[5]}, {q[6], q[7], q[8]}, q[9]};
     }
     solver_->remap(parts_);
+    if (split_) {
+      try {
+        solver_->import_split_state(get("gas:lbm/pressure_split"));
+      } catch (const std::invalid_argument& e) {
+        throw InputError("checkpoint", std::string("gas:lbm pressure split does not match the scene: ") + e.what());
+      }
+    }
   }
 
   void fill_frame(Frame& fr) const override {
@@ -199,7 +234,7 @@ class LbmEffect final : public Effect {
         std::size_t c = std::size_t(y) * s.nx + x;
         uy[c] = float(q.uy * vs);
         sp[c] = float(std::sqrt(q.ux * q.ux + q.uy * q.uy + q.uz * q.uz) * vs);
-        pr[c] = float(u_.pressure_to_si(q.drho));
+        pr[c] = float(u_.pressure_to_si(q.drho) + p_ref_si(y));
       }
     const std::size_t nxy = std::size_t(s.nx) * s.ny;  // node record: cell only (x fastest)
     for (const SolidNode& nd : solver_->solids().nodes)
@@ -229,7 +264,7 @@ class LbmEffect final : public Effect {
           Moments<double> q = solver_->macroscopic(x, y, z);
           std::size_t c = (std::size_t(k) * field->ny + j) * field->nx + i;
           fx[c] = float(q.ux * vs); fy[c] = float(q.uy * vs); fz[c] = float(q.uz * vs);
-          fp[c] = float(u_.pressure_to_si(q.drho));
+          fp[c] = float(u_.pressure_to_si(q.drho) + p_ref_si(y));
         }
     fr.field = field;
   }
@@ -248,9 +283,32 @@ class LbmEffect final : public Effect {
   }
 
  private:
+  // The x-z-mean pressure at lattice node layer y that the pressure split carries (Pa; 0 unsplit).
+  double p_ref_si(int y) const {
+    const PressureSplit* ps = solver_->pressure_split();
+    return ps ? u_.pressure_to_si(3 * ps->p_ref(y)) : 0.0;
+  }
+
+  // With the outlet below the box top, every particle must stay in the gas: y + r below the
+  // outlet node's layer (one cell of gas above it).
+  void check_below_outlet(const Particles& P, double t, bool at_setup) const {
+    const double limit = outlet_top_m_ - u_.dx_m;
+    for (std::size_t i = 0; i < P.n_local; ++i) {
+      const double top = P.pos[i].y + P.radius[i];
+      if (top <= limit) continue;
+      const std::string msg = "particle " + std::to_string(P.id[i]) + " reaches y = " + format_number(top) +
+                              " m at t = " + format_number(t) + " s, above the gas lattice's last layer below the outlet (" +
+                              format_number(limit) + " m); raise gas.lbm.outlet_height_m (now " +
+                              format_number(p_.outlet_height_m) + " m) or set it to 0 (the box top)";
+      if (at_setup) throw InputError("gas.lbm.outlet_height_m", msg);
+      throw NumericalError("gas:lbm: " + msg);
+    }
+  }
+
   void lbm_step(World& w, bool advance) {
     const Particles& P = w.particles;
     const std::size_t n = P.n_local;
+    if (trimmed_) check_below_outlet(P, w.time_s, false);
     const double inv_dx = 1 / u_.dx_m, vl = u_.dt_s / u_.dx_m;
     parts_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -315,6 +373,8 @@ class LbmEffect final : public Effect {
   std::vector<Vec3> f_lat_, t_lat_, held_f_, held_t_;
   double density_swing_ = 0;
   double area_ = 1;
+  bool split_ = false, trimmed_ = false;
+  double outlet_top_m_ = 0;
   long long first_step_ = 0;
 };
 

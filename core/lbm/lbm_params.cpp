@@ -43,6 +43,8 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
       f.number("expected_max_velocity_m_per_s", 0, 100, std::max(0.05, 3 * inlet_max_m_per_s), true, false);
   p.field_max_cells = f.integer("field_max_cells", 1000, 100000000, 2000000);
   p.body_force_Pa_per_m = f.vec3("body_force_Pa_per_m", -1e6, 1e6, Vec3{0, 0, 0});
+  if (f.has("pressure_split")) p.pressure_split = f.choice("pressure_split", {"none", "feedback"}, "none") == "feedback";
+  p.outlet_height_m = f.number("outlet_height_m", 0, 100, 0.0);
   f.finish();
   return p;
 }

@@ -16,7 +16,12 @@
 //   field_max_cells        [1000, 1e8], default 2e6  GasField3D is downsampled below this
 //   body_force_Pa_per_m    [x, y, z], each in [-1e6, 1e6], default 0: a uniform driving pressure
 //                          gradient (force per gas volume) on every node, e.g. the periodic drag array
+//   pressure_split         "feedback" | "none"; default "feedback" for a column (y inlet and outlet),
+//                          "none" otherwise (pressure_split.h); "feedback" without a column is refused
+//   outlet_height_m        [0, 100], default 0 = the box top: the gas lattice ends (Zou-He outlet) at
+//                          this height; a particle reaching it stops the run (exit 3) naming this field
 #pragma once
+#include <optional>
 #include <string>
 
 #include "lbm/collide.h"
@@ -39,6 +44,8 @@ struct LbmParams {
   double expected_max_velocity_m_per_s = 0;
   long long field_max_cells = 2000000;
   Vec3 body_force_Pa_per_m;
+  std::optional<bool> pressure_split;  // unset: by geometry (see above)
+  double outlet_height_m = 0;          // 0 = box top
 };
 
 // `inlet_max_m_per_s` sets the default expected_max_velocity_m_per_s.

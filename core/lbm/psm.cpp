@@ -84,13 +84,17 @@ struct RowScratch {
 
 // n consecutive cells of one pull class (see lattice_sweep.h) with the partially-saturated update;
 // ra: the row arrays at lane 0 (fluid lanes have B = P = M = 0, so their update is the fluid one).
-template <class T, Collision C, bool F, SolidTerm K>
+template <class T, Collision C, bool F, SolidTerm K, bool A = false>
 __attribute__((noinline)) void psm_run(const T* __restrict src, T* __restrict dst, std::size_t stride, int n,
                                        const std::ptrdiff_t* __restrict offs, T* ra, int L, T wp, T wm, T fx, T fy,
-                                       T fz) {
+                                       T fz, const T* __restrict add = nullptr) {
   std::ptrdiff_t o[Q];
+  T ad[Q];  // the row's reference-density source (lattice.h), A only
 #pragma GCC unroll 19
-  for (int i = 0; i < Q; ++i) o[i] = offs[i];
+  for (int i = 0; i < Q; ++i) {
+    o[i] = offs[i];
+    ad[i] = A ? add[i] : T(0);
+  }
   const T* __restrict Bv = ra;
   const T *__restrict P0 = ra + L, *__restrict P1 = ra + 2 * L, *__restrict P2 = ra + 3 * L;
   const T *__restrict M0 = ra + 4 * L, *__restrict M1 = ra + 5 * L, *__restrict M2 = ra + 6 * L,
@@ -101,7 +105,7 @@ __attribute__((noinline)) void psm_run(const T* __restrict src, T* __restrict ds
 #pragma omp simd
   for (int k = 0; k < n; ++k) {
 #pragma GCC unroll 19
-    for (int i = 0; i < Q; ++i) g[i] = src[k + o[i]];
+    for (int i = 0; i < Q; ++i) g[i] = A ? src[k + o[i]] + ad[i] : src[k + o[i]];
     P[0] = P0[k]; P[1] = P1[k]; P[2] = P2[k];
     M[0] = M0[k]; M[1] = M1[k]; M[2] = M2[k]; M[3] = M3[k]; M[4] = M4[k]; M[5] = M5[k];
     node_update<T, C, F, K>(g, om, Bv[k], P, M, wp, wm, fx, fy, fz, U0[k], U1[k], U2[k], J0[k], J1[k], J2[k]);
@@ -174,14 +178,16 @@ struct PsmKernel {
     }
   }
   void run(const T* src, T* dst, std::size_t dstride, int n, const std::ptrdiff_t* off, std::size_t c0, int lo,
-           int hi) const {
+           int hi, const T* add) const {
     RowScratch<T>& s = me();
     if (!s.any || !any_solid(idx + c0, lo, hi)) {
-      detail::fluid_run<T, C, F>(src, dst, dstride, n, off, wp, wm, fx, fy, fz);
+      if (add) detail::fluid_run<T, C, F, true>(src, dst, dstride, n, off, wp, wm, fx, fy, fz, add);
+      else detail::fluid_run<T, C, F>(src, dst, dstride, n, off, wp, wm, fx, fy, fz);
       return;
     }
     T* ra = s.a.data() + (std::ptrdiff_t(V) + std::ptrdiff_t(c0) - std::ptrdiff_t(s.rb));
-    psm_run<T, C, F, K>(src, dst, dstride, n, off, ra, s.L, wp, wm, fx, fy, fz);
+    if (add) psm_run<T, C, F, K, true>(src, dst, dstride, n, off, ra, s.L, wp, wm, fx, fy, fz, add);
+    else psm_run<T, C, F, K>(src, dst, dstride, n, off, ra, s.L, wp, wm, fx, fy, fz);
   }
   void node(T* g, std::size_t c) const {
     const std::int32_t q = idx[c];
