@@ -107,7 +107,7 @@ class Lattice {
     const PullClass& pc = pull_class(x, y, z);
     T add[Q];
     const bool a = pull_source(pc, y, add);
-    for (int i = 0; i < Q; ++i) g[i] = cur_[std::ptrdiff_t(c) + pc.off[i]] + (a ? add[i] : T(0));
+    for (int i = 0; i < Q; ++i) g[i] = a ? cur_[std::ptrdiff_t(c) + pc.off[i]] + add[i] : cur_[std::ptrdiff_t(c) + pc.off[i]];
     if (pc.open) zou_he(g, pc.open, y == 0);
   }
   // drho and u (lattice units) of node (x, y, z), from gather() (so u includes the Guo shift).

@@ -100,7 +100,10 @@ template <class K>
 void Lattice<T>::node_to(const K& kern, std::size_t c, const PullClass& pc, bool at_min, T* out,
                          std::size_t ostride, const T* add) const {
   T g[Q];
-  for (int i = 0; i < Q; ++i) g[i] = cur_[std::ptrdiff_t(c) + pc.off[i]] + (add ? add[i] : T(0));
+  if (add)
+    for (int i = 0; i < Q; ++i) g[i] = cur_[std::ptrdiff_t(c) + pc.off[i]] + add[i];
+  else
+    for (int i = 0; i < Q; ++i) g[i] = cur_[std::ptrdiff_t(c) + pc.off[i]];
   if (pc.open) zou_he(g, pc.open, at_min);
   kern.node(g, c);
   for (int i = 0; i < Q; ++i) out[std::size_t(i) * ostride] = g[i];
