@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "engine/frame.h"
+#include "model/frame.h"
 #include "lbm/lbm_effect.h"
 #include "lbm/pressure_split.h"
 #include "scene/scene.h"
