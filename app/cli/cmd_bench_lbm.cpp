@@ -1,4 +1,5 @@
-// bedlab-cli bench lbm: MLUPS of the LBM kernel on the Table 1 box (code in bench/lbm/).
+// bedlab-cli bench lbm: MLUPS of the LBM kernel on the Table 1 box, fluid only or coupled to the
+// Table 1 bed (code in bench/lbm/).
 #include <cstdio>
 #include <string>
 
@@ -14,29 +15,54 @@ namespace bedlab::cli {
 namespace {
 const char* kLbmHelp =
     "usage: bedlab-cli bench lbm [--cells-per-diameter N] [--precision float|double] [--threads N]\n"
-    "                            [--coupled] [--steps S] [--collision bgk|trt] [--plain-stores] [--cube L]\n"
+    "                            [--coupled [--moving [--speed V] [--full-map]] [--coupled-only]]\n"
+    "                            [--fraction closed_form|sampling] [--sampling-depth S]\n"
+    "                            [--solid-term noble_torczynski|owen_sc2|owen_sc3]\n"
+    "                            [--steps S] [--collision bgk|trt] [--trt-magic L] [--plain-stores]\n"
+    "                            [--cube L] [--no-triad]\n"
     "Times the D3Q19 stream-collide on the Table 1 box (32 d x 64 d x 6 d, N cells per diameter,\n"
-    "default 6), fluid only or --coupled (Table 1 static bed, 6144 spheres, re-mapped every step, plus\n"
-    "the partially-saturated pass). --cube L: a periodic L^3 box instead. Prints one JSON line with\n"
-    "mlups, seconds_per_step (map/psm parts), mlups_per_cpu_thread and the 1-min load average.\n";
+    "default 6), fluid only or --coupled: the Table 1 bed (6144 spheres), re-mapped every step, plus\n"
+    "the partially-saturated pass, each coupled step interleaved with a fluid-only step on the same\n"
+    "lattice (coupled_over_fluid: their median ratio; --coupled-only: no fluid steps). --moving: every\n"
+    "particle moves (random velocity of rms V per component, default 0.1 m/s, and angular velocity\n"
+    "V / radius) and is re-mapped as a run does; its defaults are the paper scene's options (N 8,\n"
+    "float, TRT Lambda 0.01, sampled fractions, owen_sc3); --full-map: a fresh full map every step.\n"
+    "--cube L: a periodic L^3 box instead. The run also measures a STREAM-like triad (--no-triad:\n"
+    "not) and states the fluid sweep's bytes per node update as a fraction of it. Prints one JSON line.\n";
 }
 
 int cmd_bench_lbm(const ArgList& argv) {
-  Args a(argv, {"--cells-per-diameter", "--precision", "--threads", "--steps", "--collision", "--cube"},
-         {"--coupled", "--plain-stores", "--help"});
+  Args a(argv,
+         {"--cells-per-diameter", "--precision", "--threads", "--steps", "--collision", "--cube", "--speed",
+          "--fraction", "--sampling-depth", "--solid-term", "--trt-magic"},
+         {"--coupled", "--moving", "--full-map", "--coupled-only", "--plain-stores", "--no-triad", "--help"});
   if (a.has("--help")) { std::fputs(kLbmHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1 || a.positional()[0] != "lbm")
     throw InputError("bench", std::string("expects \"lbm\"\n") + kLbmHelp);
-  const std::string prec = a.value("--precision").value_or("double");
-  if (prec != "double" && prec != "float")
-    throw InputError("--precision", "\"" + prec + "\" is not allowed; use \"float\" or \"double\"");
-  const std::string col = a.value("--collision").value_or("bgk");
-  if (col != "bgk" && col != "trt")
-    throw InputError("--collision", "\"" + col + "\" is not allowed; use \"bgk\" or \"trt\"");
-  const double n = a.number("--cells-per-diameter", 6, 2, 16);
+  const bool moving = a.has("--moving");
+  if (moving && !a.has("--coupled")) throw InputError("--moving", "needs --coupled");
+  if (a.has("--full-map") && !moving) throw InputError("--full-map", "needs --coupled --moving");
+  auto choice = [&](const char* flag, const std::string& def, std::initializer_list<const char*> allowed) {
+    const std::string v = a.value(flag).value_or(def);
+    std::string list;
+    for (const char* c : allowed) {
+      if (v == c) return v;
+      list += std::string(list.empty() ? "" : ", ") + "\"" + c + "\"";
+    }
+    throw InputError(flag, "\"" + v + "\" is not allowed; use " + list);
+  };
+  const std::string prec = choice("--precision", moving ? "float" : "double", {"float", "double"});
+  const std::string col = choice("--collision", moving ? "trt" : "bgk", {"bgk", "trt"});
+  const std::string frac = choice("--fraction", moving ? "sampling" : "closed_form", {"closed_form", "sampling"});
+  const std::string term =
+      choice("--solid-term", moving ? "owen_sc3" : "noble_torczynski", {"noble_torczynski", "owen_sc2", "owen_sc3"});
+  const double n = a.number("--cells-per-diameter", moving ? 8 : 6, 2, 16);
   const long long threads = a.integer("--threads", 0, 0, 1024);
   const long long steps = a.integer("--steps", 20, 1, 100000);
   const long long cube = a.integer("--cube", 0, 0, 512);
+  const double speed = a.number("--speed", 0.1, 0, 10);
+  const long long depth = a.integer("--sampling-depth", 4, 2, 16);
+  const double magic = a.number("--trt-magic", moving ? 0.01 : 3.0 / 16, 1e-4, 1);
 #ifdef BEDLAB_HAVE_LBM_BENCH
   bench::LbmBenchOptions o;
   o.cells_per_diameter = n;
@@ -44,14 +70,25 @@ int cmd_bench_lbm(const ArgList& argv) {
   o.threads = int(threads);
   o.steps = int(steps);
   o.coupled = a.has("--coupled");
+  o.moving = moving;
+  o.speed_m_per_s = speed;
+  o.full_map = a.has("--full-map");
+  o.coupled_only = a.has("--coupled-only");
+  o.triad = !a.has("--no-triad");
   o.collision = col == "trt" ? lbm::Collision::TRT : lbm::Collision::BGK;
+  o.trt_magic = magic;
+  o.map.method = frac == "sampling" ? lbm::FractionMethod::Sampling : lbm::FractionMethod::ClosedForm;
+  o.map.samples_per_axis = int(depth);
+  o.psm.term = term == "owen_sc3"   ? lbm::SolidTerm::OwenSC3
+               : term == "owen_sc2" ? lbm::SolidTerm::OwenSC2
+                                    : lbm::SolidTerm::NobleTorczynski;
   o.plain_stores = a.has("--plain-stores");
   o.cube = int(cube);
   std::printf("%s\n", bench::run_lbm_benchmark(o).c_str());
   std::fflush(stdout);
   return kExitOk;
 #else
-  (void)n; (void)threads; (void)steps; (void)cube;
+  (void)n; (void)threads; (void)steps; (void)cube; (void)speed; (void)depth; (void)magic;
   throw InputError("bench", "this build has no LBM benchmark (configure with -DBEDLAB_BENCH=ON)");
 #endif
 }

@@ -1,10 +1,12 @@
 // LBM kernel benchmark (wired into `bedlab-cli bench lbm` and the standalone `bench_lbm`):
 // MLUPS of the Table 1 box, fluid only or with the partially-saturated coupling on the Table 1
-// static bed. Returns one JSON line (see lbm_benchmark.cpp for the fields).
+// bed (static, or moving as in a run). Returns one JSON line (see lbm_benchmark.cpp for the fields).
 #pragma once
 #include <string>
 
 #include "lbm/collide.h"
+#include "lbm/psm.h"
+#include "lbm/solid_map.h"
 
 namespace bedlab::bench {
 
@@ -18,6 +20,17 @@ struct LbmBenchOptions {
   bool plain_stores = false;
   int cube = 0;  // > 0: periodic cube^3 box instead of the Table 1 box
   int move_every = 0;  // > 0 (coupled): every K-th particle moves each step, incremental remap; < 0 same motion, full map
+  // Coupled, moving as in a run: every particle has a random velocity (speed_m_per_s per component,
+  // rms) and angular velocity, its centre advances each LBM step, and the map is re-made each step
+  // the way GasSolver does (SolidMapper::map_if_moved).
+  bool moving = false;
+  double speed_m_per_s = 0.1;
+  bool full_map = false;       // moving: a fresh SolidMapper::map every step (reference for the hash)
+  bool coupled_only = false;   // coupled: no fluid-only steps in between (the step sequence of older builds)
+  bool triad = true;           // measure the in-process triad (bandwidth fraction)
+  lbm::SolidMapOptions map;    // fraction method
+  lbm::PsmOptions psm;         // solid term / weighting
+  double trt_magic = 3.0 / 16;
 };
 
 std::string run_lbm_benchmark(const LbmBenchOptions& opt);

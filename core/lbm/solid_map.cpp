@@ -82,26 +82,47 @@ inline void chord_fractions(int i0, double cx, double dy, double dz, double r, i
 #endif
 }
 
+// Sub-cell sampling (solid_map.h), written with explicit fused multiply-adds: sample (i, j, k) of
+// the cube at offset (dx, dy, dz) sits at p = offset - 1/2 + (index + 1/2) h, h = 1/s, and is inside
+// when px^2 + (py^2 + pz^2) <= r^2, evaluated as fma(px, px, fma(py, py, pz * pz)) with
+// px = fma(i + 1/2, h, dx - 1/2) (the form GCC -O3 -march=native gives the plain expression, so
+// the counts match it bit for bit). The s^2 values a_jk = py_j^2 + pz_k^2 depend only on the row
+// and the particle, so a row entry computes them once and each cube costs s^3 vector compares.
+inline void sample_plane(double dy, double dz, int s, double* __restrict a) {
+  const double h = 1.0 / s, dym = dy - 0.5, dzm = dz - 0.5;
+  for (int k = 0; k < s; ++k) {
+    const double pz = std::fma(k + 0.5, h, dzm), pz2 = pz * pz;
+    for (int j = 0; j < s; ++j) {
+      const double py = std::fma(j + 0.5, h, dym);
+      a[k * s + j] = std::fma(py, py, pz2);
+    }
+  }
+}
+
+// Samples of the cube at x offset dx inside the sphere (r2 = r * r), with a from sample_plane().
+inline int sample_count(double dx, const double* __restrict a, int s, double r2) {
+  const double h = 1.0 / s, dxm = dx - 0.5;
+  const int ss = s * s;
+  int inside = 0;
+  for (int i = 0; i < s; ++i) {
+    const double px = std::fma(i + 0.5, h, dxm);
+#pragma omp simd reduction(+ : inside)
+    for (int q = 0; q < ss; ++q) inside += std::fma(px, px, a[q]) <= r2 ? 1 : 0;
+  }
+  return inside;
+}
+
+inline double sampled_fraction(int inside, int s) { return double(inside) / (double(s) * s * s); }
+
 }  // namespace
 
 double cube_fraction(double dx, double dy, double dz, double r, const SolidMapOptions& opt) {
   const double e = cube_fraction_closed(dx, dy, dz, r, opt.method == FractionMethod::ClosedForm);
   if (e >= 0) return e;
   const int s = opt.samples_per_axis;
-  const double h = 1.0 / s, r2 = r * r;
-  int inside = 0;
-  for (int k = 0; k < s; ++k) {
-    double pz = dz - 0.5 + (k + 0.5) * h;
-    for (int j = 0; j < s; ++j) {
-      double py = dy - 0.5 + (j + 0.5) * h;
-      double a = py * py + pz * pz;
-      for (int i = 0; i < s; ++i) {
-        double px = dx - 0.5 + (i + 0.5) * h;
-        inside += (px * px + a <= r2);
-      }
-    }
-  }
-  return double(inside) / (double(s) * s * s);
+  double a[16 * 16];
+  sample_plane(dy, dz, s, a);
+  return sampled_fraction(sample_count(dx, a, s, r * r), s);
 }
 
 namespace {
@@ -324,9 +345,20 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
     to.chords.clear();
     to.chord_eps.clear();
     to.dropped = 0;
+    // Capacity for this thread's share of the last list (thread 0's list becomes the whole list in
+    // (3)), so that no step reallocates (and page-faults) the large arrays.
+    auto room = [&](auto& v, std::size_t last) {
+      const std::size_t want = (t == 0 ? last : last / std::size_t(nt)) + last / 16 + 1024;
+      if (v.capacity() < want) v.reserve(want);
+    };
+    room(to.nodes, last_size_[0]);
+    room(to.chords, last_size_[1]);
+    room(to.chord_eps, last_size_[2]);
     RowSlots row(n[0]);
     std::vector<EntryRun> runs;  // this row's entries, for its chords
     std::vector<double> chord;  // closed-form fractions of the row's chords (Cand::f on)
+    std::vector<double> plane;  // sampling: each entry's sample_plane() values (s^2 per entry)
+    const int ss = opt.samples_per_axis * opt.samples_per_axis;
     std::vector<Cand> cands;    // the row's entries with candidate nodes
     const std::size_t r0 = nrow * t / nt, r1 = nrow * (t + 1) / nt;
     for (std::size_t r = r0; r < r1; ++r) {
@@ -382,6 +414,11 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
         cands.push_back({en.pid, i0, i1, dy, dz, nf});
         nf += std::size_t(i1 - i0 + 1);
       }
+      if (!closed) {
+        if (plane.size() < cands.size() * std::size_t(ss)) plane.resize(cands.size() * std::size_t(ss));
+        for (std::size_t q = 0; q < cands.size(); ++q)
+          sample_plane(cands[q].dy, cands[q].dz, opt.samples_per_axis, plane.data() + q * std::size_t(ss));
+      }
       if (closed) {
         if (chord.size() < nf) chord.resize(nf);
         for (const Cand& cd : cands)
@@ -391,6 +428,8 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
       // Pass 2: the slots, entry by entry (particle order).
       for (const Cand& cd : cands) {
         const ParticleState& ps = parts[cd.pid];
+        const double* pl = closed ? nullptr : plane.data() + std::size_t(&cd - cands.data()) * std::size_t(ss);
+        const double r2 = ps.r * ps.r;
         EntryRun ru{cd.pid, cd.i1 + 1, cd.i0 - 1};
         for (int i = cd.i0; i <= cd.i1; ++i) {
           const int ix = wrap_index(i, n[0], periodic[0]);
@@ -401,7 +440,7 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
           } else {
             const double ddx = i + 0.5 - ps.x.x;
             e = cube_fraction_closed(ddx, cd.dy, cd.dz, ps.r, false);
-            if (e < 0) e = cube_fraction(ddx, cd.dy, cd.dz, ps.r, opt);
+            if (e < 0) e = sampled_fraction(sample_count(ddx, pl, opt.samples_per_axis, r2), opt.samples_per_axis);
           }
           if (e <= 0) continue;
           if (row.add(ix, cd.pid, float(e), rd) < 0) plain = false;
@@ -445,6 +484,9 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
     for (std::size_t r = nrow * t / used; r < nrow * (t + 1) / used; ++r) row_node_[r] += off[t];
   row_node_[nrow] = off[used];
   join_chords(used, nrow, out);
+  last_size_[0] = out.nodes.size();
+  last_size_[1] = out.chords.size();
+  last_size_[2] = out.chord_eps.size();
   prev_parts_ = parts;
   prev_n_[0] = n[0]; prev_n_[1] = n[1]; prev_n_[2] = n[2];
   prev_opt_ = opt;

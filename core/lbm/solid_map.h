@@ -141,6 +141,7 @@ class SolidMapper {
     double dropped = 0;
   };
   std::vector<ThreadOut> thread_out_;
+  std::size_t last_size_[3] = {0, 0, 0};  // nodes, chords, chord fractions of the last build
   // State of the last map()/remap() for remap(): its particles, lattice and options, the first node
   // of each row (nrow + 1) and each row's dropped fraction; the previous node list while a remap runs.
   void build(const LatticeSpec& spec, const std::vector<ParticleState>& parts, const SolidMapOptions& opt,
