@@ -22,14 +22,13 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
   // The seed's printed Omega_s (f_i^eq(rho, u) where Noble & Torczynski have f_-i^eq) maps the
   // momentum j of a fully covered node (B = 1) to -2j every step (LbmPsmWall.
   // FullyCoveredNodesMomentumMapIsExact), so any particle with an interior node blows up: refused
-  // here; the term stays in psm.h for the tests that show it.
+  // here; the PSM kernel does not implement it.
   if (term == "seed_printed")
     throw InputError("gas.lbm.solid_term",
                      "\"seed_printed\" (the seed's printed solid term) is unstable: it doubles and flips the momentum "
                      "of every fully covered node each step; use \"noble_torczynski\" (default, the original), "
                      "\"owen_sc2\" or \"owen_sc3\"");
-  p.psm.term = term == "seed_printed" ? SolidTerm::SeedPrinted
-               : term == "owen_sc2"   ? SolidTerm::OwenSC2
+  p.psm.term = term == "owen_sc2"   ? SolidTerm::OwenSC2
                : term == "owen_sc3"   ? SolidTerm::OwenSC3
                                       : SolidTerm::NobleTorczynski;
   p.psm.weighting = f.choice("weighting", {"noble_torczynski", "solid_fraction"}, "noble_torczynski") ==

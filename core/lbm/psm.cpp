@@ -53,7 +53,6 @@ inline __attribute__((always_inline)) void node_update(T* __restrict g, T* __res
     // g^eq_i(u) and g^eq_-i(u) share the even part: w (drho + 9/2 (e.u)^2 - 3/2 u^2) +- 3 w e.u.
     const T even = T(W[i]) * (m.drho + T(4.5) * eu * eu - T(1.5) * usq), odd = T(W[i]) * T(3) * eu;
     if constexpr (K == SolidTerm::NobleTorczynski) om[i] = B * (g[o] - g[i] - (even - odd)) + S;
-    else if constexpr (K == SolidTerm::SeedPrinted) om[i] = B * (g[o] - g[i] - (even + odd)) + S;
     else if constexpr (K == SolidTerm::OwenSC2) om[i] = S - B * g[i] + B * (T(1) - wp) * (g[i] - (even + odd));
     else {
       const T So = T(W[i]) * (B * m.drho - T(3) * eP + T(4.5) * eMe - T(1.5) * trM);
@@ -319,7 +318,6 @@ void solid_pass_term(Lattice<T>& lat, const SolidNodes& nodes, const std::vector
                      const PsmOptions& opt, std::vector<Vec3>& force, std::vector<Vec3>& torque) {
   switch (opt.term) {
     case SolidTerm::NobleTorczynski: solid_pass<T, C, F, SolidTerm::NobleTorczynski>(lat, nodes, parts, opt, force, torque); break;
-    case SolidTerm::SeedPrinted: solid_pass<T, C, F, SolidTerm::SeedPrinted>(lat, nodes, parts, opt, force, torque); break;
     case SolidTerm::OwenSC2: solid_pass<T, C, F, SolidTerm::OwenSC2>(lat, nodes, parts, opt, force, torque); break;
     default: solid_pass<T, C, F, SolidTerm::OwenSC3>(lat, nodes, parts, opt, force, torque); break;
   }

@@ -6,9 +6,9 @@
 // Solid collision term Omega_i^s, U_s = V + w x (x - X) the particle velocity at the node:
 //   noble_torczynski (default; Owen et al. 2011 eq. 28 "SC1"):
 //       f_-i - f_i + f_i^eq(rho, U_s) - f_-i^eq(rho, u)
-//   seed_printed (the seed paper's text): f_-i - f_i + f_i^eq(rho, U_s) - f_i^eq(rho, u).
-//       Not zero when the fluid moves with the solid (u = U_s, f = f^eq(u) gives -6 w_i e_i.u), so a
-//       particle carried by a uniform stream feels a spurious force; kept only to show that.
+//   (The seed paper's printed text has f_i^eq(rho, u) in place of f_-i^eq(rho, u): not zero when the
+//   fluid moves with the solid, and it maps the momentum j of a fully covered node to -2 j every
+//   step, so it diverges; the scene parser refuses it and it is not implemented here.)
 //   owen_sc2 (Owen et al. 2011 eq. 29, superposition):
 //       f_i^eq(rho, U_s) - f_i + (1 - 1/tau) (f_i - f_i^eq(rho, u))
 //   owen_sc3 (Owen et al. 2011 eq. 33): f_-i - f_-i^eq(rho, U_s) + f_i^eq(rho, U_s) - f_i
@@ -25,7 +25,7 @@
 
 namespace bedlab::lbm {
 
-enum class SolidTerm { NobleTorczynski, SeedPrinted, OwenSC2, OwenSC3 };
+enum class SolidTerm { NobleTorczynski, OwenSC2, OwenSC3 };
 enum class Weighting { NobleTorczynski, SolidFraction };
 
 struct PsmOptions {

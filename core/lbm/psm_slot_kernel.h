@@ -23,11 +23,11 @@ inline double wrap(double d, int n, bool periodic) {
 // Sum over the covering particles s of B_s Omega_i^s, collapsed to one pass per node: with
 // S_i = sum_s B_s f_i^eq(rho, U_s) = w_i [B drho + 3 e_i.P + 9/2 e_i.M.e_i - 3/2 tr M]
 // (B = sum B_s, P = sum B_s U_s, M = sum B_s U_s U_s^T; He-Luo equilibrium, rho0 = 1), every term is
-//   NT:   B (g_-i - g_i - g^eq_-i(u)) + S_i       seed: B (g_-i - g_i - g^eq_i(u)) + S_i
+//   NT:   B (g_-i - g_i - g^eq_-i(u)) + S_i
 //   SC2:  S_i - B g_i + B (1 - omega) (g_i - g^eq_i(u))      SC3: B (g_-i - g_i) + S_i - S_-i
 // and the momentum each particle takes, sum_i Omega_i^s e_i, needs only the node's moments
 // (j = sum g_i e_i before the Guo shift, u after it; sum_i e_i g^eq_i(u) = u, sum_i e_i f^eq_i(U_s) = U_s):
-//   NT: U_s + u - 2 j    seed: U_s - u - 2 j    SC2: U_s - j + (1 - omega)(j - u)    SC3: 2 U_s - 2 j
+//   NT: U_s + u - 2 j    SC2: U_s - j + (1 - omega)(j - u)    SC3: 2 U_s - 2 j
 // Slot kinematics (particle pid covering a node with weight b): displacement r from its centre
 // (minimal image) and its velocity U_s = V + w x r at the node.
 struct SlotKin {
@@ -63,7 +63,6 @@ struct SlotGeometry {
 template <SolidTerm K>
 inline __attribute__((always_inline)) double slot_moment(double us, double u, double j, double wpd) {
   if constexpr (K == SolidTerm::NobleTorczynski) return us + u - 2 * j;
-  else if constexpr (K == SolidTerm::SeedPrinted) return us - u - 2 * j;
   else if constexpr (K == SolidTerm::OwenSC2) return us - j + (1 - wpd) * (j - u);
   else return 2 * us - 2 * j;
 }

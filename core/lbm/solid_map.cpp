@@ -48,6 +48,9 @@ inline __attribute__((always_inline)) double cube_fraction_closed(double dx, dou
 // mispredicted branches of the scalar classification; the operations are those GCC emits for the
 // scalar form with GCC 12 -march=native (d2 = fma(dx, dx, dy^2) + dz^2, the rest unfused), so the
 // values are the same (checked node by node against the scalar form on the Table 1 bed, N = 4 .. 8).
+// Classify: only the classes, 0 (outside), 1 (inside) or -1 (may cut the surface: sampled); a cube
+// that a rounding difference moves between classes lies where the samples all agree with the class.
+template <bool Classify = false>
 inline void chord_fractions(int i0, double cx, double dy, double dz, double r, int n, double* __restrict e) {
 #if defined(__AVX512F__)
   constexpr double kHalfDiag = 0.8660254037844386;
@@ -72,13 +75,14 @@ inline void chord_fractions(int i0, double cx, double dy, double dz, double r, i
     const __m512d u = _mm512_add_pd(_mm512_div_pd(_mm512_sub_pd(_mm512_sub_pd(vr, shift), d), w), half);
     __m512d v = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(one, u, _CMP_LT_OQ), u, one);  // clamp(u, 0, 1)
     v = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(u, zero, _CMP_LT_OQ), v, zero);
+    if constexpr (Classify) v = _mm512_set1_pd(-1.0);
     const __mmask8 out = _mm512_cmp_pd_mask(d2, ro2, _CMP_GE_OQ) | _mm512_cmp_pd_mask(d, vro, _CMP_GE_OQ);
     const __mmask8 in = (big & _mm512_cmp_pd_mask(d2, ri2, _CMP_LE_OQ)) | _mm512_cmp_pd_mask(d, vri, _CMP_LE_OQ);
     v = _mm512_mask_blend_pd(out, _mm512_mask_blend_pd(in, v, one), zero);
     _mm512_mask_storeu_pd(e + k, lanes, v);
   }
 #else
-  for (int k = 0; k < n; ++k) e[k] = cube_fraction_closed(double(i0 + k) + 0.5 - cx, dy, dz, r, true);
+  for (int k = 0; k < n; ++k) e[k] = cube_fraction_closed(double(i0 + k) + 0.5 - cx, dy, dz, r, !Classify);
 #endif
 }
 
@@ -419,11 +423,11 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
         for (std::size_t q = 0; q < cands.size(); ++q)
           sample_plane(cands[q].dy, cands[q].dz, opt.samples_per_axis, plane.data() + q * std::size_t(ss));
       }
-      if (closed) {
-        if (chord.size() < nf) chord.resize(nf);
-        for (const Cand& cd : cands)
-          chord_fractions(cd.i0, parts[cd.pid].x.x, cd.dy, cd.dz, parts[cd.pid].r, cd.i1 - cd.i0 + 1,
-                          chord.data() + cd.f);
+      if (chord.size() < nf) chord.resize(nf);
+      for (const Cand& cd : cands) {  // closed form: the fractions; sampling: the classes
+        const ParticleState& ps = parts[cd.pid];
+        if (closed) chord_fractions(cd.i0, ps.x.x, cd.dy, cd.dz, ps.r, cd.i1 - cd.i0 + 1, chord.data() + cd.f);
+        else chord_fractions<true>(cd.i0, ps.x.x, cd.dy, cd.dz, ps.r, cd.i1 - cd.i0 + 1, chord.data() + cd.f);
       }
       // Pass 2: the slots, entry by entry (particle order).
       for (const Cand& cd : cands) {
@@ -434,14 +438,8 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
         for (int i = cd.i0; i <= cd.i1; ++i) {
           const int ix = wrap_index(i, n[0], periodic[0]);
           if (ix < 0) continue;
-          double e;
-          if (closed) {
-            e = chord[cd.f + std::size_t(i - cd.i0)];
-          } else {
-            const double ddx = i + 0.5 - ps.x.x;
-            e = cube_fraction_closed(ddx, cd.dy, cd.dz, ps.r, false);
-            if (e < 0) e = sampled_fraction(sample_count(ddx, pl, opt.samples_per_axis, r2), opt.samples_per_axis);
-          }
+          double e = chord[cd.f + std::size_t(i - cd.i0)];
+          if (e < 0) e = sampled_fraction(sample_count(i + 0.5 - ps.x.x, pl, opt.samples_per_axis, r2), opt.samples_per_axis);
           if (e <= 0) continue;
           if (row.add(ix, cd.pid, float(e), rd) < 0) plain = false;
           ru.ia = std::min(ru.ia, i);

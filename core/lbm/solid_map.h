@@ -57,25 +57,16 @@ struct SlotPid {
   operator int() const { return int(b[0]) | int(b[1]) << 8 | int(b[2]) << 16; }
 };
 
-// Accepts and drops a coordinate: a node's x, y, z follow from its cell (x fastest, then y, z).
-// (one type per axis, so that all three take no space)
-template <int Axis>
-struct Unstored {
-  constexpr Unstored& operator=(int) { return *this; }
-};
-
 constexpr std::size_t kMaxCells = std::size_t(1) << 29;  // cell index bits of SolidNode
 constexpr int kMaxParticles = 1 << 24;                   // SlotPid range
 
 // 32 bytes: cell (29 bits) and slot count (3 bits) in one word, 4 x (3-byte pid), 4 x float eps.
+// The node's x, y, z follow from its cell (x fastest, then y, z).
 struct SolidNode {
   std::uint32_t cell : 29 = 0;
   std::uint32_t count : 3 = 0;
   SlotPid pid[kSlots];
   float eps[kSlots] = {0, 0, 0, 0};
-  [[no_unique_address]] Unstored<0> x;  // written by hand-built lists; ignored
-  [[no_unique_address]] Unstored<1> y;
-  [[no_unique_address]] Unstored<2> z;
 };
 static_assert(sizeof(SolidNode) == 32);
 

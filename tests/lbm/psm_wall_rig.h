@@ -92,7 +92,6 @@ inline WallResult run_wall(const WallCase& wc) {
           if (e <= 0) continue;
           SolidNode n;
           n.cell = lat.cell(x, y, z);
-          n.x = x; n.y = y; n.z = z;
           n.count = 1;
           n.eps[0] = float(e);
           nodes.nodes.push_back(n);
@@ -120,7 +119,7 @@ inline WallResult run_wall(const WallCase& wc) {
       ch = std::max(ch, std::abs(u[y] - prev[y]));
     }
     prev = u;
-    if (!std::isfinite(ch)) break;  // diverged (the seed-printed term does at eps = 1 nodes)
+    if (!std::isfinite(ch)) break;  // diverged
     if (ch < 1e-9 * umax && c >= 3) break;
   }
   // Fit u = A - a (y - yc)^2 over the eps = 0 nodes (linear least squares in A, a).
@@ -183,7 +182,6 @@ Field run_geometry(int nx, int ny, CoverFn cover, InitFn u0, double tx, double t
         const Cover c = cover(x, y);
         SolidNode n;
         n.cell = lat.cell(x, y, z);
-        n.x = x; n.y = y; n.z = z;
         for (int k = 0; k < c.n; ++k)
           if (c.eps[k] > 0) {
             n.pid[n.count] = c.pid[k];
@@ -385,7 +383,6 @@ inline SphereResult sphere_array(double N, double tau, Collision col, const PsmO
 inline const char* term_name(SolidTerm t) {
   switch (t) {
     case SolidTerm::NobleTorczynski: return "NT";
-    case SolidTerm::SeedPrinted: return "seed";
     case SolidTerm::OwenSC2: return "SC2";
     default: return "SC3";
   }

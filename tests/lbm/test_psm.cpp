@@ -1,5 +1,5 @@
 // Partially saturated cells: solid fractions, periodic-array drag vs Zick & Homsy, rest and
-// Galilean checks, the seed's printed solid term.
+// Galilean checks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -126,10 +126,11 @@ TEST(LbmPsm, RestingSphereInQuiescentGasFeelsNoForce) {
   EXPECT_LT(norm(Tq[0]), 1e-14);
 }
 
-TEST(LbmPsm, SeedPrintedTermGivesSpuriousForceInUniformStream) {
-  // A sphere carried by a uniform stream (U_s = u) must feel no force. The original NT term gives
-  // exactly 0; the seed's printed term gives F = 2 rho0 u sum B (from -sum B (f_-i^eq - f_i^eq) e_i).
-  for (SolidTerm t : {SolidTerm::NobleTorczynski, SolidTerm::SeedPrinted, SolidTerm::OwenSC2, SolidTerm::OwenSC3}) {
+TEST(LbmPsm, SolidTermsGiveNoForceInUniformStream) {
+  // A sphere carried by a uniform stream (U_s = u) must feel no force (Galilean invariance); every
+  // implemented term gives 0 to round-off (the seed's printed term, refused by the parser, would give
+  // F = 2 rho0 u sum B).
+  for (SolidTerm t : {SolidTerm::NobleTorczynski, SolidTerm::OwenSC2, SolidTerm::OwenSC3}) {
     LatticeSpec s;
     s.nx = s.ny = s.nz = 12;
     const double u = 0.01;
@@ -144,10 +145,7 @@ TEST(LbmPsm, SeedPrintedTermGivesSpuriousForceInUniformStream) {
     std::vector<Vec3> F, Tq;
     lat.stream_collide();
     psm_collide(lat, nodes, parts, po, F, Tq);
-    if (t == SolidTerm::SeedPrinted)
-      EXPECT_NEAR(F[0].x, 2 * u * weight_sum(nodes, 0, s.tau, po.weighting), 1e-12);
-    else
-      EXPECT_LT(norm(F[0]), 1e-13) << int(t);
+    EXPECT_LT(norm(F[0]), 1e-13) << int(t);
   }
 }
 

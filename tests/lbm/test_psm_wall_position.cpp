@@ -36,16 +36,15 @@ TEST(LbmPsmWall, FitRecoversBounceBackSlipOfGinzburg) {
 
 // Analytic: a periodic box entirely covered (eps = 1, particle at rest, no force) keeps a uniform state
 // under streaming, and each step maps the node momentum j to (solid terms at B = 1, psm.h):
-//   NT: U_s + u - j -> 0;  SC2: U_s + (1 - omega)(j - u) -> 0;  SC3: 2 U_s - j -> -j;  seed: U_s - 2 j -> -2 j.
-// So NT and SC2 stop the fluid in one step, SC3 reverses it every step (undamped), and the seed's
-// printed term doubles it every step: it diverges wherever a node is fully covered.
+//   NT: U_s + u - j -> 0;  SC2: U_s + (1 - omega)(j - u) -> 0;  SC3: 2 U_s - j -> -j.
+// So NT and SC2 stop the fluid in one step and SC3 reverses it every step (undamped). (The seed's
+// printed term, U_s - 2 j -> -2 j, would double it every step; the scene parser refuses it.)
 TEST(LbmPsmWall, FullyCoveredNodesMomentumMapIsExact) {
   struct C {
     SolidTerm term;
     double lambda;
   };
-  for (C c : {C{SolidTerm::NobleTorczynski, 0.0}, C{SolidTerm::OwenSC2, 0.0}, C{SolidTerm::OwenSC3, -1.0},
-              C{SolidTerm::SeedPrinted, -2.0}}) {
+  for (C c : {C{SolidTerm::NobleTorczynski, 0.0}, C{SolidTerm::OwenSC2, 0.0}, C{SolidTerm::OwenSC3, -1.0}}) {
     const double u0 = 1e-6;
     PsmOptions po;
     po.term = c.term;
@@ -60,7 +59,6 @@ TEST(LbmPsmWall, FullyCoveredNodesMomentumMapIsExact) {
         for (int x = 0; x < 3; ++x) {
           SolidNode n;
           n.cell = lat.cell(x, y, z);
-          n.x = x; n.y = y; n.z = z;
           n.count = 1;
           n.eps[0] = 1.0f;
           nodes.nodes.push_back(n);

@@ -22,7 +22,7 @@ TEST(LbmPsmWall, DISABLED_ScanTable) {
   std::printf("| collision | term | B | tau | d0 f=0 | d0 f=0.25 | d0 f=0.5 | d0 f=0.75 | mean d0 | d(H=12) f=0/.25/.5/.75 | max resid | max curv-1 |\n");
   for (Collision col : {Collision::BGK, Collision::TRT})
     for (Weighting wt : {Weighting::NobleTorczynski, Weighting::SolidFraction})
-      for (SolidTerm term : {SolidTerm::NobleTorczynski, SolidTerm::SeedPrinted, SolidTerm::OwenSC2, SolidTerm::OwenSC3})
+      for (SolidTerm term : {SolidTerm::NobleTorczynski, SolidTerm::OwenSC2, SolidTerm::OwenSC3})
         for (double tau : taus) {
           if (++row <= skip) continue;
           double d0[4], d20[4], mean = 0, res = 0, cv = 0;
