@@ -16,8 +16,10 @@ const char* kHelp =
     "usage: bedlab-cli bench dem [--threads N] [--steps N]   (or: bedlab-cli bench lbm|cfd --help)\n"
     "Times the Table 1 bed (6144 particles, the peers' lattice and contact settings):\n"
     "phase 'settling' = the first N steps (default 20000) from the loose lattice, phase 'settled' =\n"
-    "N steps after 0.2 s of untimed settling. Without --threads: 1 and 2 threads.\n"
-    "Prints one JSON line per thread count: {\"threads\":T,\"settling\":{\"particle_steps_per_s\":..},\"settled\":{..}}\n";
+    "N steps after 0.2 s of untimed settling, phase 'fluidised' = N steps of the bed under a prescribed\n"
+    "upward gas flow (U = 0.3 m/s, slab void fraction, the scene's drag law) after 0.05 s untimed.\n"
+    "Without --threads: 1 and 2 threads. Contact counts per phase are reported.\n"
+    "Prints one JSON line per thread count: {\"threads\":T,\"settling\":{\"particle_steps_per_s\":..},\"settled\":{..},\"fluidised\":{..}}\n";
 }
 
 int cmd_bench_lbm(const ArgList& argv);  // cmd_bench_lbm.cpp

@@ -2,12 +2,17 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
+#include <memory>
+#include <numbers>
 #include <nlohmann/json.hpp>
 
+#include "cfd/drag_law.h"
 #include "dem/bed_metrics.h"
 #include "dem/contact_effect.h"
-#include "dem/dem_driver.h"
+#include "dem/wall_effect.h"
+#include "engine/simulation.h"
 
 namespace bedlab::bench {
 
@@ -26,44 +31,137 @@ Scene dem_peers_scene() {
   s.packing.seed = 20240607;                      // = gen_data.py, bit for bit
   s.packing.lattice_spacing_m = {0.96e-3, 0.96e-3, 1.08e-3};
   s.packing.initial_speed_m_per_s = 0.05;
+  s.gas.model = "none";
   s.run.dt_s = 2e-6;
   s.run.neighbour_skin_m = 1.35e-4;
   return s;
 }
 
-namespace {
-long long builds(const dem::DemDriver& d) {
-  for (const auto& e : d.effects())
-    if (auto* c = dynamic_cast<const dem::ContactEffect*>(e.get())) return c->neighbors().builds();
-  return 0;
+PrescribedGasDrag::PrescribedGasDrag(const Scene& s, double u_superficial_m_per_s)
+    : u_(u_superficial_m_per_s),
+      rho_(s.gas.density_kg_per_m3),
+      mu_(s.gas.viscosity_Pa_s),
+      box_(s.box_m),
+      law_(cfd::make_drag_law(s.gas.drag)) {
+  slab_ = 2 * s.particles.diameter_m;
+  nslab_ = std::max(1, static_cast<int>(box_.y / slab_));
+  slab_ = box_.y / nslab_;
 }
 
-nlohmann::ordered_json timed(dem::DemDriver& d, long steps) {
-  const long long b0 = builds(d);
-  const auto t0 = std::chrono::steady_clock::now();
-  d.run(steps);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {{"particle_steps_per_s", static_cast<double>(d.particles().size()) * steps / wall},
+PrescribedGasDrag::~PrescribedGasDrag() = default;
+
+void PrescribedGasDrag::kick(Particles& p, double dt) {
+  // Void fraction per slab: 1 - sum V_i / V_slab, each particle counted in its centre's slab.
+  std::vector<double> solid(nslab_, 0.0);
+  const double v_slab = box_.x * box_.z * slab_;
+  auto slab_of = [&](double y) { return std::clamp(static_cast<int>(y / slab_), 0, nslab_ - 1); };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.radius[i];
+    solid[slab_of(p.pos[i].y)] += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!(p.inv_mass[i] > 0)) continue;
+    const double eps = std::clamp(1.0 - solid[slab_of(p.pos[i].y)] / v_slab, 0.3, 1.0);
+    const Vec3 u{0, u_ / eps, 0};  // interstitial gas velocity
+    const Vec3 slip = u - p.vel[i];
+    cfd::DragInput in;
+    in.eps = eps;
+    in.d = 2 * p.radius[i];
+    in.slip = norm(slip);
+    in.rho = rho_;
+    in.mu = mu_;
+    // Total fluid force of a particle in a uniform bed: F_d / eps (drag_law.h).
+    const double beta = law_->coefficient(in) / eps;
+    const double a = beta * p.inv_mass[i] * dt;
+    p.vel[i] += (a / (1 + a)) * slip;  // implicit in v: stable for any beta dt / m
+  }
+}
+
+namespace {
+template <class E>
+const E* find_effect(const Simulation& sim) {
+  for (const auto& e : sim.effects())
+    if (auto* c = dynamic_cast<const E*>(e.get())) return c;
+  return nullptr;
+}
+
+long long builds(const Simulation& sim) {
+  const auto* c = find_effect<dem::ContactEffect>(sim);
+  return c ? c->neighbors().builds() : 0;
+}
+
+// Pair and wall contacts touching now, summed over `samples` evenly spaced steps of the phase.
+struct ContactTally {
+  double pairs = 0, walls = 0;
+  int samples = 0;
+  void add(const Simulation& sim) {
+    if (const auto* c = find_effect<dem::ContactEffect>(sim)) pairs += c->touching_pairs(sim.particles());
+    if (const auto* w = find_effect<dem::WallEffect>(sim)) walls += w->touching(sim.particles());
+    ++samples;
+  }
+};
+
+// Times `steps` steps (only Simulation::step; the prescribed drag, when given, is applied
+// between steps and not timed).
+nlohmann::ordered_json timed(Simulation& sim, long steps, PrescribedGasDrag* drag = nullptr) {
+  using clock = std::chrono::steady_clock;
+  const long long b0 = builds(sim);
+  ContactTally tally;
+  constexpr int kSamples = 10;
+  double wall = 0;
+  auto t0 = clock::now();
+  for (long k = 0; k < steps; ++k) {
+    sim.step();
+    if (drag || (k + 1) % std::max(1L, steps / kSamples) == 0) {
+      wall += std::chrono::duration<double>(clock::now() - t0).count();
+      if (drag) drag->kick(sim.particles(), sim.dt_s());
+      if ((k + 1) % std::max(1L, steps / kSamples) == 0) tally.add(sim);
+      t0 = clock::now();
+    }
+  }
+  wall += std::chrono::duration<double>(clock::now() - t0).count();
+  const double n = static_cast<double>(sim.particles().size());
+  const dem::BedMetrics m = dem::bed_metrics(sim.particles(), sim.scene().box_m);
+  return {{"particle_steps_per_s", n * steps / wall},
           {"wall_s", wall},
-          {"neighbour_builds", builds(d) - b0}};
+          {"neighbour_builds", builds(sim) - b0},
+          {"pair_contacts_per_particle", 2 * tally.pairs / tally.samples / n},
+          {"wall_contacts", tally.walls / tally.samples},
+          {"bed_height_m", m.bed_height_m}};
 }
 }  // namespace
 
-std::string run_dem_benchmark(int threads, long steps) {
+std::string run_dem_benchmark(int threads, long steps, const std::string& lammps) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
-  dem::DemDriver d(dem_peers_scene());
+  Simulation sim(dem_peers_scene());
   nlohmann::ordered_json out;
   out["threads"] = threads;
   out["steps"] = steps;
-  out["particles"] = d.particles().size();
-  out["settling"] = timed(d, steps);
-  d.advance_to(0.2);
-  out["settled"] = timed(d, steps);
-  const dem::BedMetrics m = dem::bed_metrics(d.particles(), d.scene().box_m);
+  out["particles"] = sim.particles().size();
+  out["settling"] = timed(sim, steps);
+  sim.advance_to(0.2);
+  out["settled"] = timed(sim, steps);
+  const dem::BedMetrics m = dem::bed_metrics(sim.particles(), sim.scene().box_m);
   out["top_centre_m"] = m.top_centre_m;
   out["bed_height_m"] = m.bed_height_m;
   out["bed_void_fraction"] = m.bed_void_fraction;
+  // Fluidised: the settled bed under the prescribed gas at kFluidisedU, untimed for 0.05 s
+  // (the bed expands and keeps moving), then timed.
+  PrescribedGasDrag drag(sim.scene(), kFluidisedU);
+  while (sim.time_s() < 0.25 - 0.5 * sim.dt_s()) {
+    sim.step();
+    drag.kick(sim.particles(), sim.dt_s());
+  }
+  out["fluidised"] = timed(sim, steps, &drag);
+  out["fluidised"]["superficial_gas_velocity_m_per_s"] = kFluidisedU;
+  if (!lammps.empty()) {  // the peer's figures of the same run: ratios per phase
+    const auto peer = nlohmann::ordered_json::parse(lammps);
+    out["lammps_same_run"] = peer;
+    for (const char* ph : {"settling", "settled"})
+      if (peer.contains(ph) && peer[ph].get<double>() > 0)
+        out["ratio_vs_lammps"][ph] = out[ph]["particle_steps_per_s"].get<double>() / peer[ph].get<double>();
+  }
   omp_set_num_threads(saved);
   return out.dump();
 }

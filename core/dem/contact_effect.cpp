@@ -13,7 +13,7 @@
 namespace bedlab::dem {
 
 ContactEffect::ContactEffect(const Scene& s, bool friction, bool rotation)
-    : params_(make_contact_params(s)), friction_(friction), rotation_(rotation && friction) {
+    : params_(make_contact_params(s)), dt_limit_s_(pair_stable_dt_limit_s(s)), friction_(friction), rotation_(rotation && friction) {
   const bool tdash = params_.eta_t > 0 && params_.kt > 0;
   const bool pair = !params_.nominal_mass;
   kernel_ = pick_kernel<ContactEffect>(friction_, rotation_, tdash, pair);
@@ -109,32 +109,63 @@ void ContactEffect::add_forces(World& w) {
     restore_pos_.clear();
     restore_history_.clear();
   }
-  if (threads != threads_ || nl_.needs_rebuild(p)) rebuild(p, threads);
-  const long n = static_cast<long>(nl_.size());
-  const int* perm = nl_.perm.data();
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-  for (long k = 0; k < n; ++k) {
-    xs_[k] = p.pos[perm[k]];
-    vs_[k] = p.vel[perm[k]];
-    if (rotation_) ws_[k] = p.omega[perm[k]];
-  }
-  (this->*kernel_)(w.dt_s);
-  // Fixed-order reduction over threads (deterministic for a given thread count).
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-  for (long k = 0; k < n; ++k) {
-    Vec3 f, t;
-    for (int th = 0; th < threads_; ++th)
-      if (k >= lo_[th] && k < hi_[th]) {
-        f += fbuf_[th][k];
-        if (rotation_) t += tbuf_[th][k];
-      }
-    p.force[perm[k]] += f;
-    if (rotation_) p.torque[perm[k]] += t;
+  if (threads != threads_ || nl_.builds() == 0 || p.size() != nl_.size()) rebuild(p, threads);
+  // One parallel region per step: gather into sorted space while testing the rebuild criterion
+  // (NeighborList::needs_rebuild: some particle moved > skin/2 since the build), then the pair
+  // kernel and the fixed-order reduction of the per-thread buffers. When the list is stale
+  // the region ends after the gather, the list is rebuilt, and the region runs again.
+  bool stale = step_region(p, w.dt_s, true);
+  if (stale) {
+    rebuild(p, threads_);
+    step_region(p, w.dt_s, false);
   }
 }
 
+bool ContactEffect::step_region(Particles& p, double dt, bool check) {
+  const int n = static_cast<int>(nl_.size());
+  const int* perm = nl_.perm.data();
+  const Vec3* x0 = nl_.build_positions().data();
+  const double lim2 = 0.25 * nl_.skin() * nl_.skin();
+  const bool rot = rotation_;
+  int moved = 0;
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+#pragma omp for schedule(static) reduction(| : moved)
+    for (int k = 0; k < n; ++k) {
+      const int i = perm[k];
+      const Vec3 xi = p.pos[i];
+      xs_[k] = xi;
+      vs_[k] = p.vel[i];
+      if (rot) ws_[k] = p.omega[i];
+      if (check) {
+        const Vec3 d = xi - x0[i];
+        moved |= dot(d, d) > lim2 ? 1 : 0;
+      }
+    }
+    // (the loop's barrier: every slot gathered, `moved` reduced)
+    const bool stale = moved != 0;
+    if (!stale) {
+      (this->*kernel_)(dt, omp_get_thread_num());
+#pragma omp barrier
+      // Fixed-order reduction over threads (deterministic for a given thread count).
+#pragma omp for schedule(static)
+      for (int k = 0; k < n; ++k) {
+        Vec3 f, tq;
+        for (int th = 0; th < threads_; ++th)
+          if (k >= lo_[th] && k < hi_[th]) {
+            f += fbuf_[th][k];
+            if (rot) tq += tbuf_[th][k];
+          }
+        p.force[perm[k]] += f;
+        if (rot) p.torque[perm[k]] += tq;
+      }
+    }
+  }
+  return moved != 0;
+}
+
 template <bool Fric, bool Rot, bool TDash, bool PairMass>
-void ContactEffect::kernel(double dt) {
+void ContactEffect::kernel(double dt, int t) {
   const ContactParams c = params_;
   const Vec3* x = xs_.data();
   const Vec3* v = vs_.data();
@@ -146,46 +177,42 @@ void ContactEffect::kernel(double dt) {
   const double* psm = PairMass ? pair_sqrt_m_.data() : nullptr;
   // Damping mass "nominal": the nominal sphere pair, m_ij = m/2 (the peers' fixed gamma_n).
   const double sm_nom = std::sqrt(0.5 * c.m_nominal);
-#pragma omp parallel num_threads(threads_) if (threads_ > 1)
-  {
-    const int t = omp_get_thread_num();
-    Vec3* F = fbuf_[t].data();
-    Vec3* T = Rot ? tbuf_[t].data() : nullptr;
-    for (int k = lo_[t]; k < hi_[t]; ++k) F[k] = Vec3{};
-    if constexpr (Rot)
-      for (int k = lo_[t]; k < hi_[t]; ++k) T[k] = Vec3{};
-    const Vec3 zero{};
-    for (int a = nl_.chunk[t]; a < nl_.chunk[t + 1]; ++a) {
-      const Vec3 xa = x[a], va = v[a];
-      const Vec3 wa = Rot ? w[a] : zero;
-      const double ra = r[a];
-      Vec3 fa, ta;
-      for (int k = start[a]; k < start[a + 1]; ++k) {
-        const int b = nbr[k];
-        const Vec3 d = xa - x[b];
-        const double r2 = dot(d, d);
-        const double cut = ra + r[b];
-        if (r2 >= cut * cut) {
-          if constexpr (Fric) shear[k] = zero;  // contact over: history ends
-          continue;
-        }
-        const double dist = std::sqrt(r2);
-        // Coincident centres (|d| = 0): any normal will do; +x keeps the state finite.
-        const Vec3 nrm = dist > 0 ? d * (1.0 / dist) : Vec3{1, 0, 0};
-        const double sm = PairMass ? psm[k] : sm_nom;
-        const ContactResult res = contact_force<Fric, Rot, TDash>(
-            c, nrm, cut - dist, ra, r[b], va - v[b], wa, Rot ? w[b] : zero, c.damp_n_per_sqrt_kg * sm,
-            c.damp_t_per_sqrt_kg * sm, shear[k], dt);
-        fa += res.f;
-        F[b] -= res.f;
-        if constexpr (Rot) {
-          ta -= ra * res.n_cross_ft;
-          T[b] -= r[b] * res.n_cross_ft;
-        }
+  Vec3* F = fbuf_[t].data();
+  Vec3* T = Rot ? tbuf_[t].data() : nullptr;
+  for (int k = lo_[t]; k < hi_[t]; ++k) F[k] = Vec3{};
+  if constexpr (Rot)
+    for (int k = lo_[t]; k < hi_[t]; ++k) T[k] = Vec3{};
+  const Vec3 zero{};
+  for (int a = nl_.chunk[t]; a < nl_.chunk[t + 1]; ++a) {
+    const Vec3 xa = x[a], va = v[a];
+    const Vec3 wa = Rot ? w[a] : zero;
+    const double ra = r[a];
+    Vec3 fa, ta;
+    for (int k = start[a]; k < start[a + 1]; ++k) {
+      const int b = nbr[k];
+      const Vec3 d = xa - x[b];
+      const double r2 = dot(d, d);
+      const double cut = ra + r[b];
+      if (r2 >= cut * cut) {
+        if constexpr (Fric) shear[k] = zero;  // contact over: history ends
+        continue;
       }
-      F[a] += fa;
-      if constexpr (Rot) T[a] += ta;
+      const double dist = std::sqrt(r2);
+      // Coincident centres (|d| = 0): any normal will do; +x keeps the state finite.
+      const Vec3 nrm = dist > 0 ? d * (1.0 / dist) : Vec3{1, 0, 0};
+      const double sm = PairMass ? psm[k] : sm_nom;
+      const ContactResult res = contact_force<Fric, Rot, TDash>(
+          c, nrm, cut - dist, ra, r[b], va - v[b], wa, Rot ? w[b] : zero, c.damp_n_per_sqrt_kg * sm,
+          c.damp_t_per_sqrt_kg * sm, shear[k], dt);
+      fa += res.f;
+      F[b] -= res.f;
+      if constexpr (Rot) {
+        ta -= ra * res.n_cross_ft;
+        T[b] -= r[b] * res.n_cross_ft;
+      }
     }
+    F[a] += fa;
+    if constexpr (Rot) T[a] += ta;
   }
 }
 
@@ -200,6 +227,18 @@ double ContactEffect::elastic_energy_J(const Particles& p) const {
       if (friction_) e += 0.5 * params_.kt * dot(nl_.shear[k], nl_.shear[k]);
     }
   return e;
+}
+
+long ContactEffect::touching_pairs(const Particles& p) const {
+  long n = 0;
+  for (std::size_t a = 0; a < nl_.size(); ++a)
+    for (int k = nl_.row_start[a]; k < nl_.row_start[a + 1]; ++k) {
+      const int i = nl_.perm[a], j = nl_.perm[nl_.nbr[k]];
+      const Vec3 d = p.pos[i] - p.pos[j];
+      const double cut = p.radius[i] + p.radius[j];
+      n += dot(d, d) < cut * cut;
+    }
+  return n;
 }
 
 }  // namespace bedlab::dem

@@ -16,8 +16,8 @@ class ContactEffect : public Effect {
   std::string name() const override { return "contacts"; }
   void setup(World& w) override;
   void add_forces(World& w) override;
-  // Collision time of the lightest pair / 5 (see ContactParams::max_stable_dt_s).
-  double max_stable_dt_s() const override { return params_.max_stable_dt_s(); }
+  // pair_stable_dt_limit_s (contact_law.h).
+  double max_stable_dt_s() const override { return dt_limit_s_; }
   // Checkpoint: "contacts/build_positions" (the positions the neighbour list was built at, n x 3)
   // and "contacts/history" (NeighborList::history_records()). A resumed run rebuilds the very
   // same list (pairs, order, thread chunks, rebuild schedule) before its first step, so it sums
@@ -30,15 +30,21 @@ class ContactEffect : public Effect {
   // Elastic energy stored in the normal springs, sum 1/2 k_n delta^2 (J), from the last step's
   // positions. Tangential springs add 1/2 k_t |delta_t|^2 (included).
   double elastic_energy_J(const Particles& p) const;
+  // Pairs touching now (overlap > 0) among the listed ones.
+  long touching_pairs(const Particles& p) const;
 
   template <bool Fric, bool Rot, bool TDash, bool PairMass>
-  void kernel(double dt);
+  void kernel(double dt, int thread);  // thread's rows, inside the step's parallel region
 
  private:
   void rebuild(const Particles& p, int threads);
   void setup_buffers(const Particles& p, int threads);  // after nl_ was (re)built
-  using Kernel = void (ContactEffect::*)(double);
+  // Gather (+ rebuild test when `check`), kernel, reduction; returns true (and adds no force)
+  // when the list is stale.
+  bool step_region(Particles& p, double dt, bool check);
+  using Kernel = void (ContactEffect::*)(double, int);
   ContactParams params_;
+  double dt_limit_s_;
   bool friction_, rotation_;
   Kernel kernel_ = nullptr;
   NeighborList nl_;

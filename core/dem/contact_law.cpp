@@ -7,20 +7,11 @@
 
 namespace bedlab::dem {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
-
-double ContactParams::max_stable_dt_s() const {
-  // Lightest pair: two spheres of the smallest diameter, m_ij = m_min / 2; t_c = pi / omega_0.
-  const double m_min = density_kg_per_m3 * kPi * std::pow(min_diameter_m, 3) / 6.0;
-  const double t_c = kPi * std::sqrt(0.5 * m_min / kn);
-  // The explicit dashpot (half-step velocity) is stable for (c_n / m_ij) dt < 2; allow half of
-  // that. c_n / m_ij of the lightest pair: damp / sqrt(m_ij) ("pair") or damp sqrt(m_nom/2) / m_ij.
-  const double m_ij = 0.5 * m_min;
-  const double rate = nominal_mass ? damp_n_per_sqrt_kg * std::sqrt(0.5 * m_nominal) / m_ij
-                                   : damp_n_per_sqrt_kg / std::sqrt(m_ij);
-  return rate > 0 ? std::min(t_c / 5.0, 1.0 / rate) : t_c / 5.0;
+double pair_stable_dt_limit_s(const Scene& s) {
+  // The explicit dashpot (half-step velocity) is stable for (c_n / m_ij) dt < 2; allow half of that.
+  const double rate = normal_damping_rate_per_s(s.particles);
+  const double t = stable_dt_limit_s(s.particles);
+  return rate > 0 ? std::min(t, 1.0 / rate) : t;
 }
 
 ContactParams make_contact_params(const Scene& s) {
@@ -41,7 +32,7 @@ ContactParams make_contact_params(const Scene& s) {
   else if (m.damping_mass != "pair")
     throw InputError("particles.material.damping_mass", "must be \"pair\" or \"nominal\"");
   c.density_kg_per_m3 = ps.density_kg_per_m3;
-  c.m_nominal = ps.density_kg_per_m3 * kPi * std::pow(ps.diameter_m, 3) / 6.0;
+  c.m_nominal = nominal_mass_kg(ps);
   c.damp_n_per_sqrt_kg = 2 * c.eta_n * std::sqrt(c.kn);   // c_n = 2 eta_n sqrt(m k_n)
   c.damp_t_per_sqrt_kg = 2 * c.eta_t * std::sqrt(c.kt);
   const bool mono = ps.sizes.kind == "mono";

@@ -44,11 +44,13 @@ struct ContactParams {
   // Damping coefficient c = 2 eta sqrt(m k) = damp_*_per_sqrt_kg * sqrt(m).
   double damp_n_per_sqrt_kg = 0, damp_t_per_sqrt_kg = 0;
   double min_diameter_m = 0, max_diameter_m = 0;  // bounds the scene's size distribution allows
-  // Largest dt: undamped collision time pi sqrt(m_min/2 / k_n) of the lightest pair / 5, and at
-  // most m_ij / c_n of that pair (half the explicit dashpot's stability limit).
-  double max_stable_dt_s() const;
 };
 ContactParams make_contact_params(const Scene& s);
+
+// Largest stable particle-particle dt: the undamped collision time of the lightest pair / 5
+// (scene.h stable_dt_limit_s), and at most m_ij / c_n of that pair, half the explicit dashpot's
+// stability limit (scene.h normal_damping_rate_per_s). The dt a run takes is time_step_s.
+double pair_stable_dt_limit_s(const Scene& s);
 
 // Output of one contact: force on i (on j: minus that) and n x F_t (torque on i is
 // -r_i n x F_t, on j -r_j n x F_t).

@@ -14,18 +14,15 @@
 namespace bedlab::dem {
 
 WallEffect::WallEffect(const Scene& s, bool friction, bool rotation)
-    : params_(make_contact_params(s)), friction_(friction), rotation_(rotation && friction), box_(s.box_m) {
+    : params_(make_contact_params(s)),
+      dt_limit_s_(pair_stable_dt_limit_s(s) * std::sqrt(2.0)),
+      friction_(friction), rotation_(rotation && friction), box_(s.box_m) {
   for (int f = 0; f < 6; ++f)
     if (s.walls.face[f] == "wall") faces_.push_back(f);
   skin_ = neighbour_skin_m(s);
   const bool tdash = params_.eta_t > 0 && params_.kt > 0;
   const bool pair = !params_.nominal_mass;
   kernel_ = pick_kernel<WallEffect>(friction_, rotation_, tdash, pair);
-}
-
-double WallEffect::max_stable_dt_s() const {
-  // Wall contact: m_ij = m, so t_c = pi sqrt(m_min / k_n) = sqrt(2) x the pair value.
-  return params_.max_stable_dt_s() * std::sqrt(2.0);
 }
 
 double WallEffect::gap(const Particles& p, int i, int face) const {
@@ -72,7 +69,7 @@ void WallEffect::load_state(const EffectState& s) {
   }
 }
 
-void WallEffect::rebuild(const Particles& p) {
+void WallEffect::rebuild(const Particles& p, int threads) {
   std::vector<std::pair<std::int64_t, Vec3>> old = history();
   cand_i_.clear();
   cand_face_.clear();
@@ -91,7 +88,7 @@ void WallEffect::rebuild(const Particles& p) {
                                  [](const auto& u, std::int64_t k) { return u.first < k; });
       if (it != old.end() && it->first == key) shear_[c] = it->second;
     }
-  threads_ = kernel_threads(n);
+  threads_ = threads;
   const int nc = static_cast<int>(cand_i_.size());
   chunk_.assign(threads_ + 1, nc);
   chunk_[0] = 0;
@@ -105,51 +102,56 @@ void WallEffect::rebuild(const Particles& p) {
   ids_at_build_ = p.id;
 }
 
+void WallEffect::setup(World& w) { rebuild(w.particles, kernel_threads(static_cast<long>(w.particles.size()))); }
+
 void WallEffect::add_forces(World& w) {
   Particles& p = w.particles;
-  bool redo = p.size() != pos_at_build_.size() || kernel_threads(static_cast<long>(p.size())) != threads_;
-  if (!redo) {
-    const long n = static_cast<long>(p.size());
-    const double lim2 = skin_ * skin_;
-    int moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved) if (parallel(n))
+  const int threads = kernel_threads(static_cast<long>(p.size()));
+  if (p.size() != pos_at_build_.size() || threads != threads_) rebuild(p, threads);
+  // One parallel region: the refresh test (some particle moved > skin since the listing), the
+  // refresh itself on one thread when due, then the kernel over each thread's candidates.
+  const long n = static_cast<long>(p.size());
+  const double lim2 = skin_ * skin_;
+  const double dt = w.dt_s;
+  int moved = 0;
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+#pragma omp for schedule(static) reduction(| : moved)
     for (long i = 0; i < n; ++i) {
       const Vec3 d = p.pos[i] - pos_at_build_[i];
       moved |= dot(d, d) > lim2 ? 1 : 0;
     }
-    redo = moved != 0;
+    if (moved) {
+#pragma omp single
+      rebuild(p, threads);
+    }
+    (this->*kernel_)(p, dt, omp_get_thread_num());
   }
-  if (redo) rebuild(p);
-  (this->*kernel_)(p, w.dt_s);
 }
 
 template <bool Fric, bool Rot, bool TDash, bool PairMass>
-void WallEffect::kernel(Particles& p, double dt) {
+void WallEffect::kernel(Particles& p, double dt, int t) {
   const ContactParams c = params_;
   const double sm_nom = std::sqrt(c.m_nominal);  // "nominal": m of the nominal sphere
-#pragma omp parallel num_threads(threads_) if (threads_ > 1)
-  {
-    const int t = omp_get_thread_num();
-    const Vec3 zero{};
-    for (int k = chunk_[t]; k < chunk_[t + 1]; ++k) {
-      const int i = cand_i_[k];
-      const int face = cand_face_[k];
-      const double r = p.radius[i];
-      const double delta = r - gap(p, i, face);
-      if (delta <= 0) {
-        if constexpr (Fric) shear_[k] = zero;
-        continue;
-      }
-      Vec3 nrm;  // from the wall into the particle
-      nrm[face / 2] = (face % 2 == 0) ? 1.0 : -1.0;
-      double sm = sm_nom;
-      if constexpr (PairMass) sm = p.inv_mass[i] > 0 ? std::sqrt(p.mass[i]) : 0.0;
-      const ContactResult res = contact_force<Fric, Rot, TDash>(
-          c, nrm, delta, r, 0.0, p.vel[i], Rot ? p.omega[i] : zero, zero, c.damp_n_per_sqrt_kg * sm,
-          c.damp_t_per_sqrt_kg * sm, shear_[k], dt);
-      p.force[i] += res.f;
-      if constexpr (Rot) p.torque[i] -= r * res.n_cross_ft;
+  const Vec3 zero{};
+  for (int k = chunk_[t]; k < chunk_[t + 1]; ++k) {
+    const int i = cand_i_[k];
+    const int face = cand_face_[k];
+    const double r = p.radius[i];
+    const double delta = r - gap(p, i, face);
+    if (delta <= 0) {
+      if constexpr (Fric) shear_[k] = zero;
+      continue;
     }
+    Vec3 nrm;  // from the wall into the particle
+    nrm[face / 2] = (face % 2 == 0) ? 1.0 : -1.0;
+    double sm = sm_nom;
+    if constexpr (PairMass) sm = p.inv_mass[i] > 0 ? std::sqrt(p.mass[i]) : 0.0;
+    const ContactResult res = contact_force<Fric, Rot, TDash>(
+        c, nrm, delta, r, 0.0, p.vel[i], Rot ? p.omega[i] : zero, zero, c.damp_n_per_sqrt_kg * sm,
+        c.damp_t_per_sqrt_kg * sm, shear_[k], dt);
+    p.force[i] += res.f;
+    if constexpr (Rot) p.torque[i] -= r * res.n_cross_ft;
   }
 }
 
@@ -161,6 +163,12 @@ double WallEffect::elastic_energy_J(const Particles& p) const {
     if (friction_) e += 0.5 * params_.kt * dot(shear_[k], shear_[k]);
   }
   return e;
+}
+
+long WallEffect::touching(const Particles& p) const {
+  long n = 0;
+  for (std::size_t k = 0; k < cand_i_.size(); ++k) n += gap(p, cand_i_[k], cand_face_[k]) < p.radius[cand_i_[k]];
+  return n;
 }
 
 }  // namespace bedlab::dem

@@ -16,26 +16,29 @@ class WallEffect : public Effect {
  public:
   WallEffect(const Scene& s, bool friction, bool rotation);
   std::string name() const override { return "walls"; }
-  void setup(World& w) override { rebuild(w.particles); }
+  void setup(World& w) override;
   void add_forces(World& w) override;
-  // Undamped particle-wall collision time of the lightest particle / 5.
-  double max_stable_dt_s() const override;
+  // The pair limit (pair_stable_dt_limit_s) x sqrt(2): a wall contact has m_ij = m, not m / 2.
+  double max_stable_dt_s() const override { return dt_limit_s_; }
   // 1/2 k_n delta^2 + 1/2 k_t |delta_t|^2 over the wall contacts (J).
   double elastic_energy_J(const Particles& p) const;
   std::size_t candidate_count() const { return cand_i_.size(); }
+  // Particle-wall contacts touching now.
+  long touching(const Particles& p) const;
   // Checkpoint: "walls/history" = records (id * 8 + face, s_x, s_y, s_z) of the nonzero
   // tangential histories, sorted by key (restored onto the candidates setup() listed).
   void save_state(EffectState& s) override;
   void load_state(const EffectState& s) override;
 
   template <bool Fric, bool Rot, bool TDash, bool PairMass>
-  void kernel(Particles& p, double dt);
+  void kernel(Particles& p, double dt, int thread);  // thread's candidates, inside add_forces' region
 
  private:
-  void rebuild(const Particles& p);
+  void rebuild(const Particles& p, int threads);
   double gap(const Particles& p, int i, int face) const;  // distance centre - wall
-  using Kernel = void (WallEffect::*)(Particles&, double);
+  using Kernel = void (WallEffect::*)(Particles&, double, int);
   ContactParams params_;
+  double dt_limit_s_;
   bool friction_, rotation_;
   Kernel kernel_ = nullptr;
   Vec3 box_;

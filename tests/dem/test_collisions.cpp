@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "dem/contact_law.h"
-#include "dem/dem_driver.h"
+#include "engine/simulation.h"
 #include "dem_test_util.h"
 
 using namespace bedlab;
@@ -31,7 +31,7 @@ HeadOn head_on(double e) {
   p.pos[1] = {0.01 + r + 1e-7, 0.01, 0.01};
   p.vel[0] = {0.05, 0, 0};
   p.vel[1] = {-0.05, 0, 0};
-  DemDriver d(s, p);
+  Simulation d(s, p);
   HeadOn h{0, 0, 0, omega0};
   bool touched = false;
   for (int k = 0; k < 100000; ++k) {
@@ -83,8 +83,8 @@ TEST(Collisions, ObliqueImpactSlidingFrictionLimit) {
   const double r = p.radius[0], vn = 0.1, mu = 0.1;
   p.pos[0] = {0.01, r + 1e-6, 0.01};
   p.vel[0] = {1.0, -vn, 0};
-  DemDriver d(s, p);
-  d.run(2000);
+  Simulation d(s, p);
+  test::run(d, 2000);
   const Particles& q = d.particles();
   EXPECT_NEAR(q.vel[0].y, vn, 1e-3 * vn);  // e = 1
   EXPECT_NEAR(q.vel[0].x, 1.0 - mu * 2 * vn, 0.01 * mu * 2 * vn);
@@ -105,7 +105,7 @@ TEST(Collisions, SlidingSphereStartsRollingAtFiveSevenths) {
   const double r = p.radius[0], m = p.mass[0], kn = 1000, v0 = 0.1, mu = 0.1;
   p.pos[0] = {0.01, r - m * kG / kn, 0.01};  // at its resting overlap
   p.vel[0] = {v0, 0, 0};
-  DemDriver d(s, p);
+  Simulation d(s, p);
   const double tr = 2 * v0 / (7 * mu * kG);
   d.advance_to(0.5 * tr);
   EXPECT_NEAR(d.particles().vel[0].x, v0 - mu * kG * d.time_s(), 0.01 * mu * kG * d.time_s());
@@ -124,7 +124,7 @@ TEST(Collisions, RestingSphereOverlapIsMgOverKn) {
   Particles p = make_particles(s, 1);
   const double r = p.radius[0];
   p.pos[0] = {0.01, r, 0.01};
-  DemDriver d(s, p);
+  Simulation d(s, p);
   d.advance_to(0.02);
   const double overlap = r - d.particles().pos[0].y, expect = p.mass[0] * kG / 1000.0;
   std::printf("resting overlap %.6e m vs m g / kn = %.6e m\n", overlap, expect);
@@ -144,8 +144,8 @@ TEST(Collisions, FrozenParticleDoesNotMove) {
   p.vel[2] = {1.0, 0, 0};
   for (int i : {1, 2}) p.inv_mass[i] = p.inv_inertia[i] = 0;
   const Vec3 x1 = p.pos[1], x2 = p.pos[2];
-  DemDriver d(s, p);
-  d.run(1000);
+  Simulation d(s, p);
+  test::run(d, 1000);
   EXPECT_EQ(d.particles().pos[1].x, x1.x);
   EXPECT_EQ(d.particles().pos[2].x, x2.x);
   EXPECT_LT(d.particles().vel[0].x, 0);  // bounced off the frozen one as off a wall

@@ -61,7 +61,14 @@ TEST(ContactLaw, ParamsFromScene) {
   EXPECT_EQ(c.eta_t, 0.0);
   // Stable dt: pi sqrt(m_min/2 / kn) / 5 with d_min = 0.95 d (paper sizes by default).
   const double mmin = m * std::pow(0.95, 3);
-  EXPECT_NEAR(c.max_stable_dt_s(), M_PI * std::sqrt(0.5 * mmin / 1000.0) / 5, 1e-12);
+  EXPECT_NEAR(pair_stable_dt_limit_s(s), M_PI * std::sqrt(0.5 * mmin / 1000.0) / 5, 1e-12);
+  // Strong damping (e = 0.01): the dashpot bound m_ij / c_n of the lightest pair takes over,
+  // c_n from the nominal pair (damping mass "nominal"), m_ij = m_min / 2.
+  s.particles.material.restitution = 0.01;
+  const ContactParams c2 = make_contact_params(s);
+  const double bound = (0.5 * mmin) / (c2.damp_n_per_sqrt_kg * std::sqrt(0.5 * m));
+  ASSERT_LT(bound, M_PI * std::sqrt(0.5 * mmin / 1000.0) / 5);
+  EXPECT_NEAR(pair_stable_dt_limit_s(s), bound, 1e-9 * bound);
   s.particles.material.damping_mass = "heavy";
   EXPECT_THROW(make_contact_params(s), InputError);
 }

@@ -15,7 +15,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "dem/dem_driver.h"
+#include "engine/simulation.h"
 #include "dem_test_util.h"
 
 using namespace bedlab;
@@ -33,13 +33,13 @@ double worst_energy_deviation(double dt_fraction, int seed) {
   s.packing.initial_speed_m_per_s = 0.1;
   s.run.dt_fraction_of_collision_time = dt_fraction;
   s.run.dt_fraction_given = true;
-  DemDriver d(s);
-  const double e0 = d.kinetic_energy_J() + d.elastic_energy_J();
+  Simulation d(s);
+  const double e0 = test::kinetic_energy_J(d) + test::elastic_energy_J(d);
   const long steps = std::lround(1e5 * 0.05 / dt_fraction);
   double worst = 0;
   for (long k = 0; k < steps; k += 1000) {
-    d.run(1000);
-    const double e = d.kinetic_energy_J() + d.elastic_energy_J();
+    test::run(d, 1000);
+    const double e = test::kinetic_energy_J(d) + test::elastic_energy_J(d);
     worst = std::max(worst, std::abs(e / e0 - 1));
   }
   return worst;
@@ -74,12 +74,12 @@ TEST(Energy, DampedContactsOnlyLoseEnergy) {
   s.particles.count = 200;
   s.packing.kind = "random_fill";
   s.packing.initial_speed_m_per_s = 0.1;
-  DemDriver d(s);
-  auto total = [&] { return d.kinetic_energy_J() + d.elastic_energy_J() + d.potential_energy_J(); };
-  const double scale = d.kinetic_energy_J() + std::abs(d.potential_energy_J());
+  Simulation d(s);
+  auto total = [&] { return test::kinetic_energy_J(d) + test::elastic_energy_J(d) + test::potential_energy_J(d); };
+  const double scale = test::kinetic_energy_J(d) + std::abs(test::potential_energy_J(d));
   double prev = total();
   for (int block = 0; block < 50; ++block) {
-    d.run(1000);
+    test::run(d, 1000);
     const double e = total();
     EXPECT_LT(e, prev + 1e-4 * scale);
     prev = std::min(prev, e);

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "dem/contact_effect.h"
-#include "dem/dem_driver.h"
+#include "dem_test_util.h"
 #include "dem/neighbor_list.h"
 #include "dem/packing.h"
 #include "dem/py_random.h"
@@ -94,8 +94,8 @@ std::vector<Vec3> run_with_threads(int threads, int steps) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   Scene s = dense_scene();
-  DemDriver d(s);
-  d.run(steps);
+  Simulation d(s);
+  test::run(d, steps);
   omp_set_num_threads(saved);
   std::vector<Vec3> x = d.particles().pos;
   x.insert(x.end(), d.particles().omega.begin(), d.particles().omega.end());

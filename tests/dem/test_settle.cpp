@@ -13,7 +13,7 @@
 #include <algorithm>
 
 #include "dem/bed_metrics.h"
-#include "dem/dem_driver.h"
+#include "dem_test_util.h"
 #include "scene/scene.h"
 
 using namespace bedlab;
@@ -48,24 +48,24 @@ Scene peers() {
 }  // namespace
 
 TEST(Settle, Table1BedVoidFraction) {
-  DemDriver d(table1());
+  Simulation d(table1());
   // The top of the fill lands after ~0.11 s; settled (KE < 1e-4 of its peak) by t = 0.3 s.
   double ke_peak = 0;
   while (d.time_s() < 0.3) {
-    d.run(1000);
-    ke_peak = std::max(ke_peak, d.kinetic_energy_J());
+    test::run(d, 1000);
+    ke_peak = std::max(ke_peak, test::kinetic_energy_J(d));
   }
   const BedMetrics m = bed_metrics(d.particles(), d.scene().box_m);
   std::printf("Table 1 settle: t = %.3f s, KE/KE_peak = %.2e, bed height %.3f mm, void fraction %.4f, top centre %.3f mm\n",
-              d.time_s(), d.kinetic_energy_J() / ke_peak, m.bed_height_m * 1e3, m.bed_void_fraction,
+              d.time_s(), test::kinetic_energy_J(d) / ke_peak, m.bed_height_m * 1e3, m.bed_void_fraction,
               m.top_centre_m * 1e3);
-  EXPECT_LT(d.kinetic_energy_J(), 1e-4 * ke_peak);
+  EXPECT_LT(test::kinetic_energy_J(d), 1e-4 * ke_peak);
   EXPECT_GE(m.bed_void_fraction, 0.40);
   EXPECT_LE(m.bed_void_fraction, 0.43);
 }
 
 TEST(Settle, PeersLatticeTopMatchesLammps) {
-  DemDriver d(peers());
+  Simulation d(peers());
   d.advance_to(0.2);
   const BedMetrics m = bed_metrics(d.particles(), d.scene().box_m);
   std::printf("peers' case at t = %.3f s: top particle centre %.3f mm (LAMMPS 26.386, LIGGGHTS 26.403), "
