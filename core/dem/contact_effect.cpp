@@ -147,8 +147,9 @@ bool ContactEffect::step_region(Particles& p, double dt, bool check) {
     if (!stale) {
       (this->*kernel_)(dt, omp_get_thread_num());
 #pragma omp barrier
-      // Fixed-order reduction over threads (deterministic for a given thread count).
-#pragma omp for schedule(static)
+      // Fixed-order reduction over threads (deterministic for a given thread count); the
+      // region's end is the only barrier after it.
+#pragma omp for schedule(static) nowait
       for (int k = 0; k < n; ++k) {
         Vec3 f, tq;
         for (int th = 0; th < threads_; ++th)
