@@ -1,7 +1,6 @@
 #include "dem/dem_effects.h"
 
 #include "dem/contact_effect.h"
-#include "dem/parallel.h"
 #include "dem/wall_effect.h"
 #include "scene/scene.h"
 
@@ -17,7 +16,8 @@ bool in_plan(const EffectPlanList& plan, const char* name) {
 
 std::string num(double v) { return format_number(v); }
 
-// F_i += m_i g (frozen particles get it too; the integrator ignores them).
+// F_i += m_i g (frozen particles get it too; the integrator ignores them). Serial: a few
+// microseconds for 10^4 particles, less than a fork/join of the threads costs.
 class GravityEffect : public Effect {
  public:
   explicit GravityEffect(const Vec3& g) : g_(g) {}
@@ -26,7 +26,6 @@ class GravityEffect : public Effect {
     Particles& p = w.particles;
     const long n = static_cast<long>(p.size());
     const Vec3 g = g_;
-#pragma omp parallel for schedule(static) if (parallel(n))
     for (long i = 0; i < n; ++i) p.force[i] += p.mass[i] * g;
   }
 

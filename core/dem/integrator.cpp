@@ -35,11 +35,11 @@ void kick_impl(Particles& p, double dt, bool rotation) {
 void kick_drift(Particles& p, double dt, bool rotation) { kick_impl<true>(p, dt, rotation); }
 void kick(Particles& p, double dt, bool rotation) { kick_impl<false>(p, dt, rotation); }
 
+// Serial: a memset-like pass, cheaper than a fork/join of the threads.
 void zero_forces(Particles& p) {
   const long n = static_cast<long>(p.size());
   Vec3* f = p.force.data();
   Vec3* t = p.torque.data();
-#pragma omp parallel for schedule(static) if (parallel(n))
   for (long i = 0; i < n; ++i) {
     f[i] = Vec3{};
     t[i] = Vec3{};

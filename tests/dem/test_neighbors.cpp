@@ -8,6 +8,7 @@
 #include "dem_test_util.h"
 #include "dem/neighbor_list.h"
 #include "dem/packing.h"
+#include "dem/parallel.h"
 #include "dem/py_random.h"
 #include "scene/scene.h"
 
@@ -94,6 +95,9 @@ std::vector<Vec3> run_with_threads(int threads, int steps) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   Scene s = dense_scene();
+  s.box_m = {16e-3, 32e-3, 8e-3};  // 2400 particles: above kMinParallel, so 2 threads are 2 threads
+  s.particles.count = 2400;
+  EXPECT_TRUE(parallel(s.particles.count));
   Simulation d(s);
   test::run(d, steps);
   omp_set_num_threads(saved);
