@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "common/vec3.h"
-#include "dem/particles.h"
+#include "model/particles.h"
 #include "scene/scene.h"
 
 namespace bedlab::cfd {

@@ -2,9 +2,9 @@
 // (Simulation with gas.model = "none") and the energies of its state.
 #pragma once
 #include "dem/contact_effect.h"
-#include "dem/particles.h"
 #include "dem/wall_effect.h"
 #include "engine/simulation.h"
+#include "model/particles.h"
 #include "scene/scene.h"
 
 namespace bedlab::dem::test {
