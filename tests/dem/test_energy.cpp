@@ -6,9 +6,10 @@
 //  - bound: the worst relative deviation stays below (omega dt)^2 / 4 = (pi f)^2 / 4 (f = dt/t_c),
 //    the energy-fluctuation amplitude of velocity Verlet on one harmonic contact;
 //  - order: halving dt lowers the seeds' mean worst deviation at least 2.5x (second order: 4x).
-// Measured: f = 0.05: 6.8e-4 / 1.19e-3 / 7.9e-4 (bound 6.2e-3); f = 0.025: 1.2e-4 / 5.3e-5 /
-// 1.7e-4 (bound 1.5e-3); mean ratio 7.8. (A single seed against a fixed 1e-3 was luck of the seed:
-// seed 8 gives 1.19e-3, and ASan's rounding moved seed 7 to 1.06e-3.)
+// Measured (dt = f x the collision time of the smallest pair, scene.h time_step_s): f = 0.05:
+// 6.6e-4 / 3.5e-4 / 5.0e-4 (bound 6.2e-3); f = 0.025: 1.8e-4 / 1.6e-4 / 2.2e-4 (bound 1.5e-3);
+// mean ratio 2.7. The worst deviation is an extreme over a run, so single seeds scatter by 3x
+// (with dt from the nominal pair, 8 % longer, the same seeds gave a ratio of 7.8).
 #include <gtest/gtest.h>
 
 #include <algorithm>
