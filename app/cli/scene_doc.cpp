@@ -13,7 +13,8 @@ namespace bedlab::cli {
 namespace {
 
 // One scene per branch of the parsers, so that every declaration runs once: the inlet kinds,
-// and the two gas models (gas.cfd with a cell size and with explicit cells).
+// and the two gas models (gas.cfd with a cell size and with explicit cells, gas.lbm with a
+// pressure_split).
 std::vector<Json> variants() {
   const Json base = {{"version", kSceneVersion},
                      {"domain", {{"size_m", {0.01, 0.02, 0.005}}}},
@@ -30,6 +31,9 @@ std::vector<Json> variants() {
   Json cells = base;
   cells["gas"] = {{"model", "cfd"}, {"cfd", {{"cells", {4, 8, 2}}}}};
   v.push_back(cells);
+  Json split = base;  // gas.lbm.pressure_split is read only when given
+  split["gas"] = {{"model", "lbm"}, {"lbm", {{"pressure_split", "none"}}}};
+  v.push_back(split);
   return v;
 }
 

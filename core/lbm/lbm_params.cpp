@@ -31,14 +31,13 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
   // The seed's printed Omega_s (f_i^eq(rho, u) where Noble & Torczynski have f_-i^eq) maps the
   // momentum j of a fully covered node (B = 1) to -2j every step (LbmPsmWall.
   // FullyCoveredNodesMomentumMapIsExact), so any particle with an interior node blows up: refused
-  // here; the term stays in psm.h for the tests that show it.
+  // here; the PSM kernel does not implement it.
   if (term == "seed_printed")
     throw InputError("gas.lbm.solid_term",
                      "\"seed_printed\" (the seed's printed solid term) is unstable: it doubles and flips the momentum "
                      "of every fully covered node each step; use \"noble_torczynski\" (default, the original), "
                      "\"owen_sc2\" or \"owen_sc3\"");
-  p.psm.term = term == "seed_printed" ? SolidTerm::SeedPrinted
-               : term == "owen_sc2"   ? SolidTerm::OwenSC2
+  p.psm.term = term == "owen_sc2"   ? SolidTerm::OwenSC2
                : term == "owen_sc3"   ? SolidTerm::OwenSC3
                                       : SolidTerm::NobleTorczynski;
   f.doc("weighting B of the solid term: noble_torczynski, or solid_fraction (B = eps)");
@@ -60,6 +59,13 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
   p.field_max_cells = f.integer("field_max_cells", 1000, 100000000, 2000000);
   f.doc("uniform driving pressure gradient (force per gas volume), Pa/m, e.g. for a periodic array");
   p.body_force_Pa_per_m = f.vec3("body_force_Pa_per_m", -1e6, 1e6, Vec3{0, 0, 0});
+  if (f.has("pressure_split")) {
+    f.doc("feedback: the mean lattice density is moved into a reference pressure (pressure_split.h); none: off",
+          "feedback for a column (gas inlet and outlet in y), none otherwise");
+    p.pressure_split = f.choice("pressure_split", {"none", "feedback"}, "none") == "feedback";
+  }
+  f.doc("height where the gas lattice ends (its Zou-He outlet), m (0: the box top)");
+  p.outlet_height_m = f.number("outlet_height_m", 0, 100, 0.0);
   f.finish();
   return p;
 }

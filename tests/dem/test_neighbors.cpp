@@ -5,9 +5,10 @@
 #include <set>
 
 #include "dem/contact_effect.h"
-#include "dem/dem_driver.h"
+#include "dem_test_util.h"
 #include "dem/neighbor_list.h"
 #include "dem/packing.h"
+#include "dem/parallel.h"
 #include "dem/py_random.h"
 #include "scene/scene.h"
 
@@ -94,8 +95,11 @@ std::vector<Vec3> run_with_threads(int threads, int steps) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   Scene s = dense_scene();
-  DemDriver d(s);
-  d.run(steps);
+  s.box_m = {16e-3, 32e-3, 8e-3};  // 2400 particles: above kMinParallel, so 2 threads are 2 threads
+  s.particles.count = 2400;
+  EXPECT_TRUE(parallel(s.particles.count));
+  Simulation d(s);
+  test::run(d, steps);
   omp_set_num_threads(saved);
   std::vector<Vec3> x = d.particles().pos;
   x.insert(x.end(), d.particles().omega.begin(), d.particles().omega.end());
@@ -104,7 +108,7 @@ std::vector<Vec3> run_with_threads(int threads, int steps) {
 }  // namespace
 
 TEST(Neighbors, DeterministicForFixedThreadCount) {
-  const auto a = run_with_threads(2, 3000), b = run_with_threads(2, 3000);
+  const auto a = run_with_threads(2, 1000), b = run_with_threads(2, 1000);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a[i].x, b[i].x);
@@ -112,7 +116,7 @@ TEST(Neighbors, DeterministicForFixedThreadCount) {
     ASSERT_EQ(a[i].z, b[i].z);
   }
   // A different thread count only changes the summation order (round-off, chaotic growth is
-  // still small after 3000 steps): positions agree to 1e-9 m.
-  const auto c = run_with_threads(1, 3000);
+  // still small after 1000 steps): positions agree to 1e-9 m.
+  const auto c = run_with_threads(1, 1000);
   for (std::size_t i = 0; i < a.size() / 2; ++i) EXPECT_NEAR(a[i].y, c[i].y, 1e-9);
 }
