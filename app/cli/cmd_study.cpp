@@ -8,41 +8,51 @@
 #include "args.h"
 #include "commands.h"
 #include "common/errors.h"
+#include "study_psm_report.h"
 #include "study_report.h"
 
 namespace bedlab::cli {
 
 namespace {
 const char* kHelp =
-    "usage: bedlab-cli study accuracy [--quick] [--out DIR] [--threads N] [--models dem,lbm,cfd] [--doc FILE]\n"
+    "usage: bedlab-cli study accuracy [--quick] [--out DIR] [--threads N] [--models dem,lbm,cfd,psm] [--doc FILE]\n"
+    "       bedlab-cli study convergence --help   (PSM drag on simple-cubic arrays against Zick & Homsy)\n"
     "Runs each accuracy knob over its range on a fixed reference problem and writes DIR/accuracy.csv,\n"
     "DIR/accuracy.md and (with the headless renderer) DIR/pareto_<model>.png: error vs wall time.\n"
     "  --quick   reduced ranges (a few minutes)\n"
     "  --out     output folder (default out/study)\n"
     "  --doc     also write this Markdown document (e.g. docs/accuracy-cost.md); its charts are\n"
     "            copied next to it into accuracy/\n"
-    "  --models  comma-separated subset of dem, lbm, cfd (default all)\n";
+    "  --replot CSV  draw the charts of an earlier run's accuracy.csv into --out (runs nothing)\n"
+    "  --models  comma-separated subset of dem, lbm, cfd, psm (default all; psm: the PSM drag on\n"
+    "            simple-cubic arrays against Zick & Homsy vs cells per diameter)\n";
 }
 
 int cmd_study(const ArgList& argv) {
-  Args a(argv, {"--out", "--threads", "--models", "--doc"}, {"--help", "--quick"});
+  if (!argv.empty() && argv[0] == "convergence") return study::cmd_study_convergence(argv);
+  Args a(argv, {"--out", "--threads", "--models", "--doc", "--replot"}, {"--help", "--quick"});
   if (a.has("--help")) { std::fputs(kHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1 || a.positional()[0] != "accuracy")
     throw InputError("study", std::string("expects \"accuracy\"\n") + kHelp);
   const int threads = static_cast<int>(a.integer("--threads", 0, 0, 1024));
   if (threads > 0) omp_set_num_threads(threads);
-  const std::string models = a.value("--models").value_or("dem,lbm,cfd");
+  const std::string models = a.value("--models").value_or("dem,lbm,cfd,psm");
   for (std::size_t p = 0; p <= models.size();) {
     std::size_t q = models.find(',', p);
     std::string m = models.substr(p, q == std::string::npos ? std::string::npos : q - p);
-    if (m != "dem" && m != "lbm" && m != "cfd")
-      throw InputError("--models", "\"" + m + "\" is not one of dem, lbm, cfd");
+    if (m != "dem" && m != "lbm" && m != "cfd" && m != "psm")
+      throw InputError("--models", "\"" + m + "\" is not one of dem, lbm, cfd, psm");
     if (q == std::string::npos) break;
     p = q + 1;
   }
   auto want = [&](const char* m) { return ("," + models + ",").find(std::string(",") + m + ",") != std::string::npos; };
   const std::filesystem::path out = a.value("--out").value_or("out/study");
   std::filesystem::create_directories(out);
+  if (auto csv = a.value("--replot")) {
+    auto charts = study::write_charts(study::read_csv(*csv), out);
+    for (const auto& c : charts) std::printf("wrote %s\n", (out / c).string().c_str());
+    return kExitOk;
+  }
 
   study::Options o;
   o.quick = a.has("--quick");
@@ -69,6 +79,7 @@ int cmd_study(const ArgList& argv) {
   if (want("dem")) add("dem", study::run_dem);
   if (want("lbm")) add("lbm", study::run_lbm);
   if (want("cfd")) add("cfd", study::run_cfd);
+  if (want("psm")) add("psm", study::run_psm);
   m.load_end = study::load_average_text();
 
   study::write_csv(pts, m, out / "accuracy.csv");

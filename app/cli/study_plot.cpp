@@ -1,70 +1,91 @@
-// PNG charts of the accuracy study: one per model, log10(relative error) vs log10(wall s), one
-// series of points per error measure (headless VTK, like png_output.cpp's run charts).
+// Pareto charts of the accuracy study: one per model, relative error [%] against wall time [s] on
+// log axes, one series per knob and error measure (the other knobs at their defaults), each point
+// labelled with its setting, the GUI quality presets ringed (study_chart.h draws them).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <set>
 
+#include "study_chart.h"
+#include "study_presets.h"
 #include "study_report.h"
-#ifdef BEDLAB_HAVE_HEADLESS
-#include "headless/headless_renderer.h"
-#endif
 
 namespace bedlab::cli::study {
+namespace {
+
+std::string g(double v, const char* suffix = "") {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g%s", v, suffix);
+  return b;
+}
+
+// The point of `model` that a preset's resolution setting corresponds to (same knob and setting,
+// the error measure that knob is chosen on).
+const Point* preset_point(const std::vector<Point>& pts, const std::string& model, const QualityPreset& q) {
+  for (const auto& p : pts) {
+    if (p.model != model || !(p.wall_s > 0)) continue;
+    if (model == "LBM-DEM" && p.knob == "cells per diameter" && p.error_name.rfind("drag K", 0) == 0 &&
+        p.setting == g(q.lbm_cells_per_diameter))
+      return &p;
+    if (model == "CFD-DEM" && p.knob == "cell size" && p.error_name.rfind("bed dP vs Beetstra", 0) == 0 &&
+        p.setting == g(q.cfd_cell_size_diameters, " d"))
+      return &p;
+  }
+  return nullptr;
+}
+
+}  // namespace
 
 std::vector<std::string> write_charts(const std::vector<Point>& pts, const std::filesystem::path& dir) {
   std::vector<std::string> files;
-#ifdef BEDLAB_HAVE_HEADLESS
   std::vector<std::string> models;
   for (const auto& p : pts)
     if (std::find(models.begin(), models.end(), p.model) == models.end()) models.push_back(p.model);
   for (const auto& model : models) {
-    std::vector<views::Series> series;
-    std::map<std::string, std::size_t> index;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      const Point& p = pts[i];
+    ChartSpec c;
+    c.title = model + ": relative error vs wall time, one series per knob (the others at their defaults)";
+    c.x_title = "wall time [s]";
+    c.y_title = "relative error [%]";
+    std::set<std::string> measures;
+    for (const auto& p : pts)
+      if (p.model == model && p.wall_s > 0) measures.insert(p.error_name);
+    // One series per knob (and error measure, where the model has several); its points joined in
+    // knob order.
+    std::vector<std::string> keys;
+    std::map<std::string, std::vector<const Point*>> by_key;
+    for (const auto& p : pts) {
       if (p.model != model || !(p.wall_s > 0)) continue;
-      if (!index.count(p.error_name)) {
-        index[p.error_name] = series.size();
-        views::Series s;
-        s.name = p.error_name;
-        s.rgb = views::series_colour(static_cast<int>(series.size()));
-        s.points = true;
-        series.push_back(s);
-      }
-      auto& s = series[index[p.error_name]];
-      s.x.push_back(std::log10(p.wall_s));
-      s.y.push_back(std::log10(std::max(p.error, 1e-9)));  // an exact result is drawn at 1e-9
+      const std::string key = measures.size() > 1 ? p.knob + " (" + p.error_name + ")" : p.knob;
+      if (!by_key.count(key)) keys.push_back(key);
+      by_key[key].push_back(&p);
     }
-    // The legend sits in the top-right corner: an invisible (background-white) point above the data
-    // keeps that corner free, so no measured point hides behind it.
-    double xmin = 1e300, ymin = 1e300, ymax = -1e300;
-    for (const auto& se : series)
-      for (std::size_t k = 0; k < se.x.size(); ++k) {
-        xmin = std::min(xmin, se.x[k]);
-        ymin = std::min(ymin, se.y[k]);
-        ymax = std::max(ymax, se.y[k]);
+    for (const auto& key : keys) {
+      auto& v = by_key[key];
+      std::stable_sort(v.begin(), v.end(), [](auto* a, auto* b) { return a->knob_value < b->knob_value; });
+      ChartSeries s;
+      s.name = key;
+      s.rgb = chart_colour(int(c.series.size()));
+      s.marker = chart_marker(int(c.series.size()));
+      for (const Point* p : v) {
+        s.x.push_back(p->wall_s);
+        s.y.push_back(std::max(100 * p->error, 1e-9));  // an exact result is drawn at 1e-9 %
+        s.labels.push_back(p->setting);
       }
-    if (!series.empty()) {
-      views::Series pad;
-      pad.name = " ";
-      pad.rgb = {255, 255, 255};
-      pad.points = true;
-      pad.x = {xmin};
-      pad.y = {ymax + 0.25 * (ymax - ymin) + 0.3 * (1 + static_cast<double>(series.size()))};
-      series.push_back(pad);
+      c.series.push_back(s);
     }
+    for (const auto& q : quality_presets())
+      if (const Point* p = preset_point(pts, model, q))
+        c.marks.push_back({p->wall_s, std::max(100 * p->error, 1e-9), std::string(q.name) + " preset"});
+    c.marks_name = "GUI quality preset (its resolution)";
+    if (c.series.empty()) continue;
     std::string name = model;
-    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return c == '-' ? '_' : std::tolower(c); });
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) {
+      return ch == '-' || ch == ' ' ? '_' : char(std::tolower(ch));
+    });
     const std::string file = "pareto_" + name + ".png";
-    headless::write_chart_png(series, {model + ": error vs cost (each point one knob setting)", "log10 wall time (s)",
-                                       "log10 relative error"},
-                              (dir / file).string());
-    files.push_back(file);
+    if (write_chart(c, dir / file)) files.push_back(file);
   }
-#else
-  (void)pts;
-  (void)dir;
-#endif
   return files;
 }
 

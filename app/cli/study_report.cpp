@@ -81,6 +81,63 @@ void write_csv(const std::vector<Point>& pts, const Machine& m, const std::files
   }
 }
 
+std::vector<Point> read_csv(const std::filesystem::path& file) {
+  std::ifstream f(file);
+  if (!f) throw InputError("--replot", "cannot read " + file.string());
+  auto split = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::string cur;
+    bool q = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (q) {
+        if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
+        else if (c == '"') q = false;
+        else cur += c;
+      } else if (c == '"') q = true;
+      else if (c == ',') out.push_back(cur), cur.clear();
+      else cur += c;
+    }
+    out.push_back(cur);
+    return out;
+  };
+  std::string line;
+  auto next_line = [&] {
+    if (!std::getline(f, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF files
+    return true;
+  };
+  next_line();
+  const auto head = split(line);
+  std::vector<Point> pts;
+  int n = 1;
+  while (next_line()) {
+    ++n;
+    if (line.empty()) continue;
+    const auto c = split(line);
+    if (c.size() != head.size())
+      throw InputError("--replot", file.string() + " line " + std::to_string(n) + ": " + std::to_string(c.size()) +
+                                       " fields, the header has " + std::to_string(head.size()));
+    std::map<std::string, std::string> m;
+    for (std::size_t i = 0; i < head.size(); ++i) m[head[i]] = c[i];
+    try {
+      Point p{m.at("model"), m.at("problem"), m.at("knob"), m.at("setting"), std::stod(m.at("knob_value")),
+              m.at("error_measure"), std::stod(m.at("measured")), std::stod(m.at("reference"))};
+      p.error = std::stod(m.at("rel_error"));
+      p.wall_s = std::stod(m.at("wall_s"));
+      p.steps = std::stoll(m.at("dem_steps"));
+      p.sim_time_s = std::stod(m.at("sim_time_s"));
+      p.threads = std::stoi(m.at("threads"));
+      p.load1 = std::stod(m.at("load_1min"));
+      p.note = m.at("note");
+      pts.push_back(p);
+    } catch (const std::exception&) {
+      throw InputError("--replot", file.string() + " line " + std::to_string(n) + ": a field is missing or not a number");
+    }
+  }
+  return pts;
+}
+
 std::string machine_markdown(const Machine& m, bool quick) {
   std::ostringstream s;
   s << "| | |\n|---|---|\n"

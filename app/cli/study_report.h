@@ -10,6 +10,8 @@
 namespace bedlab::cli::study {
 
 void write_csv(const std::vector<Point>& pts, const Machine& m, const std::filesystem::path& file);
+// The rows of a write_csv file (InputError naming --replot for a malformed one).
+std::vector<Point> read_csv(const std::filesystem::path& file);
 // Markdown body: one table per model, rows sorted by knob; '*' marks points on the Pareto front
 // (no other point of the same model and error measure is both faster and more accurate).
 std::string markdown_tables(const std::vector<Point>& pts);

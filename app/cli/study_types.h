@@ -46,5 +46,6 @@ std::string load_average_text();
 std::vector<Point> run_dem(const Options& o);
 std::vector<Point> run_lbm(const Options& o);
 std::vector<Point> run_cfd(const Options& o);
+std::vector<Point> run_psm(const Options& o);  // PSM drag on SC arrays vs N (study_psm_accuracy.cpp)
 
 }  // namespace bedlab::cli::study

@@ -12,7 +12,7 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
   p.collision = f.choice("collision", {"bgk", "trt"}, "bgk") == "trt" ? Collision::TRT : Collision::BGK;
   p.trt_magic = f.number("trt_magic", 0.01, 1, 3.0 / 16);
   p.single_precision = f.choice("precision", {"double", "float"}, "double") == "float";
-  p.fraction.method = f.choice("solid_fraction", {"closed_form", "sampling"}, "closed_form") == "sampling"
+  p.fraction.method = f.choice("solid_fraction", {"closed_form", "sampling"}, "sampling") == "sampling"
                           ? FractionMethod::Sampling
                           : FractionMethod::ClosedForm;
   p.fraction.samples_per_axis = int(f.integer("sampling_depth", 2, 16, 4));
