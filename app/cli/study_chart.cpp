@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #ifdef BEDLAB_HAVE_HEADLESS
+#include <vtkAutoInit.h>
 #include <vtkAxis.h>
 #include <vtkBrush.h>
 #include <vtkChartXY.h>
@@ -30,6 +31,11 @@
 
 #include "headless/offscreen_window.h"
 #include "views/style.h"
+// The OpenGL context device of vtkContext2D (the charts' painter), registered here so that a
+// binary linking only this file and the offscreen window (the chart test) gets it too.
+VTK_MODULE_INIT(vtkRenderingContextOpenGL2);
+VTK_MODULE_INIT(vtkRenderingOpenGL2);
+VTK_MODULE_INIT(vtkRenderingFreeType);
 #endif
 
 namespace bedlab::cli::study {
@@ -159,16 +165,23 @@ class Overlay : public vtkContextItem {
       p->GetBrush()->SetOpacity(0);
       p->DrawEllipse(sx(m.x), sy(m.y), 9, 9);
     }
-    for (const auto& m : spec->marks) place(sx(m.x), sy(m.y) + 6, m.label, {0, 0, 0});
+    for (const auto& m : spec->marks) place(sx(m.x) + 5, sy(m.y) + 5, m.label, {0, 0, 0});
     for (const auto& s : spec->series)
       for (std::size_t i = 0; i < s.labels.size() && i < s.x.size() && i < s.y.size(); ++i)
         if (!s.labels[i].empty() && std::isfinite(ax.map(s.x[i])) && std::isfinite(ay.map(s.y[i])))
           place(sx(s.x[i]), sy(s.y[i]), s.labels[i], s.rgb);
+    // title over the whole width (plot area and legend column)
+    views::use_project_font(p->GetTextProp(), 15, true);
+    p->GetTextProp()->SetColor(0, 0, 0);
+    p->GetTextProp()->SetJustificationToCentered();
+    p->GetTextProp()->SetVerticalJustificationToTop();
+    p->DrawString(0.5f * float(spec->width), float(spec->height - 6), spec->title);
     // legend column
     views::use_project_font(p->GetTextProp(), 12);
+    p->GetTextProp()->SetJustificationToLeft();
     p->GetTextProp()->SetColor(0, 0, 0);
     p->GetTextProp()->SetVerticalJustificationToCentered();
-    float y = float(p2[1]);
+    float y = std::min(float(p2[1]), float(spec->height - 44));  // below the title
     const float row = 20;
     for (const auto& s : spec->series) {
       p->GetPen()->SetColor(s.rgb[0], s.rgb[1], s.rgb[2]);
@@ -210,7 +223,7 @@ bool write_chart(const ChartSpec& spec, const std::filesystem::path& file) {
   for (const auto& m : spec.marks) xs.push_back(m.x), ys.push_back(m.y);
   const Axis ax = make_axis(xs, spec.log_x), ay = make_axis(ys, spec.log_y);
   // legend column: wide enough for the longest name (~7 px per character at 12 pt)
-  const int legend_w = std::min(spec.width / 2, int(60 + 7.2 * double(std::max<std::size_t>(longest, 14))));
+  const int legend_w = std::min(spec.width * 2 / 5, int(60 + 7.2 * double(std::max<std::size_t>(longest, 14))));
 
   headless::OffscreenWindow win(spec.width, spec.height);
   vtkNew<vtkRenderer> ren;
@@ -220,7 +233,7 @@ bool write_chart(const ChartSpec& spec, const std::filesystem::path& file) {
   chart->SetAutoSize(false);
   chart->SetSize(vtkRectf(0, 0, float(spec.width - legend_w), float(spec.height)));
   chart->SetShowLegend(false);
-  chart->SetTitle(spec.title);
+  chart->SetTitle(" ");  // keeps the title's room; the overlay writes it centred on the whole image
   views::use_project_font(chart->GetTitleProperties(), 15, true);
   vtkAxis* bx = chart->GetAxis(vtkAxis::BOTTOM);
   vtkAxis* ly = chart->GetAxis(vtkAxis::LEFT);

@@ -44,7 +44,9 @@ std::vector<std::string> write_charts(const std::vector<Point>& pts, const std::
     if (std::find(models.begin(), models.end(), p.model) == models.end()) models.push_back(p.model);
   for (const auto& model : models) {
     ChartSpec c;
-    c.title = model + ": relative error vs wall time, one series per knob (the others at their defaults)";
+    c.title = model == "LBM PSM"
+                  ? "LBM PSM drag K on simple-cubic arrays vs Zick & Homsy (tau 0.52): error vs wall time, points: N"
+                  : model + ": error vs wall time per accuracy knob (points: its setting; other knobs at defaults)";
     c.x_title = "wall time [s]";
     c.y_title = "relative error [%]";
     std::set<std::string> measures;

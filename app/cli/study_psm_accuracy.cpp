@@ -48,8 +48,8 @@ std::vector<Point> run_psm(const Options& o) {
         const ArrayResult r = run_array(c);
         char setting[16], knob[160], note[128], problem[64];
         std::snprintf(setting, sizeof setting, "%.3g", r.N);
-        std::snprintf(knob, sizeof knob, "cells per diameter, phi %g (%s%s%s)", phi, set.label().c_str(),
-                      tag.empty() ? "" : ": ", tag.c_str());
+        std::snprintf(knob, sizeof knob, "phi %g: %s%s%s%s", phi, set.label().c_str(), tag.empty() ? "" : " (",
+                      tag.c_str(), tag.empty() ? "" : ")");
         std::snprintf(problem, sizeof problem, "periodic SC array, phi %g, tau %g", phi, tau);
         std::snprintf(note, sizeof note, "%d^3 nodes, %lld LBM steps, %s, CPU %.3g s", r.L, r.steps,
                       r.steady ? "steady" : "NOT steady", r.cpu_s);

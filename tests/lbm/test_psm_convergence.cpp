@@ -49,3 +49,32 @@ TEST(PsmConvergence, ZickHomsyTableAndSeriesAgree) {
   EXPECT_NEAR(zick_homsy_K(0.0640001), 2.810, 0.004);
   EXPECT_THROW(zick_homsy_K(0.6), std::invalid_argument);
 }
+
+// Dense (phi 0.45, the packed bed's regime) and moderate (0.216) arrays at tau 0.52: the error falls
+// from N ~ 6 to N ~ 12 cells per diameter and is below 3 % at N ~ 12 (measured with the defaults,
+// BGK + NT + sampling 4: phi 0.45 -13.8 % -> -1.1 %, phi 0.216 -6.3 % -> +0.3 %; the shipped closed
+// form before gave -42.6 % -> -9.0 % and -13.1 % -> -1.9 %).
+TEST(PsmConvergence, DefaultsConvergeOnDenseArrayAtBedTau) {
+  const ArrayResult a = run(0.45, 6), b = run(0.45, 12);
+  ASSERT_TRUE(a.steady && b.steady);
+  EXPECT_LT(std::abs(b.ratio() - 1), std::abs(a.ratio() - 1));
+  EXPECT_LT(std::abs(b.ratio() - 1), 0.03);
+}
+
+TEST(PsmConvergence, DefaultsConvergeOnModerateArrayAtBedTau) {
+  const ArrayResult a = run(0.216, 6), b = run(0.216, 12);
+  ASSERT_TRUE(a.steady && b.steady);
+  EXPECT_LT(std::abs(b.ratio() - 1), std::abs(a.ratio() - 1));
+  EXPECT_LT(std::abs(b.ratio() - 1), 0.03);
+}
+
+// At tau 0.7 the same defaults converge from below, more slowly (the PSM weight B(eps, tau) lets
+// more gas through partly covered nodes): phi 0.216 measured -22.6 % at N 5.96, -5.7 % at 11.91.
+TEST(PsmConvergence, DefaultsConvergeAtHigherTau) {
+  const ArrayResult a = run(0.216, 6, 0.7), b = run(0.216, 12, 0.7);
+  ASSERT_TRUE(a.steady && b.steady);
+  EXPECT_LT(b.ratio(), 1.0);
+  EXPECT_GT(b.ratio(), a.ratio());
+  EXPECT_LT(1 - b.ratio(), 0.5 * (1 - a.ratio()));  // at least first order: halving dx halves the error
+  EXPECT_LT(1 - b.ratio(), 0.08);
+}

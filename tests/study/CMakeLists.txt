@@ -22,3 +22,13 @@ if(TARGET bedlab_qt AND XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_gui_presets>)
   set_tests_properties(study.gui_presets_under_xvfb PROPERTIES LABELS "study;gui" TIMEOUT 300)
 endif()
+
+# The study charts rendered headless (views builds): size as set, not blank, data not hidden.
+if(TARGET bedlab_headless)
+  add_executable(test_study_charts test_study_charts.cpp ${PROJECT_SOURCE_DIR}/app/cli/study_chart.cpp
+                                   ${PROJECT_SOURCE_DIR}/app/cli/study_plot.cpp)
+  target_link_libraries(test_study_charts PRIVATE bedlab_headless bedlab_core GTest::gtest_main)
+  target_include_directories(test_study_charts PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+  target_compile_definitions(test_study_charts PRIVATE BEDLAB_HAVE_HEADLESS=1)
+  gtest_discover_tests(test_study_charts PROPERTIES LABELS "study" ENVIRONMENT "DISPLAY=")
+endif()

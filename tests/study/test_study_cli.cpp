@@ -81,7 +81,7 @@ void check_WritesTableMarkdownChartsAndDoc() {
   EXPECT_TRUE(fs::exists(dir / "accuracy.csv"));
   EXPECT_TRUE(fs::exists(dir / "accuracy.md"));
   EXPECT_TRUE(fs::exists(dir / "doc" / "accuracy-cost.md"));
-  EXPECT_GE(rows.size(), 30u);  // quick: 6 DEM + 19 LBM + 8 CFD rows
+  EXPECT_GE(rows.size(), 34u);  // quick: 6 DEM + 19 LBM + 8 CFD + 4 LBM PSM rows
   std::ifstream doc(dir / "doc" / "accuracy-cost.md");
   std::stringstream ss;
   ss << doc.rdbuf();
@@ -93,7 +93,7 @@ void check_WritesTableMarkdownChartsAndDoc() {
     EXPECT_EQ(r.num("threads"), 1);
   }
 #ifdef BEDLAB_HAVE_HEADLESS
-  for (const char* m : {"pareto_dem.png", "pareto_lbm_dem.png", "pareto_cfd_dem.png"}) {
+  for (const char* m : {"pareto_dem.png", "pareto_lbm_dem.png", "pareto_cfd_dem.png", "pareto_lbm_psm.png"}) {
     EXPECT_TRUE(fs::exists(dir / m)) << m;
     EXPECT_GT(fs::file_size(dir / m), 2000u) << m;
     EXPECT_TRUE(fs::exists(dir / "doc" / "accuracy" / m)) << m;
@@ -128,6 +128,26 @@ void check_LbmDenseArrayKnobs() {
   EXPECT_LT(err(res, "8.56"), 0.05);
   EXPECT_LT(err(lam, "0.01"), err(lam, "0.1875"));
   EXPECT_LT(err(term, "owen_sc3 sampling"), err(term, "noble_torczynski closed_form"));
+}
+
+// The PSM rows: the shipped gas.lbm defaults on simple-cubic arrays at tau 0.52 against Zick &
+// Homsy; the error falls from N ~ 4 to N ~ 8 at phi 0.216 and 0.45 (measured with BGK + NT +
+// sampling 4: phi 0.45 -42.7 % -> -10.0 % (N 3.8 -> 7.6), phi 0.216 -15.9 % -> -3.8 % (N 3.7 -> 8.2)) and is below 15 % at N ~ 8.
+void check_PsmDefaultsConverge() {
+  for (const char* phi : {"0.216", "0.45"}) {
+    std::vector<const Row*> v;
+    for (const auto& r : rows)
+      if (r.f.at("model") == "LBM PSM" && r.f.at("knob").rfind(std::string("phi ") + phi + ": ", 0) == 0 &&
+          r.f.at("knob").find("(defaults)") != std::string::npos)
+        v.push_back(&r);
+    ASSERT_EQ(v.size(), 2u) << phi;
+    std::printf("LBM PSM defaults, phi %s: N %s K/K_ZH %.4f, N %s K/K_ZH %.4f\n", phi, v[0]->f.at("setting").c_str(),
+                v[0]->num("measured") / v[0]->num("reference"), v[1]->f.at("setting").c_str(),
+                v[1]->num("measured") / v[1]->num("reference"));
+    EXPECT_LT(v[0]->num("knob_value"), v[1]->num("knob_value"));
+    EXPECT_LT(v[1]->num("rel_error"), v[0]->num("rel_error")) << phi;
+    EXPECT_LT(v[1]->num("rel_error"), 0.15) << phi;
+  }
 }
 
 void check_DemRestitutionErrorFallsWithTimeStep() {
@@ -185,6 +205,10 @@ TEST_F(StudyQuick, WritesFilesAndErrorsFallWithResolution) {
   {
     SCOPED_TRACE("LBM dense array");
     check_LbmDenseArrayKnobs();
+  }
+  {
+    SCOPED_TRACE("LBM PSM defaults");
+    check_PsmDefaultsConverge();
   }
   {
     SCOPED_TRACE("DEM restitution");
