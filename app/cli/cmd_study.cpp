@@ -23,6 +23,8 @@ const char* kHelp =
     "  --out     output folder (default out/study)\n"
     "  --doc     also write this Markdown document (e.g. docs/accuracy-cost.md); its charts are\n"
     "            copied next to it into accuracy/\n"
+    "  --keep CSV    take the rows of the models not run from an earlier accuracy.csv (the doc\n"
+    "                says so), e.g. --models psm --keep docs/accuracy/accuracy.csv\n"
     "  --replot CSV  draw the charts of an earlier run's accuracy.csv into --out (runs nothing)\n"
     "  --models  comma-separated subset of dem, lbm, cfd, psm (default all; psm: the PSM drag on\n"
     "            simple-cubic arrays against Zick & Homsy vs cells per diameter)\n";
@@ -30,7 +32,7 @@ const char* kHelp =
 
 int cmd_study(const ArgList& argv) {
   if (!argv.empty() && argv[0] == "convergence") return study::cmd_study_convergence(argv);
-  Args a(argv, {"--out", "--threads", "--models", "--doc", "--replot"}, {"--help", "--quick"});
+  Args a(argv, {"--out", "--threads", "--models", "--doc", "--replot", "--keep"}, {"--help", "--quick"});
   if (a.has("--help")) { std::fputs(kHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1 || a.positional()[0] != "accuracy")
     throw InputError("study", std::string("expects \"accuracy\"\n") + kHelp);
@@ -81,6 +83,16 @@ int cmd_study(const ArgList& argv) {
   if (want("cfd")) add("cfd", study::run_cfd);
   if (want("psm")) add("psm", study::run_psm);
   m.load_end = study::load_average_text();
+  if (auto keep = a.value("--keep")) {
+    std::vector<study::Point> kept;
+    for (auto& p : study::read_csv(*keep)) {
+      const std::string id = p.model == "DEM" ? "dem" : p.model == "LBM-DEM" ? "lbm" : p.model == "CFD-DEM" ? "cfd" : "psm";
+      if (!want(id.c_str())) kept.push_back(p);
+    }
+    std::printf("kept %zu rows of the models not run from %s\n", kept.size(), keep->c_str());
+    pts.insert(pts.begin(), kept.begin(), kept.end());
+    m.kept_from = *keep;
+  }
 
   study::write_csv(pts, m, out / "accuracy.csv");
   auto charts = study::write_charts(pts, out);
@@ -94,7 +106,10 @@ int cmd_study(const ArgList& argv) {
     std::filesystem::path d(*doc);
     std::vector<std::string> rel;
     if (!d.parent_path().empty()) std::filesystem::create_directories(d.parent_path());
-    if (!charts.empty()) std::filesystem::create_directories(d.parent_path() / "accuracy");
+    std::filesystem::create_directories(d.parent_path() / "accuracy");
+    // the rows as CSV next to the charts: a later run of some models can --keep the others
+    std::filesystem::copy_file(out / "accuracy.csv", d.parent_path() / "accuracy" / "accuracy.csv",
+                               std::filesystem::copy_options::overwrite_existing);
     for (const auto& c : charts) {
       std::filesystem::copy_file(out / c, d.parent_path() / "accuracy" / c,
                                  std::filesystem::copy_options::overwrite_existing);

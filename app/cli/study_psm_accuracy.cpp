@@ -35,16 +35,18 @@ std::vector<Point> run_psm(const Options& o) {
       if (s.label() != sets[0].second.label()) sets.push_back({"", s});
   }
   const std::vector<double> phis = o.quick ? std::vector<double>{0.216, 0.45} : std::vector<double>{0.125, 0.216, 0.45};
-  const std::vector<double> Ns = o.quick ? std::vector<double>{4, 8} : std::vector<double>{4, 6, 8, 12, 16};
+  const std::vector<double> Ns = o.quick ? std::vector<double>{4, 8} : std::vector<double>{4, 6, 8, 12};
   const double tau = 0.52;
   for (const auto& [tag, set] : sets)
     for (double phi : phis)
       for (double N : Ns) {
+        if (phi < 0.2 && N > 8) continue;  // the dilute array needs ~N^5 CPU: its finer points are in the study
         ArrayCase c;
         c.phi = phi;
         c.N = N;
         c.tau = tau;
         c.set = set;
+        c.tol = 1e-3;
         const ArrayResult r = run_array(c);
         char setting[16], knob[160], note[128], problem[64];
         std::snprintf(setting, sizeof setting, "%.3g", r.N);

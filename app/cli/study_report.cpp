@@ -147,6 +147,8 @@ std::string machine_markdown(const Machine& m, bool quick) {
     << "| load average (1/5/15 min) at start | " << m.load_start << " |\n"
     << "| load average at end | " << m.load_end << " |\n"
     << "| mode | " << (quick ? "--quick (reduced ranges)" : "full ranges") << " |\n";
+  if (!m.kept_from.empty())
+    s << "| rows of the models not rerun | from `" << m.kept_from << "` (their own load and threads are in each row) |\n";
   return s.str();
 }
 
@@ -193,12 +195,18 @@ std::string accuracy_doc(const std::vector<Point>& pts, const Machine& m, bool q
        "until K changes < 2e-4 per ms; a frozen FCC bed (eps = 0.427, 2 x 6 x 2 FCC cells = 96 spheres, x/z "
        "periodic, U = 0.05 m/s, the packing of tests/lbm/test_packed_bed): particle force / area vs Ergun (1952), "
        "N chosen so the FCC cell spans whole lattice nodes.\n"
+    << "- **LBM PSM**: the drag of the partially saturated cells alone, on simple-cubic arrays (one fixed sphere "
+       "in a periodic cube of L cells, d = L (6 phi / pi)^(1/3) so phi is exact, body force, Re_p = 0.01, tau 0.52 "
+       "set directly, run to steady state): K vs Zick & Homsy (1982) Table 2, for the shipped gas.lbm defaults "
+       "and the sets they were chosen against. The whole convergence study (solid terms, fraction methods, "
+       "sampling depths, collisions, two tau, sphere positions, orders of convergence) is in "
+       "[accuracy/psm-convergence.md](accuracy/psm-convergence.md).\n"
     << "- **CFD-DEM**: a frozen simple-cubic bed (eps = 0.476, 32 x 12 x 6 spheres in a 32 x 41 x 6 d box, "
        "U = 0.1 m/s): pressure drop vs Ergun, and for the Beetstra rows vs Beetstra's own uniform-bed gradient "
        "(the grid and mapping error alone); a fluidised bed (600 particles, U = 0.4 m/s): time-averaged pressure drop vs the buoyant "
        "bed weight per area. Part of the Ergun error is the drag law itself (Beetstra and Di Felice are "
        "not Ergun), so the cell-size rows show how the error moves, not a convergence to zero.\n\n"
-    << "## Results\n" << markdown_tables(pts) << findings(pts) << "\n## Charts (log10 relative error vs log10 wall time)\n\n";
+    << "## Results\n" << markdown_tables(pts) << findings(pts) << "\n## Charts (relative error [%] vs wall time [s], log axes)\n\n";
   if (chart_files.empty()) s << "(this build has no headless renderer: no PNG charts)\n";
   for (const auto& f : chart_files) s << "![" << f << "](" << f << ")\n\n";
   s << "\n## GUI quality presets\n\n" << presets_markdown();

@@ -13,6 +13,7 @@ struct Machine {
   int omp_threads = 0;   // OpenMP threads the study runs with
   std::string load_start, load_end;  // /proc/loadavg (1, 5, 15 min) at start and end
   std::string date_utc;  // ISO 8601 at start
+  std::string kept_from; // --keep: the CSV that the rows of the models not run come from
 };
 
 struct Point {
