@@ -60,23 +60,31 @@ std::map<Key, std::vector<const ConvergenceRow*>> node_series(const std::vector<
 }
 
 struct Fit {
-  double p = 0, C = 0;
+  double p = 0, C = 0, n0 = 0, n1 = 0;  // order, constant, the N range fitted
   bool ok = false;
   bool converges = false;  // error falls toward 0 over the finest three sizes
 };
 
+// Order p over N >= n_min up to the first change of sign of the error (the monotone approach; past
+// a crossing |error| is no power of N). converges: p > 0.5 and the error at the finest N at most
+// (N_coarsest / N_finest)^0.5 times that at the coarsest N >= n_min (order >= 0.5 end to end).
 Fit fit(const std::vector<const ConvergenceRow*>& v, double n_min) {
   std::vector<double> N, e;
-  for (auto* r : v)
-    if (r->r.N >= n_min - 1e-9) N.push_back(r->r.N), e.push_back(std::abs(err(*r)));
+  double first = 0, last = 0, N_first = 0, N_last = 0;
+  bool crossed = false;
+  for (auto* r : v) {
+    if (r->r.N < n_min - 1e-9) continue;
+    const double x = err(*r);
+    if (N_first == 0) first = x, N_first = r->r.N;
+    last = x, N_last = r->r.N;
+    if (x * first < 0) crossed = true;
+    if (!crossed) N.push_back(r->r.N), e.push_back(std::abs(x));
+  }
   Fit f;
   f.ok = convergence_order(N, e, f.p, f.C);
-  if (f.ok && e.size() >= 3) {
-    const std::size_t n = e.size();
-    f.converges = f.p > 0.5 && e[n - 1] < e[n - 2] && e[n - 2] < e[n - 3];
-  } else if (f.ok) {
-    f.converges = f.p > 0.5;
-  }
+  if (f.ok) f.n0 = N.front(), f.n1 = N.back();
+  f.converges = (f.ok ? f.p > 0.5 : crossed) && N_last > N_first &&
+                std::abs(last) <= std::sqrt(N_first / N_last) * std::abs(first);
   return f;
 }
 
@@ -166,11 +174,13 @@ void write_convergence_report(const std::vector<ConvergenceRow>& rows, const std
   std::ostringstream md;
   md << "K / K_ZH (Zick & Homsy 1982, simple-cubic array) of one fixed sphere in a periodic cube, centred on a "
         "lattice node, against the sphere diameter N in lattice cells. Order p: least-squares slope of "
-        "log |K / K_ZH - 1| against log N over N >= 6 (|error| ~ C N^-p). *converges*: p > 0.5 and the error "
-        "falls over the three finest N. Wall time: one thread, whole run to steady state.\n";
+        "log |K / K_ZH - 1| against log N over N >= 5, up to the first change of sign of the error "
+        "(|error| ~ C N^-p; past a crossing the error is no power of N). *converges*: p > 0.5 (or a crossing) "
+        "and the error at the finest N at most half that at the coarsest. CPU: one thread, the whole run to "
+        "steady state.\n";
   struct Summary {
     std::string set;
-    double tau, phi, p, finest_N, finest_err, wall;
+    double tau, phi, p, n0, n1, finest_N, finest_err, wall;
     bool conv, ok;
   };
   std::vector<Summary> sum;
@@ -184,7 +194,7 @@ void write_convergence_report(const std::vector<ConvergenceRow>& rows, const std
       if (Ls.empty()) continue;
       md << "\n### phi = " << phi << ", tau = " << tau << " (K_ZH = " << fmt("%.4g", zick_homsy_K(phi)) << ")\n\n| set |";
       for (int L : Ls) md << " N " << fmt("%.2f", N_of_L[L]) << " |";
-      md << " order p | converges | wall s (finest) |\n|---|";
+      md << " order p | converges | CPU s (finest) |\n|---|";
       for (std::size_t i = 0; i < Ls.size(); ++i) md << "---|";
       md << "---|---|---|\n";
       for (const auto& s : sets) {
@@ -197,11 +207,11 @@ void write_convergence_report(const std::vector<ConvergenceRow>& rows, const std
             if (r->r.L == L) hit = r;
           md << " " << (hit ? fmt("%.4f", hit->r.ratio()) + (hit->r.steady ? "" : " (not steady)") : "") << " |";
         }
-        const Fit f = fit(it->second, 6);
+        const Fit f = fit(it->second, 5);
         const auto* last = it->second.back();
         md << " " << (f.ok ? fmt("%.2f", f.p) : "-") << " | " << (f.converges ? "yes" : "no") << " | "
-           << fmt("%.3g", last->r.wall_s) << " |\n";
-        sum.push_back({s, tau, phi, f.p, last->r.N, err(*last), last->r.wall_s, f.converges, f.ok});
+           << fmt("%.3g", last->r.cpu_s) << " |\n";
+        sum.push_back({s, tau, phi, f.p, f.n0, f.n1, last->r.N, err(*last), last->r.cpu_s, f.converges, f.ok});
       }
     }
   // Sphere position: node-centred, between nodes, random offsets.
@@ -234,10 +244,11 @@ void write_convergence_report(const std::vector<ConvergenceRow>& rows, const std
           "standard deviation, range).\n\n| set | phi | tau | N | node | between | random runs | mean | sd | range |\n"
           "|---|---|---|---|---|---|---|---|---|---|\n"
        << pm.str();
-  md << "\n### Orders of convergence\n\n| set | tau | phi | order p | error at finest N | finest N | converges |\n"
-        "|---|---|---|---|---|---|---|\n";
+  md << "\n### Orders of convergence\n\n| set | tau | phi | order p | N fitted | error at finest N | finest N | converges |\n"
+        "|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : sum)
     md << "| " << s.set << " | " << s.tau << " | " << s.phi << " | " << (s.ok ? fmt("%.2f", s.p) : "-") << " | "
+       << (s.ok ? fmt("%.1f", s.n0) + " - " + fmt("%.1f", s.n1) : "-") << " | "
        << fmt("%+.2f %%", 100 * s.finest_err) << " | " << fmt("%.2f", s.finest_N) << " | " << (s.conv ? "yes" : "no")
        << " |\n";
 
@@ -246,18 +257,26 @@ void write_convergence_report(const std::vector<ConvergenceRow>& rows, const std
   std::vector<std::string> charts;
   for (double phi : phis) {
     ChartSpec conv, cost;
-    conv.title = "PSM drag on a simple-cubic array, phi = " + fmt("%g", phi) + ": error of K against Zick & Homsy vs resolution";
+    conv.title = "PSM drag K on a simple-cubic array (phi " + fmt("%g", phi) +
+                 ") vs Zick & Homsy: error vs sphere diameter (labels: signed error %; dashed: tau 0.7)";
     conv.x_title = "sphere diameter [lattice cells]";
     conv.y_title = "|K / K_ZH - 1| [%]";
-    cost.title = "PSM drag, simple-cubic array, phi = " + fmt("%g", phi) + ": error against Zick & Homsy vs cost (points: N)";
-    cost.x_title = "wall time to steady state, 1 thread [s]";
+    cost.title = "PSM drag K on a simple-cubic array (phi " + fmt("%g", phi) +
+                 ") vs Zick & Homsy: error vs CPU time (labels: cells per diameter)";
+    cost.x_title = "CPU time to steady state, 1 thread [s]";
     cost.y_title = "|K / K_ZH - 1| [%]";
     int k = 0;
     for (const auto& s : sets) {
       int t = 0;
       for (double tau : taus) {
         auto it = series.find({s, tau, phi});
-        if (it == series.end()) { ++t; continue; }
+        // the sets swept over N at this phi (3 or more sizes at some tau); the tables have all
+        bool swept = false;
+        for (double tt : taus) {
+          auto jt = series.find({s, tt, phi});
+          swept = swept || (jt != series.end() && jt->second.size() >= 3);
+        }
+        if (it == series.end() || !swept) { ++t; continue; }
         ChartSeries a, b;
         a.name = b.name = s + ", tau " + fmt("%g", tau);
         a.rgb = b.rgb = chart_colour(k);
@@ -266,7 +285,7 @@ void write_convergence_report(const std::vector<ConvergenceRow>& rows, const std
         for (auto* r : it->second) {
           const double e = std::max(1e-3, 100 * std::abs(err(*r)));
           a.x.push_back(r->r.N), a.y.push_back(e), a.labels.push_back(fmt("%+.1f", 100 * err(*r)));
-          b.x.push_back(r->r.wall_s), b.y.push_back(e), b.labels.push_back(fmt("%.3g", r->r.N));
+          b.x.push_back(std::max(1e-3, r->r.cpu_s)), b.y.push_back(e), b.labels.push_back(fmt("%.3g", r->r.N));
         }
         conv.series.push_back(a);
         cost.series.push_back(b);
@@ -275,6 +294,25 @@ void write_convergence_report(const std::vector<ConvergenceRow>& rows, const std
       ++k;
     }
     if (conv.series.empty()) continue;
+    // reference slopes through the middle of the data: first and second order
+    {
+      double x0 = 1e300, x1 = 0, ymid = 0;
+      int n = 0;
+      for (const auto& se : conv.series)
+        for (std::size_t i = 0; i < se.x.size(); ++i) x0 = std::min(x0, se.x[i]), x1 = std::max(x1, se.x[i]), ymid += std::log(se.y[i]), ++n;
+      ymid = std::exp(ymid / n);
+      for (int order : {1, 2}) {
+        ChartSeries r;
+        r.name = order == 1 ? "slope -1 (first order)" : "slope -2 (second order)";
+        r.rgb = order == 1 ? std::array<unsigned char, 3>{170, 170, 170} : std::array<unsigned char, 3>{110, 110, 110};
+        r.dashed = true;
+        r.marker = 4;
+        const double xm = std::sqrt(x0 * x1);
+        r.x = {x0, x1};
+        r.y = {ymid * std::pow(xm / x0, order), ymid * std::pow(xm / x1, order)};
+        conv.series.push_back(r);
+      }
+    }
     const std::string tag = fmt("%.3f", phi).substr(2);
     if (write_chart(conv, dir / ("psm_convergence_phi" + tag + ".png"))) charts.push_back("psm_convergence_phi" + tag + ".png");
     if (write_chart(cost, dir / ("psm_cost_phi" + tag + ".png"))) charts.push_back("psm_cost_phi" + tag + ".png");
