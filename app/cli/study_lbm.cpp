@@ -198,10 +198,11 @@ std::vector<Point> run_lbm(const Options& o) {
   for (double l : lambdas) {
     char s[16];
     std::snprintf(s, sizeof s, "%.4g", l);
-    dense_point("dense: TRT Lambda (NT, closed form, N 8.56)", s, l, 9, {{"collision", "trt"}, {"trt_magic", l}}, o, out);
+    dense_point("dense: TRT Lambda (NT, closed form, N 8.56)", s, l, 9,
+                {{"collision", "trt"}, {"trt_magic", l}, {"solid_fraction", "closed_form"}}, o, out);
   }
   dense_point("dense: solid term (TRT 0.01, N 8.56)", "noble_torczynski closed_form", 0, 9,
-              {{"collision", "trt"}, {"trt_magic", 0.01}}, o, out);
+              {{"collision", "trt"}, {"trt_magic", 0.01}, {"solid_fraction", "closed_form"}}, o, out);
   dense_point("dense: solid term (TRT 0.01, N 8.56)", "owen_sc3 sampling", 1, 9, picked, o, out);
   // Quick: the two coarsest, at most 0.15 s simulated (the 6.49 point took 280 s at load 9);
   // full: up to N = 7.8 (cost ~ N^4: N = 10.4 and 13 would take hours on the shared machine).
