@@ -25,6 +25,7 @@ const char* kHelp =
     "            copied next to it into accuracy/\n"
     "  --keep CSV    take the rows of the models not run from an earlier accuracy.csv (the doc\n"
     "                says so), e.g. --models psm --keep docs/accuracy/accuracy.csv\n"
+    "  --keep-note T what the doc says about the kept rows (e.g. the options they were measured with)\n"
     "  --replot CSV  draw the charts of an earlier run's accuracy.csv into --out (runs nothing)\n"
     "  --models  comma-separated subset of dem, lbm, cfd, psm (default all; psm: the PSM drag on\n"
     "            simple-cubic arrays against Zick & Homsy vs cells per diameter)\n";
@@ -32,7 +33,7 @@ const char* kHelp =
 
 int cmd_study(const ArgList& argv) {
   if (!argv.empty() && argv[0] == "convergence") return study::cmd_study_convergence(argv);
-  Args a(argv, {"--out", "--threads", "--models", "--doc", "--replot", "--keep"}, {"--help", "--quick"});
+  Args a(argv, {"--out", "--threads", "--models", "--doc", "--replot", "--keep", "--keep-note"}, {"--help", "--quick"});
   if (a.has("--help")) { std::fputs(kHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1 || a.positional()[0] != "accuracy")
     throw InputError("study", std::string("expects \"accuracy\"\n") + kHelp);
@@ -91,7 +92,7 @@ int cmd_study(const ArgList& argv) {
     }
     std::printf("kept %zu rows of the models not run from %s\n", kept.size(), keep->c_str());
     pts.insert(pts.begin(), kept.begin(), kept.end());
-    m.kept_from = *keep;
+    m.kept_from = *keep + (a.has("--keep-note") ? "; " + *a.value("--keep-note") : "");
   }
 
   study::write_csv(pts, m, out / "accuracy.csv");

@@ -176,12 +176,12 @@ void write_convergence_report(const std::vector<ConvergenceRow>& rows, const std
         "lattice node, against the sphere diameter N in lattice cells. Order p: least-squares slope of "
         "log |K / K_ZH - 1| against log N over N >= 5, up to the first change of sign of the error "
         "(|error| ~ C N^-p; past a crossing the error is no power of N). *converges*: p > 0.5 (or a crossing) "
-        "and the error at the finest N at most half that at the coarsest. CPU: one thread, the whole run to "
-        "steady state.\n";
+        "and |error| at the finest N at most (N_coarsest / N_finest)^0.5 times that at the coarsest (order >= 0.5 "
+        "end to end); \"-\": one size only. CPU: one thread, the whole run to steady state.\n";
   struct Summary {
     std::string set;
     double tau, phi, p, n0, n1, finest_N, finest_err, wall;
-    bool conv, ok;
+    bool conv, ok, one;  // one: a single size, no verdict
   };
   std::vector<Summary> sum;
   for (double tau : taus)
@@ -209,9 +209,10 @@ void write_convergence_report(const std::vector<ConvergenceRow>& rows, const std
         }
         const Fit f = fit(it->second, 5);
         const auto* last = it->second.back();
-        md << " " << (f.ok ? fmt("%.2f", f.p) : "-") << " | " << (f.converges ? "yes" : "no") << " | "
+        const bool one = it->second.size() < 2;
+        md << " " << (f.ok ? fmt("%.2f", f.p) : "-") << " | " << (one ? "-" : f.converges ? "yes" : "no") << " | "
            << fmt("%.3g", last->r.cpu_s) << " |\n";
-        sum.push_back({s, tau, phi, f.p, f.n0, f.n1, last->r.N, err(*last), last->r.cpu_s, f.converges, f.ok});
+        sum.push_back({s, tau, phi, f.p, f.n0, f.n1, last->r.N, err(*last), last->r.cpu_s, f.converges, f.ok, one});
       }
     }
   // Sphere position: node-centred, between nodes, random offsets.
@@ -244,25 +245,30 @@ void write_convergence_report(const std::vector<ConvergenceRow>& rows, const std
           "standard deviation, range).\n\n| set | phi | tau | N | node | between | random runs | mean | sd | range |\n"
           "|---|---|---|---|---|---|---|---|---|---|\n"
        << pm.str();
-  // Summary read off the rows: per tau and phi the sets with the smallest |error| at N ~ 6 and N ~ 12,
-  // and the sets that do not converge.
+  // Summary read off the rows: per tau and phi the converging set with the smallest |error| at N ~ 6
+  // and N ~ 12, and the sets that do not converge.
+  auto converging = [&](const std::string& set, double tau, double phi) {
+    for (const auto& x : sum)
+      if (x.set == set && x.tau == tau && x.phi == phi) return x.conv && !x.one;
+    return false;
+  };
   md << "\n### Summary\n\n";
   for (double tau : taus)
     for (double phi : phis)
       for (double want : {6.0, 12.0}) {
         const ConvergenceRow* best = nullptr;
         for (const auto& [k, v] : series)
-          if (std::get<1>(k) == tau && std::get<2>(k) == phi)
+          if (std::get<1>(k) == tau && std::get<2>(k) == phi && converging(std::get<0>(k), tau, phi))
             for (auto* r : v)
               if (std::abs(r->r.N / want - 1) < 0.12 && (!best || std::abs(err(*r)) < std::abs(err(*best)))) best = r;
         if (best)
-          md << "- tau " << tau << ", phi " << phi << ", N " << fmt("%.2f", best->r.N) << ": smallest error "
+          md << "- tau " << tau << ", phi " << phi << ", N " << fmt("%.2f", best->r.N) << ": smallest error of the converging sets "
              << fmt("%+.2f %%", 100 * err(*best)) << " with " << best->set << "\n";
       }
   {
     std::string no;
     for (const auto& x : sum)
-      if (!x.conv) no += (no.empty() ? "" : "; ") + x.set + " (tau " + fmt("%g", x.tau) + ", phi " + fmt("%g", x.phi) + ")";
+      if (!x.conv && !x.one) no += (no.empty() ? "" : "; ") + x.set + " (tau " + fmt("%g", x.tau) + ", phi " + fmt("%g", x.phi) + ")";
     md << "- not converging by the rule above: " << (no.empty() ? "none" : no) << "\n";
   }
   md << "\n### Orders of convergence\n\n| set | tau | phi | order p | N fitted | error at finest N | finest N | converges |\n"
@@ -270,7 +276,8 @@ void write_convergence_report(const std::vector<ConvergenceRow>& rows, const std
   for (const auto& s : sum)
     md << "| " << s.set << " | " << s.tau << " | " << s.phi << " | " << (s.ok ? fmt("%.2f", s.p) : "-") << " | "
        << (s.ok ? fmt("%.1f", s.n0) + " - " + fmt("%.1f", s.n1) : "-") << " | "
-       << fmt("%+.2f %%", 100 * s.finest_err) << " | " << fmt("%.2f", s.finest_N) << " | " << (s.conv ? "yes" : "no")
+       << fmt("%+.2f %%", 100 * s.finest_err) << " | " << fmt("%.2f", s.finest_N) << " | "
+       << (s.one ? "-" : s.conv ? "yes" : "no")
        << " |\n";
 
   // Charts: |error| vs N per solid fraction (one series per option set, tau by line style), and

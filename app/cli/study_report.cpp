@@ -148,7 +148,7 @@ std::string machine_markdown(const Machine& m, bool quick) {
     << "| load average at end | " << m.load_end << " |\n"
     << "| mode | " << (quick ? "--quick (reduced ranges)" : "full ranges") << " |\n";
   if (!m.kept_from.empty())
-    s << "| rows of the models not rerun | from `" << m.kept_from << "` (their own load and threads are in each row) |\n";
+    s << "| rows of the models not rerun | from " << m.kept_from << " (their own load and threads are in each row) |\n";
   return s.str();
 }
 
