@@ -32,13 +32,10 @@ inline const std::array<QualityPreset, 3>& quality_presets() {
        "fluid step); the study shows what that costs: 17.6 % (5 d) and 20.5 % (centre) off Beetstra's uniform-bed "
        "value, against 11.9 % at 3 d divided"},
       {"standard", 6, "double", "bgk", 3, "divided",
-       "the shipped defaults: LBM N = 6 BGK double with the default PSM options (NT, sampled fractions: drag K "
-       "-6.3 % / -13.8 % on simple-cubic arrays at phi 0.216 / 0.45, tau 0.52, docs/accuracy/psm-convergence.md); "
-       "CFD 3 d cells, divided mapping (the seed's setting)"},
+       "the shipped defaults: LBM N = 6 BGK double (drag K -15 %); CFD 3 d cells, divided mapping (the seed's setting)"},
       {"accurate", 8, "double", "bgk", 2, "divided",
-       "LBM: N = 8 (drag K on simple-cubic arrays at tau 0.52 with the default PSM options: -3.8 % / -10.0 % at phi "
-       "0.216 / 0.45; BGK beats TRT Lambda 0.01 at this tau, -5.6 % / -14.5 %; N = 12 gives +0.3 % / -1.1 % but needs "
-       "3.4x the memory of N = 8, 6 GB for the paper bed). CFD: 2 d divided, the lowest grid error off Beetstra's uniform-bed value "
+       "LBM: N = 8 (drag K -6.7 %; BGK beat TRT, -11 %, at N = 8; N = 12 gives -4.1 % but needs 3.4x the memory of "
+       "N = 8, 6 GB for the paper bed). CFD: 2 d divided, the lowest grid error off Beetstra's uniform-bed value "
        "in the study (8.3 %)"},
   }};
   return p;

@@ -1,6 +1,6 @@
 // The PSM convergence rows of `bedlab-cli study accuracy` (model "LBM PSM"): K against Zick &
 // Homsy on simple-cubic arrays (study_psm.h) at the bed's tau 0.52 against cells per diameter, for
-// the shipped gas.lbm defaults and the alternatives the convergence study compared them with
+// the shipped gas.lbm defaults, the set the convergence study picks and the alternatives it compared
 // (docs/accuracy/psm-convergence.md has the whole study).
 #include <cstdio>
 
@@ -24,6 +24,7 @@ PsmSet default_psm_set() {
 std::vector<Point> run_psm(const Options& o) {
   std::vector<Point> out;
   std::vector<std::pair<std::string, PsmSet>> sets{{"defaults", default_psm_set()}};
+  if (study_pick().label() != sets[0].second.label()) sets.push_back({"study pick", study_pick()});
   if (!o.quick) {
     PsmSet nt;  // Noble & Torczynski's original: BGK, NT, closed-form fractions
     PsmSet paper;
@@ -31,8 +32,11 @@ std::vector<Point> run_psm(const Options& o) {
     paper.trt_magic = 0.01;
     paper.term = lbm::SolidTerm::OwenSC3;
     paper.fraction = lbm::FractionMethod::Sampling;
-    for (const PsmSet& s : {nt, paper})
-      if (s.label() != sets[0].second.label()) sets.push_back({"", s});
+    for (const PsmSet& s : {nt, paper}) {
+      bool have = false;
+      for (const auto& x : sets) have = have || x.second.label() == s.label();
+      if (!have) sets.push_back({"", s});
+    }
   }
   const std::vector<double> phis = o.quick ? std::vector<double>{0.216, 0.45} : std::vector<double>{0.125, 0.216, 0.45};
   const std::vector<double> Ns = o.quick ? std::vector<double>{4, 8} : std::vector<double>{4, 6, 8, 12};

@@ -12,7 +12,7 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
   p.collision = f.choice("collision", {"bgk", "trt"}, "bgk") == "trt" ? Collision::TRT : Collision::BGK;
   p.trt_magic = f.number("trt_magic", 0.01, 1, 3.0 / 16);
   p.single_precision = f.choice("precision", {"double", "float"}, "double") == "float";
-  p.fraction.method = f.choice("solid_fraction", {"closed_form", "sampling"}, "sampling") == "sampling"
+  p.fraction.method = f.choice("solid_fraction", {"closed_form", "sampling"}, "closed_form") == "sampling"
                           ? FractionMethod::Sampling
                           : FractionMethod::ClosedForm;
   p.fraction.samples_per_axis = int(f.integer("sampling_depth", 2, 16, 4));
@@ -22,14 +22,13 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
   // The seed's printed Omega_s (f_i^eq(rho, u) where Noble & Torczynski have f_-i^eq) maps the
   // momentum j of a fully covered node (B = 1) to -2j every step (LbmPsmWall.
   // FullyCoveredNodesMomentumMapIsExact), so any particle with an interior node blows up: refused
-  // here; the term stays in psm.h for the tests that show it.
+  // here; the PSM kernel does not implement it.
   if (term == "seed_printed")
     throw InputError("gas.lbm.solid_term",
                      "\"seed_printed\" (the seed's printed solid term) is unstable: it doubles and flips the momentum "
                      "of every fully covered node each step; use \"noble_torczynski\" (default, the original), "
                      "\"owen_sc2\" or \"owen_sc3\"");
-  p.psm.term = term == "seed_printed" ? SolidTerm::SeedPrinted
-               : term == "owen_sc2"   ? SolidTerm::OwenSC2
+  p.psm.term = term == "owen_sc2"   ? SolidTerm::OwenSC2
                : term == "owen_sc3"   ? SolidTerm::OwenSC3
                                       : SolidTerm::NobleTorczynski;
   p.psm.weighting = f.choice("weighting", {"noble_torczynski", "solid_fraction"}, "noble_torczynski") ==

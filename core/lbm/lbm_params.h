@@ -3,13 +3,11 @@
 //   collision              "bgk" (default) | "trt"
 //   trt_magic              [0.01, 1], default 3/16   TRT Lambda
 //   precision              "double" (default) | "float"
-//   solid_fraction         "sampling" (default) | "closed_form"
+//   solid_fraction         "closed_form" (default) | "sampling"
 //   sampling_depth         [2, 16], default 4        sub-samples per axis (sampling only)
-//   Defaults of collision / trt_magic / solid_term / solid_fraction / sampling_depth: the option set
-//   with the smallest drag error per cost that converges to Zick & Homsy on simple-cubic arrays
-//   (docs/accuracy/psm-convergence.md): BGK + Noble-Torczynski + sampled fractions at depth 4.
-//   Sampling cuts the error 3-5x against the closed form at N ~ 6 (phi 0.45, tau 0.52: -14 % vs
-//   -43 %); depth 2 overshoots, 8 is no closer; SC3 does not converge (its error grows with N).
+//                          The PSM convergence study on simple-cubic arrays (docs/accuracy/psm-convergence.md)
+//                          picks "sampling" at depth 4 with BGK + noble_torczynski: 3x smaller drag error than
+//                          the closed form at N ~ 6 (phi 0.45, tau 0.52: -14 % vs -43 %); owen_sc3 does not converge.
 //   remap_distance_cells   [0, 0.5], default 0       re-map solid fractions only after a particle moved
 //                          this far (lattice cells) since the last map; 0 = after any move (exact)
 //   solid_term             "noble_torczynski" (default) | "owen_sc2" | "owen_sc3" ("seed_printed" is refused: unstable)
@@ -36,7 +34,7 @@ struct LbmParams {
   Collision collision = Collision::BGK;
   double trt_magic = 3.0 / 16;
   bool single_precision = false;
-  SolidMapOptions fraction{FractionMethod::Sampling, 4, 0};
+  SolidMapOptions fraction;
   PsmOptions psm;
   bool free_slip_walls = false;
   int coupling_interval = 0;

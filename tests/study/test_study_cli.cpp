@@ -130,7 +130,7 @@ void check_LbmDenseArrayKnobs() {
   EXPECT_LT(err(term, "owen_sc3 sampling"), err(term, "noble_torczynski closed_form"));
 }
 
-// The PSM rows: the shipped gas.lbm defaults on simple-cubic arrays at tau 0.52 against Zick &
+// The PSM rows: the set the convergence study picks (BGK + NT + sampling 4) on simple-cubic arrays at tau 0.52 against Zick &
 // Homsy; the error falls from N ~ 4 to N ~ 8 at phi 0.216 and 0.45 (measured with BGK + NT +
 // sampling 4: phi 0.45 -42.7 % -> -10.0 % (N 3.8 -> 7.6), phi 0.216 -15.9 % -> -3.8 % (N 3.7 -> 8.2)) and is below 15 % at N ~ 8.
 void check_PsmDefaultsConverge() {
@@ -138,10 +138,10 @@ void check_PsmDefaultsConverge() {
     std::vector<const Row*> v;
     for (const auto& r : rows)
       if (r.f.at("model") == "LBM PSM" && r.f.at("knob").rfind(std::string("phi ") + phi + ": ", 0) == 0 &&
-          r.f.at("knob").find("(defaults)") != std::string::npos)
+          r.f.at("knob").find("(study pick)") != std::string::npos)
         v.push_back(&r);
     ASSERT_EQ(v.size(), 2u) << phi;
-    std::printf("LBM PSM defaults, phi %s: N %s K/K_ZH %.4f, N %s K/K_ZH %.4f\n", phi, v[0]->f.at("setting").c_str(),
+    std::printf("LBM PSM study pick, phi %s: N %s K/K_ZH %.4f, N %s K/K_ZH %.4f\n", phi, v[0]->f.at("setting").c_str(),
                 v[0]->num("measured") / v[0]->num("reference"), v[1]->f.at("setting").c_str(),
                 v[1]->num("measured") / v[1]->num("reference"));
     EXPECT_LT(v[0]->num("knob_value"), v[1]->num("knob_value"));
@@ -207,7 +207,7 @@ TEST_F(StudyQuick, WritesFilesAndErrorsFallWithResolution) {
     check_LbmDenseArrayKnobs();
   }
   {
-    SCOPED_TRACE("LBM PSM defaults");
+    SCOPED_TRACE("LBM PSM study pick");
     check_PsmDefaultsConverge();
   }
   {
