@@ -7,7 +7,7 @@ gtest_discover_tests(test_lbm PROPERTIES LABELS "lbm" DISCOVERY_TIMEOUT 60)
 add_executable(test_lbm_wall test_psm_wall_position.cpp test_psm_wall_scans.cpp test_psm_wall_bed.cpp)
 target_link_libraries(test_lbm_wall PRIVATE bedlab_lbm bedlab_core GTest::gtest_main)
 gtest_discover_tests(test_lbm_wall PROPERTIES LABELS "lbm" DISCOVERY_TIMEOUT 60)
-# The shipped PSM defaults converge to Zick & Homsy on simple-cubic arrays (the study's array runner).
+# The PSM option set the convergence study picks converges to Zick & Homsy on simple-cubic arrays.
 add_executable(test_psm_convergence test_psm_convergence.cpp ${PROJECT_SOURCE_DIR}/app/cli/study_psm.cpp)
 target_link_libraries(test_psm_convergence PRIVATE bedlab_lbm bedlab_core GTest::gtest_main)
 target_include_directories(test_psm_convergence PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
