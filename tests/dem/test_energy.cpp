@@ -6,16 +6,17 @@
 //  - bound: the worst relative deviation stays below (omega dt)^2 / 4 = (pi f)^2 / 4 (f = dt/t_c),
 //    the energy-fluctuation amplitude of velocity Verlet on one harmonic contact;
 //  - order: halving dt lowers the seeds' mean worst deviation at least 2.5x (second order: 4x).
-// Measured: f = 0.05: 6.8e-4 / 1.19e-3 / 7.9e-4 (bound 6.2e-3); f = 0.025: 1.2e-4 / 5.3e-5 /
-// 1.7e-4 (bound 1.5e-3); mean ratio 7.8. (A single seed against a fixed 1e-3 was luck of the seed:
-// seed 8 gives 1.19e-3, and ASan's rounding moved seed 7 to 1.06e-3.)
+// Measured (dt = f x the collision time of the smallest pair, scene.h time_step_s): f = 0.05:
+// 6.6e-4 / 3.5e-4 / 5.0e-4 (bound 6.2e-3); f = 0.025: 1.8e-4 / 1.6e-4 / 2.2e-4 (bound 1.5e-3);
+// mean ratio 2.7. The worst deviation is an extreme over a run, so single seeds scatter by 3x
+// (with dt from the nominal pair, 8 % longer, the same seeds gave a ratio of 7.8).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "dem/dem_driver.h"
+#include "engine/simulation.h"
 #include "dem_test_util.h"
 
 using namespace bedlab;
@@ -33,13 +34,13 @@ double worst_energy_deviation(double dt_fraction, int seed) {
   s.packing.initial_speed_m_per_s = 0.1;
   s.run.dt_fraction_of_collision_time = dt_fraction;
   s.run.dt_fraction_given = true;
-  DemDriver d(s);
-  const double e0 = d.kinetic_energy_J() + d.elastic_energy_J();
+  Simulation d(s);
+  const double e0 = test::kinetic_energy_J(d) + test::elastic_energy_J(d);
   const long steps = std::lround(1e5 * 0.05 / dt_fraction);
   double worst = 0;
   for (long k = 0; k < steps; k += 1000) {
-    d.run(1000);
-    const double e = d.kinetic_energy_J() + d.elastic_energy_J();
+    test::run(d, 1000);
+    const double e = test::kinetic_energy_J(d) + test::elastic_energy_J(d);
     worst = std::max(worst, std::abs(e / e0 - 1));
   }
   return worst;
@@ -74,12 +75,12 @@ TEST(Energy, DampedContactsOnlyLoseEnergy) {
   s.particles.count = 200;
   s.packing.kind = "random_fill";
   s.packing.initial_speed_m_per_s = 0.1;
-  DemDriver d(s);
-  auto total = [&] { return d.kinetic_energy_J() + d.elastic_energy_J() + d.potential_energy_J(); };
-  const double scale = d.kinetic_energy_J() + std::abs(d.potential_energy_J());
+  Simulation d(s);
+  auto total = [&] { return test::kinetic_energy_J(d) + test::elastic_energy_J(d) + test::potential_energy_J(d); };
+  const double scale = test::kinetic_energy_J(d) + std::abs(test::potential_energy_J(d));
   double prev = total();
   for (int block = 0; block < 50; ++block) {
-    d.run(1000);
+    test::run(d, 1000);
     const double e = total();
     EXPECT_LT(e, prev + 1e-4 * scale);
     prev = std::min(prev, e);
