@@ -5,6 +5,9 @@
 //   precision              "double" (default) | "float"
 //   solid_fraction         "closed_form" (default) | "sampling"
 //   sampling_depth         [2, 16], default 4        sub-samples per axis (sampling only)
+//                          The PSM convergence study on simple-cubic arrays (docs/accuracy/psm-convergence.md)
+//                          picks "sampling" at depth 4 with BGK + noble_torczynski: 3x smaller drag error than
+//                          the closed form at N ~ 6 (phi 0.45, tau 0.52: -14 % vs -43 %); owen_sc3 does not converge.
 //   remap_distance_cells   [0, 0.5], default 0       re-map solid fractions only after a particle moved
 //                          this far (lattice cells) since the last map; 0 = after any move (exact)
 //   solid_term             "noble_torczynski" (default) | "owen_sc2" | "owen_sc3" ("seed_printed" is refused: unstable)
