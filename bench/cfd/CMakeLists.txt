@@ -6,3 +6,9 @@ if(TARGET bedlab_headless)
   target_link_libraries(bedlab-cfd-figure1 PRIVATE bedlab_core bedlab_headless)
   target_compile_options(bedlab-cfd-figure1 PRIVATE -Wall -Wextra)
 endif()
+
+# Whether a CFD-DEM bed above U_mf keeps moving (kinetic energy, dP fluctuation, solid-fraction
+# profile): the narrow-bed freeze study of docs/cfd-dem.md.
+add_executable(bedlab-cfd-freeze freeze_study.cpp)
+target_link_libraries(bedlab-cfd-freeze PRIVATE bedlab_engine)
+target_compile_options(bedlab-cfd-freeze PRIVATE -Wall -Wextra)

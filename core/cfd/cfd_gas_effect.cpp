@@ -58,6 +58,8 @@ CfdGasEffect::CfdGasEffect(const Scene& scene, CfdParams params, std::unique_ptr
   rho_ = scene.gas.density_kg_per_m3;
   mu_ = scene.gas.viscosity_Pa_s;
   state_.resize(grid_);
+  coupling_.set_particle_void_fraction(particle_void_fraction_from_name(params_.particle_void_fraction), grid_,
+                                       0.5 * scene.particles.diameter_m);
 }
 
 double CfdGasEffect::max_stable_dt_s() const { return params_.fluid_dt_s > 0 ? params_.fluid_dt_s : 1e300; }
@@ -182,6 +184,23 @@ void CfdGasEffect::add_forces(World& w) {
   ++calls_;
 }
 
+namespace {
+// Checkpoint keys of the gas:cfd effect (each one value unless noted).
+constexpr const char* kKeyCalls = "gas:cfd/dem_steps_since_setup";        // coupling phase: DEM steps taken
+constexpr const char* kKeySubsteps = "gas:cfd/dem_substeps";              // DEM steps per fluid step
+constexpr const char* kKeyClamped = "gas:cfd/clamped_cells";
+constexpr const char* kKeyIterations = "gas:cfd/simple_iterations";
+constexpr const char* kKeyConverged = "gas:cfd/simple_converged";         // 0 / 1
+constexpr const char* kKeyResPredicted = "gas:cfd/simple_residual_predicted";
+constexpr const char* kKeyResCorrected = "gas:cfd/simple_residual_corrected";
+constexpr const char* kKeyDrag = "gas:cfd/drag_sum_N";                    // 3 values
+constexpr const char* kKeyPressure = "gas:cfd/pressure_force_sum_N";      // 3 values
+constexpr const char* kKeyBuoyancy = "gas:cfd/buoyancy_sum_N";            // 3 values
+constexpr const char* kKeySolidVolume = "gas:cfd/coupled_solid_volume_m3";
+constexpr const char* kKeyCoupled = "gas:cfd/coupled_particles";
+constexpr const char* kKeyInlet = "gas:cfd/inlet_superficial_m_per_s";
+}  // namespace
+
 void CfdGasEffect::save_state(EffectState& st) {
   for (int a = 0; a < 3; ++a) st["gas:cfd/velocity_" + std::to_string(a)] = state_.vel[a];
   st["gas:cfd/pressure"] = state_.p;
@@ -189,51 +208,57 @@ void CfdGasEffect::save_state(EffectState& st) {
   auto& hf = st["gas:cfd/held_forces"];
   hf.clear();
   for (const Vec3& f : forces_) hf.insert(hf.end(), {f.x, f.y, f.z});
-  st["gas:cfd/counters"] = {double(calls_),
-                            double(substeps_),
-                            double(clamped_),
-                            double(report_.iterations),
-                            report_.converged ? 1.0 : 0.0,
-                            report_.residual_predicted,
-                            report_.residual_corrected,
-                            sums_.drag.x, sums_.drag.y, sums_.drag.z,
-                            sums_.pressure.x, sums_.pressure.y, sums_.pressure.z,
-                            sums_.buoyancy.x, sums_.buoyancy.y, sums_.buoyancy.z,
-                            sums_.solid_volume, double(sums_.coupled),
-                            state_.inlet_superficial_m_per_s};
+  st[kKeyCalls] = {double(calls_)};
+  st[kKeySubsteps] = {double(substeps_)};
+  st[kKeyClamped] = {double(clamped_)};
+  st[kKeyIterations] = {double(report_.iterations)};
+  st[kKeyConverged] = {report_.converged ? 1.0 : 0.0};
+  st[kKeyResPredicted] = {report_.residual_predicted};
+  st[kKeyResCorrected] = {report_.residual_corrected};
+  st[kKeyDrag] = {sums_.drag.x, sums_.drag.y, sums_.drag.z};
+  st[kKeyPressure] = {sums_.pressure.x, sums_.pressure.y, sums_.pressure.z};
+  st[kKeyBuoyancy] = {sums_.buoyancy.x, sums_.buoyancy.y, sums_.buoyancy.z};
+  st[kKeySolidVolume] = {sums_.solid_volume};
+  st[kKeyCoupled] = {double(sums_.coupled)};
+  st[kKeyInlet] = {state_.inlet_superficial_m_per_s};
 }
 
 void CfdGasEffect::load_state(const EffectState& st) {
   auto get = [&](const std::string& k, std::size_t size) -> const std::vector<double>& {
     auto it = st.find(k);
     if (it == st.end()) throw InputError("checkpoint", "has no \"" + k + "\" (written by gas:cfd)");
-    if (size && it->second.size() != size)
-      throw InputError("checkpoint", "\"" + k + "\" has " + std::to_string(it->second.size()) + " values, the scene's grid needs " +
-                                         std::to_string(size));
+    if (it->second.size() != size)
+      throw InputError("checkpoint", "\"" + k + "\" has " + std::to_string(it->second.size()) + " values, gas:cfd needs " +
+                                         std::to_string(size) + " for this scene");
     return it->second;
   };
+  auto scalar = [&](const char* k) { return get(k, 1)[0]; };
+  auto vec3 = [&](const char* k) {
+    const auto& v = get(k, 3);
+    return Vec3{v[0], v[1], v[2]};
+  };
+  const int substeps = static_cast<int>(scalar(kKeySubsteps));
+  if (substeps != substeps_)
+    throw InputError("checkpoint", std::string("\"") + kKeySubsteps + "\" = " + std::to_string(substeps) +
+                                       " DEM sub-steps per fluid step, this scene gives " + std::to_string(substeps_));
   for (int a = 0; a < 3; ++a) state_.vel[a] = get("gas:cfd/velocity_" + std::to_string(a), grid_.faces(a));
   state_.p = get("gas:cfd/pressure", grid_.cells());
   state_.eps = get("gas:cfd/void_fraction", grid_.cells());
   state_.eps_old = state_.eps;
   const auto& hf = get("gas:cfd/held_forces", 3 * forces_.size());
   for (std::size_t i = 0; i < forces_.size(); ++i) forces_[i] = Vec3{hf[3 * i], hf[3 * i + 1], hf[3 * i + 2]};
-  const auto& c = get("gas:cfd/counters", 19);
-  if (static_cast<int>(c[1]) != substeps_)
-    throw InputError("checkpoint", "gas:cfd was saved with " + std::to_string(static_cast<int>(c[1])) +
-                                       " DEM sub-steps per fluid step, this scene gives " + std::to_string(substeps_));
-  calls_ = static_cast<long long>(c[0]);
-  clamped_ = static_cast<int>(c[2]);
-  report_.iterations = static_cast<int>(c[3]);
-  report_.converged = c[4] != 0;
-  report_.residual_predicted = c[5];
-  report_.residual_corrected = c[6];
-  sums_.drag = Vec3{c[7], c[8], c[9]};
-  sums_.pressure = Vec3{c[10], c[11], c[12]};
-  sums_.buoyancy = Vec3{c[13], c[14], c[15]};
-  sums_.solid_volume = c[16];
-  sums_.coupled = static_cast<int>(c[17]);
-  state_.inlet_superficial_m_per_s = c[18];
+  calls_ = static_cast<long long>(scalar(kKeyCalls));
+  clamped_ = static_cast<int>(scalar(kKeyClamped));
+  report_.iterations = static_cast<int>(scalar(kKeyIterations));
+  report_.converged = scalar(kKeyConverged) != 0;
+  report_.residual_predicted = scalar(kKeyResPredicted);
+  report_.residual_corrected = scalar(kKeyResCorrected);
+  sums_.drag = vec3(kKeyDrag);
+  sums_.pressure = vec3(kKeyPressure);
+  sums_.buoyancy = vec3(kKeyBuoyancy);
+  sums_.solid_volume = scalar(kKeySolidVolume);
+  sums_.coupled = static_cast<int>(scalar(kKeyCoupled));
+  state_.inlet_superficial_m_per_s = scalar(kKeyInlet);
 }
 
 double CfdGasEffect::pressure_drop_Pa() const {

@@ -46,9 +46,14 @@ class CfdGasEffect : public Effect {
   void fill_frame(Frame& f) const override;
   // With gas.cfd.fluid_dt_s set, the DEM step must not exceed it.
   double max_stable_dt_s() const override;
-  // Checkpoint (keys "gas:cfd/..."): face velocities, cell pressure, the void fraction of the
-  // last fluid step (next step's eps_old), the held particle forces, the coupling-interval
-  // phase and the last step's diagnostics; a resumed run continues bitwise.
+  // Checkpoint, one named key per quantity (a resumed run continues bitwise):
+  //   gas:cfd/velocity_0..2 (face velocities), gas:cfd/pressure, gas:cfd/void_fraction (of the
+  //   last fluid step: the next step's eps_old), gas:cfd/held_forces (3 per particle),
+  //   gas:cfd/dem_steps_since_setup (coupling phase), gas:cfd/dem_substeps (must match the
+  //   scene), and the last fluid step's report: gas:cfd/clamped_cells, simple_iterations,
+  //   simple_converged, simple_residual_predicted, simple_residual_corrected, drag_sum_N,
+  //   pressure_force_sum_N, buoyancy_sum_N (3 each), coupled_solid_volume_m3,
+  //   coupled_particles, inlet_superficial_m_per_s.
   void save_state(EffectState& st) override;
   void load_state(const EffectState& st) override;
 

@@ -23,6 +23,8 @@ CfdParams parse_cfd_params(const Scene& scene) {
     if (p.cells[1] < 2) f.fail("cells", "needs at least 2 cells in y (the pressure drop is extrapolated to the inlet)");
   }
   p.mapping = f.choice("void_fraction_mapping", {"divided", "centre"}, std::string("divided"));
+  p.particle_void_fraction =
+      f.choice("particle_void_fraction", {"centred_box", "cell_shares"}, std::string("centred_box"));
   p.min_void_fraction = f.number("min_void_fraction", 0.1, 0.6, 0.3);
   if (f.has("fluid_dt_s") && f.has("dem_substeps"))
     f.fail("dem_substeps", "give either fluid_dt_s or dem_substeps, not both");

@@ -1,5 +1,7 @@
 #include "cfd/coupling.h"
 
+#include <algorithm>
+
 #include "cfd/face_interp.h"
 
 namespace bedlab::cfd {
@@ -8,9 +10,15 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
+void Coupling::set_particle_void_fraction(ParticleVoidFraction mode, const Grid& g, double bin_m) {
+  peps_mode_ = mode;
+  if (mode == ParticleVoidFraction::centred_box) box_.setup(g, bin_m);
+}
+
 int Coupling::map(Mapping mapping, double eps_min, const Particles& p, GasState& s) {
   map_particles(s.grid, mapping, p, shares_);
   solid_volume(s.grid, p, shares_, vs_);
+  if (peps_mode_ == ParticleVoidFraction::centred_box) box_.compute(p, eps_min, peps_);
   return void_fraction(s.grid, vs_, eps_min, s.eps);
 }
 
@@ -18,7 +26,8 @@ double Coupling::particle_eps(std::size_t i, const GasState& s) const {
   const CellShare& sh = shares_[i];
   double e = 0;
   for (int k = 0; k < sh.n; ++k) e += sh.w[k] * s.eps[sh.cell[k]];
-  return e;
+  // centred_box: the denser of the two averages that contain the particle (particle_void_fraction.h).
+  return peps_mode_ == ParticleVoidFraction::centred_box ? std::min(e, peps_[i]) : e;
 }
 
 double Coupling::beta(const DragLaw& law, const Particles& p, std::size_t i, const GasState& s, const Vec3& u) const {

@@ -3,7 +3,8 @@
 // Gas side: each particle's drag coefficient beta_p is spread over the cells with the same
 // shares as its volume (void_fraction.h), giving the implicit cell source -(B u - S),
 // B = sum w beta_p / V_cell, S = sum w beta_p v_p / V_cell (faces: momentum.cpp).
-// Particle side, with eps_p = sum w eps_cell over the particle's shares:
+// Particle side, with eps_p the void fraction of the particle (particle_void_fraction.h: the
+// box average centred on the particle, or sum w eps_cell over the particle's shares):
 //   gas velocity  u = (eps u)_interp / eps_p, the superficial velocity interpolated trilinearly
 //                 from the staggered faces (face_interp.h) -- continuous across the bed surface;
 //   grad p        = sum w (grad p)_cell (face pressures split by drag resistance, face_interp.h);
@@ -15,6 +16,7 @@
 
 #include "cfd/drag_law.h"
 #include "cfd/gas_state.h"
+#include "cfd/particle_void_fraction.h"
 #include "cfd/void_fraction.h"
 #include "common/vec3.h"
 #include "dem/particles.h"
@@ -35,8 +37,11 @@ class Coupling {
       : rho_(rho), mu_(mu), g_(gravity), buoyancy_(buoyancy) {}
   // Sauter mean diameter sum d^3 / sum d^2 (for the polydisperse drag correction).
   void set_mean_diameter(double d) { d_mean_ = d; }
+  // How eps_p is found; bin_m: fine-bin edge of the centred box (about d / 2).
+  void set_particle_void_fraction(ParticleVoidFraction mode, const Grid& g, double bin_m);
 
-  // Particle shares and the clamped cell void fraction into s.eps; returns the clamped cell count.
+  // Particle shares, the clamped cell void fraction into s.eps and each particle's eps_p;
+  // returns the clamped cell count.
   int map(Mapping mapping, double eps_min, const Particles& p, GasState& s);
   // beta_p from the present gas velocity and the cell sources B, S into s.
   void drag_sources(const DragLaw& law, const Particles& p, GasState& s);
@@ -53,6 +58,9 @@ class Coupling {
   Vec3 g_;
   bool buoyancy_;
   double d_mean_ = 0;
+  ParticleVoidFraction peps_mode_ = ParticleVoidFraction::cell_shares;
+  BoxVoidFraction box_;
+  std::vector<double> peps_;  // eps_p per particle (centred_box)
   std::vector<CellShare> shares_;
   std::vector<double> vs_;
   std::array<std::vector<double>, 3> flux_;  // superficial face velocity

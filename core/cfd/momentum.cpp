@@ -17,7 +17,7 @@ void SimpleSolver::assemble_momentum(int a, const GasState& s, double dt) {
   const double V = g.volume(), Aa = g.area(a), ha = g.h[a];
   const int na = g.n[a];
   auto& rows = rows_[a];
-  superficial_velocity(s, flux_);  // eps_f u_f of the present iterate, every face
+  fill_flux(s);  // eps_f u_f of the present iterate, every face
   for (int f = 0; f < g.faces(a); ++f) {
     if (!solved_[a][f]) continue;
     const auto q = g.face_coords(a, f);

@@ -15,12 +15,79 @@ SimpleSolver::SimpleSolver(const Grid& g, double rho, double mu, const SimpleSet
     rows_[a].assign(g.faces(a), Row{});
     solved_[a].assign(g.faces(a), 0);
     d_[a].assign(g.faces(a), 0.0);
+    fc_[a].assign(g.faces(a), FaceCells{});
     for (int f = 0; f < g.faces(a); ++f) {
-      int m = g.face_coords(a, f)[a];
+      auto q = g.face_coords(a, f);
+      const int m = q[a];
       // Walls (x, z) and the inlet (y = 0) are fixed; the outlet face y = L is an unknown.
       solved_[a][f] = (m >= 1 && (m < g.n[a] || a == 1)) ? 1 : 0;
+      FaceCells& c = fc_[a][f];
+      if (m < g.n[a]) c.hi = g.cell(q);
+      if (m > 0) {
+        q[a] = m - 1;
+        c.lo = g.cell(q);
+      }
+      if (a == 1) c.kind = m == 0 ? FaceKind::inlet : m == g.n[a] ? FaceKind::outlet : FaceKind::interior;
+      else c.kind = (m == 0 || m == g.n[a]) ? FaceKind::wall : FaceKind::interior;
     }
   }
+  build_pressure_pattern();
+}
+
+double SimpleSolver::flux_of(const GasState& s, int a, int f) const {
+  const FaceCells& c = fc_[a][f];
+  switch (c.kind) {
+    case FaceKind::inlet: return s.inlet_superficial_m_per_s;
+    case FaceKind::wall: return 0.0;
+    case FaceKind::outlet: return s.eps[c.lo] * s.vel[a][f];
+    default: return 0.5 * (s.eps[c.lo] + s.eps[c.hi]) * s.vel[a][f];
+  }
+}
+
+void SimpleSolver::fill_flux(const GasState& s) {
+  for (int a = 0; a < 3; ++a) {
+    flux_[a].resize(g_.faces(a));
+    for (int f = 0; f < g_.faces(a); ++f) flux_[a][f] = flux_of(s, a, f);
+  }
+}
+
+// The p' pattern (diagonal, and the two cells of every interior solved face), built once; the
+// value positions of each face's entries are looked up here so each iteration only adds numbers.
+void SimpleSolver::build_pressure_pattern() {
+  const int nc = g_.cells();
+  std::vector<Eigen::Triplet<double>> trip;
+  for (int c = 0; c < nc; ++c) trip.emplace_back(c, c, 1.0);
+  for (int a = 0; a < 3; ++a)
+    for (int f = 0; f < g_.faces(a); ++f)
+      if (solved_[a][f] && fc_[a][f].kind == FaceKind::interior) {
+        trip.emplace_back(fc_[a][f].lo, fc_[a][f].hi, 1.0);
+        trip.emplace_back(fc_[a][f].hi, fc_[a][f].lo, 1.0);
+      }
+  m_.resize(nc, nc);
+  m_.setFromTriplets(trip.begin(), trip.end());
+  m_.makeCompressed();
+  auto pos = [&](int row, int col) {
+    for (int k = m_.outerIndexPtr()[col]; k < m_.outerIndexPtr()[col + 1]; ++k)
+      if (m_.innerIndexPtr()[k] == row) return k;
+    throw NumericalError("gas:cfd: pressure-correction pattern is missing an entry");
+  };
+  diag_pos_.resize(nc);
+  for (int c = 0; c < nc; ++c) diag_pos_[c] = pos(c, c);
+  for (int a = 0; a < 3; ++a) {
+    face_pos_[a].assign(g_.faces(a), {-1, -1, -1, -1});
+    for (int f = 0; f < g_.faces(a); ++f) {
+      if (!solved_[a][f]) continue;
+      const FaceCells& c = fc_[a][f];
+      if (c.kind == FaceKind::outlet) {
+        face_pos_[a][f] = {diag_pos_[c.lo], -1, -1, -1};
+        continue;
+      }
+      face_pos_[a][f] = {diag_pos_[c.lo], diag_pos_[c.hi], pos(c.lo, c.hi), pos(c.hi, c.lo)};
+    }
+  }
+  ldlt_.analyzePattern(m_);
+  rhs_.resize(nc);
+  pc_.resize(nc);
 }
 
 double SimpleSolver::face_flux(const GasState& s, int a, int f) { return superficial_face_velocity(s, a, f); }
@@ -36,64 +103,48 @@ void SimpleSolver::mass_imbalance(const GasState& s, double dt, std::vector<doub
   for (int a = 0; a < 3; ++a) {
     const double A = rho_ * g_.area(a);
     for (int f = 0; f < g_.faces(a); ++f) {
-      const double flow = A * face_flux(s, a, f);
+      const double flow = A * flux_of(s, a, f);
       if (flow == 0.0) continue;
-      auto q = g_.face_coords(a, f);
-      const int m = q[a];
-      if (m < g_.n[a]) r[g_.cell(q)] -= flow;  // inflow into the cell above
-      if (m > 0) {
-        q[a] = m - 1;
-        r[g_.cell(q)] += flow;  // outflow from the cell below
-      }
+      const FaceCells& c = fc_[a][f];
+      if (c.hi >= 0) r[c.hi] -= flow;  // inflow into the cell above
+      if (c.lo >= 0) r[c.lo] += flow;  // outflow from the cell below
     }
   }
 }
 
 void SimpleSolver::correct_pressure(GasState& s, const std::vector<double>& r) {
   const int nc = g_.cells();
-  trip_.clear();
-  for (int c = 0; c < nc; ++c) trip_.emplace_back(c, c, 0.0);  // keeps the pattern fixed
+  double* val = m_.valuePtr();
+  for (int k = 0; k < m_.nonZeros(); ++k) val[k] = 0.0;
   for (int a = 0; a < 3; ++a) {
     const double A = rho_ * g_.area(a);
     for (int f = 0; f < g_.faces(a); ++f) {
       if (!solved_[a][f]) continue;
-      auto q = g_.face_coords(a, f);
-      const int m = q[a];
-      const double c = A * s.face_eps(a, f) * d_[a][f];
-      auto ql = q;
-      ql[a] = m - 1;
-      const int L = g_.cell(ql);
-      if (m == g_.n[a]) {  // outlet: u' = 2 d p'_L (ghost p' = -p'_L puts p' = 0 on the face)
-        trip_.emplace_back(L, L, 2 * c);
+      const FaceCells& fc = fc_[a][f];
+      const double eps_f = fc.kind == FaceKind::outlet ? s.eps[fc.lo] : 0.5 * (s.eps[fc.lo] + s.eps[fc.hi]);
+      const double c = A * eps_f * d_[a][f];
+      const auto& at = face_pos_[a][f];
+      if (at[1] < 0) {  // outlet: u' = 2 d p'_L (ghost p' = -p'_L puts p' = 0 on the face)
+        val[at[0]] += 2 * c;
         continue;
       }
-      const int R = g_.cell(q);
-      trip_.emplace_back(L, L, c);
-      trip_.emplace_back(R, R, c);
-      trip_.emplace_back(L, R, -c);
-      trip_.emplace_back(R, L, -c);
+      val[at[0]] += c;
+      val[at[1]] += c;
+      val[at[2]] -= c;
+      val[at[3]] -= c;
     }
-  }
-  m_.resize(nc, nc);
-  m_.setFromTriplets(trip_.begin(), trip_.end());
-  if (!analysed_) {
-    ldlt_.analyzePattern(m_);
-    analysed_ = true;
   }
   ldlt_.factorize(m_);
   if (ldlt_.info() != Eigen::Success) throw NumericalError("gas:cfd: pressure-correction factorisation failed");
-  Eigen::VectorXd rhs(nc);
-  for (int c = 0; c < nc; ++c) rhs[c] = -r[c];
-  Eigen::VectorXd pc = ldlt_.solve(rhs);
+  for (int c = 0; c < nc; ++c) rhs_[c] = -r[c];
+  pc_ = ldlt_.solve(rhs_);
+  const Eigen::VectorXd& pc = pc_;
   for (int a = 0; a < 3; ++a)
     for (int f = 0; f < g_.faces(a); ++f) {
       if (!solved_[a][f]) continue;
-      auto q = g_.face_coords(a, f);
-      const int m = q[a];
-      auto ql = q;
-      ql[a] = m - 1;
-      const double pl = pc[g_.cell(ql)];
-      const double pr = (m == g_.n[a]) ? -pl : pc[g_.cell(q)];
+      const FaceCells& fc = fc_[a][f];
+      const double pl = pc[fc.lo];
+      const double pr = (fc.kind == FaceKind::outlet) ? -pl : pc[fc.hi];
       s.vel[a][f] += d_[a][f] * (pl - pr);  // Patankar eq. 6.24 (full correction)
     }
   for (int c = 0; c < nc; ++c) s.p[c] += set_.pressure_relaxation * pc[c];  // Patankar eq. 6.33
@@ -107,7 +158,7 @@ SimpleReport SimpleSolver::step(GasState& s, double dt) {
     auto q = g_.face_coords(1, f);
     if (q[1] == 0) s.vel[1][f] = s.inlet_superficial_m_per_s / s.eps[g_.cell(q)];
   }
-  std::vector<double> r;
+  std::vector<double>& r = r_;
   const double scale = flux_scale(s);
   for (int it = 1; it <= set_.max_iterations; ++it) {
     for (int a = 0; a < 3; ++a) {

@@ -65,9 +65,19 @@ class SimpleSolver {
     std::array<double, 6> a{};
     double ap = 1, b = 0;
   };
+  // Which cells a face lies between (-1: none) and what it is; built once per grid.
+  enum class FaceKind : char { interior, inlet, wall, outlet };
+  struct FaceCells {
+    int lo = -1, hi = -1;
+    FaceKind kind = FaceKind::interior;
+  };
+  // eps_f u_f of face f (the arithmetic of superficial_face_velocity, without the index maths).
+  double flux_of(const GasState& s, int a, int f) const;
+  void fill_flux(const GasState& s);  // flux_ for every face
   void assemble_momentum(int a, const GasState& s, double dt);
   void sweep_momentum(int a, GasState& s) const;
   void correct_pressure(GasState& s, const std::vector<double>& r);
+  void build_pressure_pattern();
 
   Grid g_;
   double rho_, mu_;
@@ -76,10 +86,15 @@ class SimpleSolver {
   std::array<std::vector<char>, 3> solved_;
   std::array<std::vector<double>, 3> d_;  // d = eps_f A / a_P (Patankar eq. 6.25)
   std::array<std::vector<double>, 3> flux_;  // superficial face velocity of the present iterate
-  std::vector<Eigen::Triplet<double>> trip_;
+  std::array<std::vector<FaceCells>, 3> fc_;
+  // The p' matrix: its fixed pattern, and for each solved face the positions in m_'s value
+  // array of its (L,L), (R,R), (L,R), (R,L) entries (outlet faces: (L,L) only).
   Eigen::SparseMatrix<double> m_;
+  std::vector<int> diag_pos_;
+  std::array<std::vector<std::array<int, 4>>, 3> face_pos_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
-  bool analysed_ = false;
+  Eigen::VectorXd rhs_, pc_;
+  std::vector<double> r_;  // continuity residual of the present iterate
 };
 
 }  // namespace bedlab::cfd

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <string>
 
 #include "engine/simulation.h"
 #include "scene/scene.h"
@@ -74,6 +75,35 @@ TEST(CfdResume, CheckpointOfAnotherGridIsRefused) {
   state["gas:cfd/pressure"].push_back(0.0);
   Simulation b(parse_scene(small_bed()));
   EXPECT_THROW(b.restore_checkpoint(a.particles(), a.time_s(), a.step_count(), state), InputError);
+}
+
+// Every saved quantity has its own key: a checkpoint missing one is refused with an error that
+// names it, and one saved with another coupling interval is refused by its dem_substeps key.
+TEST(CfdResume, MissingOrMismatchedKeyIsNamed) {
+  Simulation a(parse_scene(small_bed()));
+  a.step();
+  const EffectState full = a.save_state();
+  for (const char* key : {"gas:cfd/dem_steps_since_setup", "gas:cfd/inlet_superficial_m_per_s", "gas:cfd/drag_sum_N"}) {
+    ASSERT_TRUE(full.count(key)) << key;
+    EffectState state = full;
+    state.erase(key);
+    Simulation b(parse_scene(small_bed()));
+    try {
+      b.restore_checkpoint(a.particles(), a.time_s(), a.step_count(), state);
+      ADD_FAILURE() << "a checkpoint without " << key << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+  EffectState state = full;
+  state["gas:cfd/dem_substeps"] = {8.0};  // the scene gives 7
+  Simulation b(parse_scene(small_bed()));
+  try {
+    b.restore_checkpoint(a.particles(), a.time_s(), a.step_count(), state);
+    ADD_FAILURE() << "a checkpoint with 8 DEM sub-steps per fluid step was accepted for a scene with 7";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gas:cfd/dem_substeps"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,121 @@
+#include "cfd/particle_void_fraction.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cfd/void_fraction.h"
+#include "common/errors.h"
+
+namespace bedlab::cfd {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// Shares of a sphere (centre x, radius r) over the bins of edge h along one axis; volume beyond
+// the first and last bin stays in them (as in void_fraction.cpp).
+struct AxisBins {
+  int first = 0, n = 0;
+  std::array<double, 8> w{};
+};
+AxisBins axis_bins(double x, double r, double h, int nbin) {
+  AxisBins s;
+  const int lo = std::clamp(static_cast<int>(std::floor((x - r) / h)), 0, nbin - 1);
+  const int hi = std::clamp(static_cast<int>(std::floor((x + r) / h)), lo, std::min(nbin - 1, lo + 7));
+  s.first = lo;
+  s.n = hi - lo + 1;
+  double below = 0;  // share below the lower edge of the current bin
+  for (int b = lo; b <= hi; ++b) {
+    const double upper = (b == hi) ? 1.0 : sphere_fraction_below((b + 1) * h - x, r);
+    s.w[b - lo] = upper - below;
+    below = upper;
+  }
+  return s;
+}
+}  // namespace
+
+ParticleVoidFraction particle_void_fraction_from_name(const std::string& name) {
+  if (name == "centred_box") return ParticleVoidFraction::centred_box;
+  if (name == "cell_shares") return ParticleVoidFraction::cell_shares;
+  throw InputError("gas.cfd.particle_void_fraction", "= \"" + name + "\" is not allowed; use \"centred_box\" or \"cell_shares\"");
+}
+
+void BoxVoidFraction::setup(const Grid& g, double bin_m) {
+  g_ = g;
+  for (int a = 0; a < 3; ++a) {
+    nb_[a] = std::max(1, static_cast<int>(std::lround(g.length(a) / bin_m)));
+    hb_[a] = g.length(a) / nb_[a];
+  }
+  bins_.assign(static_cast<std::size_t>(nb_[0]) * nb_[1] * nb_[2], 0.0);
+  table_.assign(static_cast<std::size_t>(nb_[0] + 1) * (nb_[1] + 1) * (nb_[2] + 1), 0.0);
+}
+
+double BoxVoidFraction::prefix(double x, double y, double z) const {
+  const double c[3] = {x, y, z};
+  int i0[3];
+  double t[3];
+  for (int a = 0; a < 3; ++a) {
+    const double s = std::clamp(c[a] / hb_[a], 0.0, static_cast<double>(nb_[a]));
+    i0[a] = std::min(static_cast<int>(s), nb_[a] - 1);
+    t[a] = s - i0[a];
+  }
+  const int sx = 1, sy = nb_[0] + 1, sz = (nb_[0] + 1) * (nb_[1] + 1);
+  const double* T = table_.data() + i0[0] * sx + i0[1] * sy + i0[2] * sz;
+  // The prefix integral of a piecewise-constant density is trilinear inside each bin.
+  const double x00 = T[0] + t[0] * (T[sx] - T[0]), x10 = T[sy] + t[0] * (T[sy + sx] - T[sy]);
+  const double x01 = T[sz] + t[0] * (T[sz + sx] - T[sz]), x11 = T[sz + sy] + t[0] * (T[sz + sy + sx] - T[sz + sy]);
+  const double y0 = x00 + t[1] * (x10 - x00), y1 = x01 + t[1] * (x11 - x01);
+  return y0 + t[2] * (y1 - y0);
+}
+
+void BoxVoidFraction::compute(const Particles& p, double eps_min, std::vector<double>& eps) {
+  std::fill(bins_.begin(), bins_.end(), 0.0);
+  const std::size_t np = p.n_local;
+  const int nx = nb_[0], nxy = nb_[0] * nb_[1];
+  auto inside = [&](const Vec3& x) {
+    for (int a = 0; a < 3; ++a)
+      if (!(x[a] >= 0 && x[a] <= g_.length(a))) return false;
+    return true;
+  };
+  for (std::size_t i = 0; i < np; ++i) {
+    const Vec3& x = p.pos[i];
+    if (!inside(x)) continue;
+    const double r = p.radius[i];
+    const double vp = 4.0 / 3.0 * kPi * r * r * r;
+    const AxisBins bx = axis_bins(x.x, r, hb_[0], nb_[0]), by = axis_bins(x.y, r, hb_[1], nb_[1]),
+                   bz = axis_bins(x.z, r, hb_[2], nb_[2]);
+    for (int k = 0; k < bz.n; ++k)
+      for (int j = 0; j < by.n; ++j) {
+        const double wjk = vp * by.w[j] * bz.w[k];
+        double* row = bins_.data() + (bz.first + k) * nxy + (by.first + j) * nx + bx.first;
+        for (int ii = 0; ii < bx.n; ++ii) row[ii] += wjk * bx.w[ii];
+      }
+  }
+  // table(i, j, k) = solid volume of bins [0, i) x [0, j) x [0, k).
+  const int sy = nb_[0] + 1, sz = (nb_[0] + 1) * (nb_[1] + 1);
+  for (int k = 0; k < nb_[2]; ++k)
+    for (int j = 0; j < nb_[1]; ++j)
+      for (int i = 0; i < nb_[0]; ++i) {
+        double* T = table_.data() + (i + 1) + (j + 1) * sy + (k + 1) * sz;
+        *T = bins_[k * nxy + j * nx + i] + T[-1] + T[-sy] + T[-sz] - T[-1 - sy] - T[-1 - sz] - T[-sy - sz] + T[-1 - sy - sz];
+      }
+  eps.assign(np, 1.0);
+  double lo[3], hi[3];
+  for (std::size_t i = 0; i < np; ++i) {
+    const Vec3& x = p.pos[i];
+    if (!inside(x)) continue;
+    double vol = 1;
+    for (int a = 0; a < 3; ++a) {
+      const double L = g_.length(a), e = std::min(g_.h[a], L);
+      lo[a] = std::clamp(x[a] - 0.5 * e, 0.0, L - e);
+      hi[a] = lo[a] + e;
+      vol *= e;
+    }
+    const double vs = prefix(hi[0], hi[1], hi[2]) - prefix(lo[0], hi[1], hi[2]) - prefix(hi[0], lo[1], hi[2]) -
+                      prefix(hi[0], hi[1], lo[2]) + prefix(lo[0], lo[1], hi[2]) + prefix(lo[0], hi[1], lo[2]) +
+                      prefix(hi[0], lo[1], lo[2]) - prefix(lo[0], lo[1], lo[2]);
+    const double e = 1.0 - vs / vol;
+    eps[i] = (e >= eps_min) ? std::min(e, 1.0) : eps_min;
+  }
+}
+
+}  // namespace bedlab::cfd
