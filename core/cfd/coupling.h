@@ -19,7 +19,7 @@
 #include "cfd/particle_void_fraction.h"
 #include "cfd/void_fraction.h"
 #include "common/vec3.h"
-#include "dem/particles.h"
+#include "model/particles.h"
 
 namespace bedlab::cfd {
 
