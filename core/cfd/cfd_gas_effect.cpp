@@ -178,9 +178,11 @@ void CfdGasEffect::add_forces(World& w) {
     write_diagnostics(w);
     return;
   }
-  if (coupler_.due(calls_, p.n_local)) fluid_step(w);
+  if (coupler_.due(calls_, p.n_local)) {
+    fluid_step(w);
+    write_diagnostics(w);  // they change only when the gas advances; world.diagnostics keeps them
+  }
   coupler_.apply(p);
-  write_diagnostics(w);
   ++calls_;
 }
 

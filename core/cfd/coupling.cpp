@@ -26,13 +26,18 @@ double Coupling::particle_eps(std::size_t i, const GasState& s) const {
   const CellShare& sh = shares_[i];
   double e = 0;
   for (int k = 0; k < sh.n; ++k) e += sh.w[k] * s.eps[sh.cell[k]];
+  return e;
+}
+
+double Coupling::drag_eps(std::size_t i, const GasState& s) const {
+  const double e = particle_eps(i, s);
   // centred_box: the denser of the two averages that contain the particle (particle_void_fraction.h).
   return peps_mode_ == ParticleVoidFraction::centred_box ? std::min(e, peps_[i]) : e;
 }
 
 double Coupling::beta(const DragLaw& law, const Particles& p, std::size_t i, const GasState& s, const Vec3& u) const {
   DragInput in;
-  in.eps = particle_eps(i, s);
+  in.eps = drag_eps(i, s);
   in.d = 2 * p.radius[i];
   in.slip = norm(u - p.vel[i]);
   in.rho = rho_;

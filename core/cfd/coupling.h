@@ -3,8 +3,8 @@
 // Gas side: each particle's drag coefficient beta_p is spread over the cells with the same
 // shares as its volume (void_fraction.h), giving the implicit cell source -(B u - S),
 // B = sum w beta_p / V_cell, S = sum w beta_p v_p / V_cell (faces: momentum.cpp).
-// Particle side, with eps_p the void fraction of the particle (particle_void_fraction.h: the
-// box average centred on the particle, or sum w eps_cell over the particle's shares):
+// Particle side, with eps_p = sum w eps_cell over the particle's shares (the drag law's own eps
+// argument may be denser, particle_void_fraction.h; beta_p is the same on both sides):
 //   gas velocity  u = (eps u)_interp / eps_p, the superficial velocity interpolated trilinearly
 //                 from the staggered faces (face_interp.h) -- continuous across the bed surface;
 //   grad p        = sum w (grad p)_cell (face pressures split by drag resistance, face_interp.h);
@@ -49,7 +49,10 @@ class Coupling {
   CouplingSums particle_forces(const DragLaw& law, const Particles& p, const GasState& s, std::vector<Vec3>& force);
 
   const std::vector<CellShare>& shares() const { return shares_; }
+  // sum w eps_cell over the particle's shares: the eps of its interstitial gas velocity.
   double particle_eps(std::size_t i, const GasState& s) const;
+  // The eps of its drag law (particle_void_fraction.h).
+  double drag_eps(std::size_t i, const GasState& s) const;
 
  private:
   double beta(const DragLaw& law, const Particles& p, std::size_t i, const GasState& s, const Vec3& u) const;

@@ -1,18 +1,23 @@
-// The void fraction a particle's drag sees, averaged over a box centred on the particle.
+// The void fraction a particle's drag law sees.
 //
-// With "cell_shares" the drag law and the interstitial gas velocity of particle i use
-// eps_i = sum_k w_k eps_cell(k) over the particle's own cells: the average over fixed cells of
-// ~3 d. A packed slab of the bed with a gas gap thinner than a cell (a horizontal crack) then
-// sees the cell's mean of slab and gap, i.e. far less drag than a packed layer has, and that
-// drag depends on where the slab sits relative to the cell faces. This pins the slabs: above
-// U_mf a narrow bed splits into motionless slabs with gaps pinned to the grid (docs/cfd-dem.md).
+// "cell_shares": eps_i = sum_k w_k eps_cell(k) over the particle's own cells, an average over
+// fixed cells of ~3 d. A packed slab of the bed with a gas gap thinner than a cell (a horizontal
+// crack) then sees the cell's mean of slab and gap, far less drag than a packed layer has, and
+// all particles of the cell see the same value whether they sit at the gap or inside the slab.
+// Above U_mf a narrow bed (16 d x 6 d, 5 x 2 cells) then splits into motionless slabs whose
+// gaps are pinned to the cell faces (kinetic energy ~1e-22 J; docs/cfd-dem.md).
 //
-// "centred_box" (default) averages the solid volume over a box of one cell's edges centred on
-// the particle (shifted inward at a wall, so it always holds a full cell volume): the same
-// averaging volume as the cell, but moving with the particle, so the drag no longer depends on
-// the particle's position relative to the grid. The gas equations still use the cell void
-// fraction (mass conservation), and the gas-side drag B, S is summed from the same beta_p, so
-// the momentum exchange stays exact.
+// "centred_box" (default): the smaller of eps_i above and the void fraction of a box of one
+// cell's edges centred on the particle (shifted inward at a wall, so it always spans a full cell
+// volume). Both are averages over a cell-sized volume that contains the particle; empty space
+// (a gap, the freeboard) in the volume only dilutes them, so the denser one is the better
+// estimate of the packing the particle sits in. The box moves with the particle: particles at
+// a gap see less solid than those inside the slab, and a slab's drag no longer drops because a
+// cell face cuts it. Where the packing is uniform on the cell scale both agree (a bed whose
+// surface lies on a cell face keeps the cell value for its top layer). Only the drag law's eps
+// argument changes: the gas equations keep the cell void fraction (mass conservation), the
+// interstitial gas velocity at the particle keeps eps_i above, and the gas-side drag B, S is
+// summed from the same beta_p, so the momentum exchange is unchanged in form.
 //
 // Method: the solid volume is deposited on a fine grid of bins (about d/2) with the per-axis
 // spherical-segment shares (void_fraction.h), summed into a 3-D prefix table; the solid volume
