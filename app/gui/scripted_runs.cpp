@@ -29,12 +29,36 @@ double percentile(std::vector<double> v, double q) {
 }
 }  // namespace
 
+void schedule_movie_export_and_quit(MainWindow& w, const QString& file) {
+  QTimer::singleShot(300, &w, [&w, file] {
+    int rc = 0;
+    try {
+      const std::size_t n = w.export_movie(file);
+      std::printf("movie: %zu frames -> %s\n", n, file.toUtf8().constData());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "movie: %s\n", e.what());
+      rc = 1;
+    }
+    std::fflush(stdout);
+    QApplication::exit(rc);
+  });
+}
+
 void schedule_screenshot_and_quit(MainWindow& w, const QString& file, double after_s) {
   QTimer::singleShot(int(after_s * 1000), &w, [&w, file] {
     int rc = 0;
     if (!file.isEmpty()) {
-      if (w.save_screenshot(file)) std::printf("screenshot: %s\n", file.toUtf8().constData());
-      else { std::fprintf(stderr, "screenshot: cannot write %s\n", file.toUtf8().constData()); rc = 1; }
+      if (w.save_screenshot(file)) {
+        std::printf("screenshot: %s", file.toUtf8().constData());
+        // What is on screen: simulated time and the bubble metric of the shown frame.
+        if (auto f = w.shown_frame()) {
+          std::printf(" (t = %.4f s", f->time_s);
+          for (const char* k : {"bubble_present", "bubble_area_fraction"})
+            if (auto it = f->diagnostics.find(k); it != f->diagnostics.end()) std::printf(", %s = %.3g", k, it->second);
+          std::printf(")");
+        }
+        std::printf("\n");
+      } else { std::fprintf(stderr, "screenshot: cannot write %s\n", file.toUtf8().constData()); rc = 1; }
     }
     std::fflush(stdout);
     QApplication::exit(rc);
