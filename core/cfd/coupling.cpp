@@ -1,13 +1,21 @@
 #include "cfd/coupling.h"
 #include <numbers>
 
+#include <algorithm>
+
 #include "cfd/face_interp.h"
 
 namespace bedlab::cfd {
 
+void Coupling::set_particle_void_fraction(ParticleVoidFraction mode, const Grid& g, double bin_m) {
+  peps_mode_ = mode;
+  if (mode == ParticleVoidFraction::centred_box) box_.setup(g, bin_m);
+}
+
 int Coupling::map(Mapping mapping, double eps_min, const Particles& p, GasState& s) {
   map_particles(s.grid, mapping, p, shares_);
   solid_volume(s.grid, p, shares_, vs_);
+  if (peps_mode_ == ParticleVoidFraction::centred_box) box_.compute(p, eps_min, peps_);
   return void_fraction(s.grid, vs_, eps_min, s.eps);
 }
 
@@ -18,9 +26,15 @@ double Coupling::particle_eps(std::size_t i, const GasState& s) const {
   return e;
 }
 
+double Coupling::drag_eps(std::size_t i, const GasState& s) const {
+  const double e = particle_eps(i, s);
+  // centred_box: the denser of the two averages that contain the particle (particle_void_fraction.h).
+  return peps_mode_ == ParticleVoidFraction::centred_box ? std::min(e, peps_[i]) : e;
+}
+
 double Coupling::beta(const DragLaw& law, const Particles& p, std::size_t i, const GasState& s, const Vec3& u) const {
   DragInput in;
-  in.eps = particle_eps(i, s);
+  in.eps = drag_eps(i, s);
   in.d = 2 * p.radius[i];
   in.slip = norm(u - p.vel[i]);
   in.rho = rho_;
