@@ -8,7 +8,7 @@
 #include <set>
 
 #include "study_chart.h"
-#include "study_presets.h"
+#include "scene/quality_presets.h"
 #include "study_report.h"
 
 namespace bedlab::cli::study {
