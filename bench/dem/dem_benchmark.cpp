@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cfd/drag_law.h"
-#include "dem/bed_metrics.h"
+#include "metrics/bed_metrics.h"
 #include "dem/contact_effect.h"
 #include "dem/wall_effect.h"
 #include "engine/simulation.h"
@@ -31,7 +31,7 @@ Scene dem_peers_scene() {
   s.packing.seed = 20240607;                      // = gen_data.py, bit for bit
   s.packing.lattice_spacing_m = {0.96e-3, 0.96e-3, 1.08e-3};
   s.packing.initial_speed_m_per_s = 0.05;
-  s.gas.model = "none";
+  s.gas.model = GasModel::None;
   s.run.dt_s = 2e-6;
   s.run.neighbour_skin_m = 1.35e-4;
   return s;
@@ -121,7 +121,7 @@ nlohmann::ordered_json timed(Simulation& sim, long steps, PrescribedGasDrag* dra
   }
   wall += std::chrono::duration<double>(clock::now() - t0).count();
   const double n = static_cast<double>(sim.particles().size());
-  const dem::BedMetrics m = dem::bed_metrics(sim.particles(), sim.scene().box_m);
+  const BedMetrics m = bed_metrics(sim.particles(), sim.scene().box_m);
   return {{"particle_steps_per_s", n * steps / wall},
           {"wall_s", wall},
           {"neighbour_builds", builds(sim) - b0},
@@ -142,7 +142,7 @@ std::string run_dem_benchmark(int threads, long steps, const std::string& lammps
   out["settling"] = timed(sim, steps);
   sim.advance_to(0.2);
   out["settled"] = timed(sim, steps);
-  const dem::BedMetrics m = dem::bed_metrics(sim.particles(), sim.scene().box_m);
+  const BedMetrics m = bed_metrics(sim.particles(), sim.scene().box_m);
   out["top_centre_m"] = m.top_centre_m;
   out["bed_height_m"] = m.bed_height_m;
   out["bed_void_fraction"] = m.bed_void_fraction;

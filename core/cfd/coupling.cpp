@@ -1,14 +1,11 @@
 #include "cfd/coupling.h"
+#include <numbers>
 
 #include <algorithm>
 
 #include "cfd/face_interp.h"
 
 namespace bedlab::cfd {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 void Coupling::set_particle_void_fraction(ParticleVoidFraction mode, const Grid& g, double bin_m) {
   peps_mode_ = mode;
@@ -78,7 +75,7 @@ CouplingSums Coupling::particle_forces(const DragLaw& law, const Particles& p, c
     const CellShare& sh = shares_[i];
     if (sh.n == 0) continue;
     const double r = p.radius[i];
-    const double vp = 4.0 / 3.0 * kPi * r * r * r;
+    const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
     const Vec3 u = gas_velocity(i, p, s);
     const Vec3 fd = beta(law, p, i, s, u) * (u - p.vel[i]);
     Vec3 gp;

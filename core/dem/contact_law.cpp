@@ -1,6 +1,7 @@
 #include "dem/contact_law.h"
 
 #include <algorithm>
+#include <numbers>
 
 #include "common/errors.h"
 #include "scene/scene.h"

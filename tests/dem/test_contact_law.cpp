@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "dem/contact_law.h"
 #include "scene/scene.h"
@@ -15,7 +16,7 @@ using namespace bedlab::dem;
 namespace {
 double closed_form_e(double eta) {
   const double w = std::sqrt(1 - eta * eta);
-  const double th = M_PI - std::atan2(2 * eta * w, 1 - 2 * eta * eta);
+  const double th = std::numbers::pi - std::atan2(2 * eta * w, 1 - 2 * eta * eta);
   const double t = th / w;
   return -std::exp(-eta * t) * (std::cos(th) - eta / w * std::sin(th));
 }
@@ -61,13 +62,13 @@ TEST(ContactLaw, ParamsFromScene) {
   EXPECT_EQ(c.eta_t, 0.0);
   // Stable dt: pi sqrt(m_min/2 / kn) / 5 with d_min = 0.95 d (paper sizes by default).
   const double mmin = m * std::pow(0.95, 3);
-  EXPECT_NEAR(pair_stable_dt_limit_s(s), M_PI * std::sqrt(0.5 * mmin / 1000.0) / 5, 1e-12);
+  EXPECT_NEAR(pair_stable_dt_limit_s(s), std::numbers::pi * std::sqrt(0.5 * mmin / 1000.0) / 5, 1e-12);
   // Strong damping (e = 0.01): the dashpot bound m_ij / c_n of the lightest pair takes over,
   // c_n from the nominal pair (damping mass "nominal"), m_ij = m_min / 2.
   s.particles.material.restitution = 0.01;
   const ContactParams c2 = make_contact_params(s);
   const double bound = (0.5 * mmin) / (c2.damp_n_per_sqrt_kg * std::sqrt(0.5 * m));
-  ASSERT_LT(bound, M_PI * std::sqrt(0.5 * mmin / 1000.0) / 5);
+  ASSERT_LT(bound, std::numbers::pi * std::sqrt(0.5 * mmin / 1000.0) / 5);
   EXPECT_NEAR(pair_stable_dt_limit_s(s), bound, 1e-9 * bound);
   s.particles.material.damping_mass = "heavy";
   EXPECT_THROW(make_contact_params(s), InputError);
