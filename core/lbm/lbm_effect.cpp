@@ -46,7 +46,7 @@ class LbmEffect final : public Effect {
       throw InputError("gas.lbm.expected_max_velocity_m_per_s",
                        "= " + format_number(p.expected_max_velocity_m_per_s) +
                            " m/s is below the inlet velocity the schedule reaches (" + format_number(u) +
-                           " m/s); allowed [" + format_number(u) + ", 100] m/s");
+                           " m/s); allowed [" + format_number(u) + ", " + format_number(kMaxExpectedVelocity_m_per_s) + "] m/s");
   }
   std::string name() const override { return "gas:lbm"; }
   double max_stable_dt_s() const override { return mach_dt_; }

@@ -54,7 +54,7 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
   f.doc("largest gas velocity the lattice step is set for, m/s; also the cap of a live inlet velocity",
         "3 x the largest inlet velocity of the schedule, at least 0.05");
   p.expected_max_velocity_m_per_s =
-      f.number("expected_max_velocity_m_per_s", 0, 100, std::max(0.05, 3 * inlet_max_m_per_s), true, false);
+      f.number("expected_max_velocity_m_per_s", 0, kMaxExpectedVelocity_m_per_s, std::max(0.05, 3 * inlet_max_m_per_s), true, false);
   f.doc("the 3-D gas field in snapshots is downsampled to at most this many cells");
   p.field_max_cells = f.integer("field_max_cells", 1000, 100000000, 2000000);
   f.doc("uniform driving pressure gradient (force per gas volume), Pa/m, e.g. for a periodic array");

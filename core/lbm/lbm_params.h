@@ -34,6 +34,9 @@
 
 namespace bedlab::lbm {
 
+// Upper bound of gas.lbm.expected_max_velocity_m_per_s (m/s).
+constexpr double kMaxExpectedVelocity_m_per_s = 100;
+
 struct LbmParams {
   double cells_per_diameter = 6;
   Collision collision = Collision::BGK;
