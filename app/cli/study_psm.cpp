@@ -1,6 +1,7 @@
 // Simple-cubic array runs of the PSM convergence study (study_psm.h).
 #include "study_psm.h"
 
+#include <numbers>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,7 +13,7 @@
 
 namespace bedlab::cli::study {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 }
 
 std::string PsmSet::label() const {

@@ -7,6 +7,7 @@
 // mean bed height; with --profile also the final solid-fraction profile over height (slices of
 // d/2 through the whole cross-section: gas gaps between slabs show as solid fraction ~0).
 // One JSON line at the end; progress rows (t, KE, dP, F/A, bed height) every --print-s.
+#include <numbers>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -50,7 +51,7 @@ std::vector<double> solid_profile(const bedlab::Simulation& sim, double dy) {
   const int n = static_cast<int>(std::ceil(box.y / dy));
   std::vector<double> v(n, 0.0);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double r = p.radius[i], y = p.pos[i].y, vp = 4.0 / 3.0 * 3.14159265358979323846 * r * r * r;
+    const double r = p.radius[i], y = p.pos[i].y, vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
     const int lo = std::max(0, static_cast<int>(std::floor((y - r) / dy))),
               hi = std::min(n - 1, static_cast<int>(std::floor((y + r) / dy)));
     for (int j = lo; j <= hi; ++j)

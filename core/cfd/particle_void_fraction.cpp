@@ -1,5 +1,6 @@
 #include "cfd/particle_void_fraction.h"
 
+#include <numbers>
 #include <algorithm>
 #include <cmath>
 
@@ -9,7 +10,7 @@
 namespace bedlab::cfd {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 // Shares of a sphere (centre x, radius r) over the bins of edge h along one axis; volume beyond
 // the first and last bin stays in them (as in void_fraction.cpp).
