@@ -36,6 +36,7 @@
 
 namespace psm_wall {
 using namespace bedlab::lbm;
+using bedlab::sangani_acrivos_K;
 using bedlab::Vec3;
 
 struct WallCase {
