@@ -8,7 +8,7 @@
 //       f_-i - f_i + f_i^eq(rho, U_s) - f_-i^eq(rho, u)
 //   (The seed paper's printed text has f_i^eq(rho, u) in place of f_-i^eq(rho, u): not zero when the
 //   fluid moves with the solid, and it maps the momentum j of a fully covered node to -2 j every
-//   step, so it diverges; the scene parser refuses it and it is not implemented here.)
+//   step, so it diverges; the scene parser refuses it and the kernel has no case for it.)
 //   owen_sc2 (Owen et al. 2011 eq. 29, superposition):
 //       f_i^eq(rho, U_s) - f_i + (1 - 1/tau) (f_i - f_i^eq(rho, u))
 //   owen_sc3 (Owen et al. 2011 eq. 33): f_-i - f_-i^eq(rho, U_s) + f_i^eq(rho, U_s) - f_i
