@@ -11,6 +11,7 @@
 
 #include "common/errors.h"
 #include "study_chart.h"
+#include "study_report.h"
 
 namespace bedlab::cli::study {
 namespace {
@@ -21,23 +22,6 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool q = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (q) {
-      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
-      else if (ch == '"') q = false;
-      else cur += ch;
-    } else if (ch == '"') q = true;
-    else if (ch == ',') out.push_back(cur), cur.clear();
-    else cur += ch;
-  }
-  out.push_back(cur);
-  return out;
-}
 
 double err(const ConvergenceRow& r) { return r.r.K / r.r.K_ref - 1; }
 
@@ -116,7 +100,7 @@ std::vector<ConvergenceRow> read_convergence_csv(const std::vector<std::string>&
     while (std::getline(in, line)) {
       ++n;
       if (line.empty() || line.rfind("set,", 0) == 0) continue;
-      auto c = split(line);
+      auto c = split_csv_line(line);
       if (c.size() < 20) throw InputError("--report", f + " line " + std::to_string(n) + ": expected 20 fields");
       ConvergenceRow r;
       try {

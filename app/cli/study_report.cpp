@@ -81,26 +81,27 @@ void write_csv(const std::vector<Point>& pts, const Machine& m, const std::files
   }
 }
 
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool q = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (q) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
+      else if (c == '"') q = false;
+      else cur += c;
+    } else if (c == '"') q = true;
+    else if (c == ',') out.push_back(cur), cur.clear();
+    else cur += c;
+  }
+  out.push_back(cur);
+  return out;
+}
+
 std::vector<Point> read_csv(const std::filesystem::path& file) {
   std::ifstream f(file);
   if (!f) throw InputError("--replot", "cannot read " + file.string());
-  auto split = [](const std::string& line) {
-    std::vector<std::string> out;
-    std::string cur;
-    bool q = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-      const char c = line[i];
-      if (q) {
-        if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
-        else if (c == '"') q = false;
-        else cur += c;
-      } else if (c == '"') q = true;
-      else if (c == ',') out.push_back(cur), cur.clear();
-      else cur += c;
-    }
-    out.push_back(cur);
-    return out;
-  };
   std::string line;
   auto next_line = [&] {
     if (!std::getline(f, line)) return false;
@@ -108,13 +109,13 @@ std::vector<Point> read_csv(const std::filesystem::path& file) {
     return true;
   };
   next_line();
-  const auto head = split(line);
+  const auto head = split_csv_line(line);
   std::vector<Point> pts;
   int n = 1;
   while (next_line()) {
     ++n;
     if (line.empty()) continue;
-    const auto c = split(line);
+    const auto c = split_csv_line(line);
     if (c.size() != head.size())
       throw InputError("--replot", file.string() + " line " + std::to_string(n) + ": " + std::to_string(c.size()) +
                                        " fields, the header has " + std::to_string(head.size()));

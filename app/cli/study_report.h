@@ -12,6 +12,8 @@ namespace bedlab::cli::study {
 void write_csv(const std::vector<Point>& pts, const Machine& m, const std::filesystem::path& file);
 // The rows of a write_csv file (InputError naming --replot for a malformed one).
 std::vector<Point> read_csv(const std::filesystem::path& file);
+// One CSV line split into fields (RFC 4180 quotes: "" inside a quoted field is one ").
+std::vector<std::string> split_csv_line(const std::string& line);
 // Markdown body: one table per model, rows sorted by knob; '*' marks points on the Pareto front
 // (no other point of the same model and error measure is both faster and more accurate).
 std::string markdown_tables(const std::vector<Point>& pts);
