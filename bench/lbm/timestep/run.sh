@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# LBM time-step convergence on a moving bed: the small bed of bed.json (settled by settle.json)
+# fluidised for 0.2 s at several max_lattice_velocity values, split and unsplit pressure, and a
+# lagged solid re-map; then stats.sh compares their statistics over 0.05-0.25 s.
+# usage: bench/lbm/timestep/run.sh OUT_DIR [CLI] [THREADS] [VARIANT...]
+#   VARIANT: name:pressure_split:max_lattice_velocity:remap_distance_cells
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+out=${1:?usage: run.sh OUT_DIR [CLI] [THREADS] [VARIANT...]}
+cli=${2:-build/app/cli/bedlab-cli}
+threads=${3:-1}
+shift $(( $# < 3 ? $# : 3 ))
+variants=("$@")
+[ ${#variants[@]} -gt 0 ] || variants=(split-0.05:feedback:0.05:0 split-0.1:feedback:0.1:0
+                                      split-0.2:feedback:0.2:0 split-0.1-lag:feedback:0.1:0.1)
+mkdir -p "$out"
+if [ ! -f "$out/settle/snapshots.h5" ]; then
+  "$cli" run "$here/settle.json" --out "$out/settle" --threads "$threads" > "$out/settle.log" 2>&1
+fi
+for v in "${variants[@]}"; do
+  IFS=: read -r name split ulat remap <<< "$v"
+  [ -f "$out/$name/summary.json" ] && continue
+  # Another instance runs it (its lock is held): leave it.
+  exec 9> "$out/$name.lock"
+  flock -n 9 || { echo "$name: run by another instance" >&2; exec 9>&-; continue; }
+  if [ -f "$out/$name/checkpoint.h5" ]; then
+    "$cli" resume "$out/$name" --threads "$threads" > "$out/$name.log" 2>&1
+  else
+    "$cli" run "$here/bed.json" --out "$out/$name" --threads "$threads" \
+      --set packing.file="$out/settle/snapshots.h5" --set gas.lbm.pressure_split="$split" \
+      --set gas.lbm.max_lattice_velocity="$ulat" --set gas.lbm.remap_distance_cells="$remap" \
+      --set output.checkpoint_every_s=0.05 > "$out/$name.log" 2>&1
+  fi
+  exec 9>&-
+done
+"$here/stats.sh" "$out" "${variants[@]}"
