@@ -303,33 +303,55 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
   const bool closed = opt.method == FractionMethod::ClosedForm;
   if (ncell > kMaxCells) throw InputError("gas.lbm", "solid map: at most 2^29 lattice cells");
   if (np > kMaxParticles) throw InputError("particles", "solid map: at most 2^24 particles");
-  // (1)
-  row_start_.assign(nrow + 1, 0);
+  // (1) Two stable counting sorts, by z slab and then by y row inside each slab (parallel over the
+  // slabs): the scattered writes of each stay within a few streams or one slab's entries in cache
+  // (particles come in any spatial order), and the rows come out in particle order as one sort by
+  // row would give.
+  const int nthreads = np >= 64 ? std::max(1, omp_get_max_threads()) : 1;
+  slab_start_.assign(std::size_t(n[2]) + 1, 0);
   for (int pass = 0; pass < 2; ++pass) {
     if (pass == 1) {
-      for (std::size_t r = 0; r < nrow; ++r) row_start_[r + 1] += row_start_[r];
-      row_entries_.resize(row_start_[nrow]);
+      for (int k = 0; k < n[2]; ++k) slab_start_[std::size_t(k) + 1] += slab_start_[std::size_t(k)];
+      slab_entries_.resize(slab_start_[std::size_t(n[2])]);
+      slab_cursor_.assign(slab_start_.begin(), slab_start_.end() - 1);
     }
     for (int p = 0; p < np; ++p) {
       int lo[3], hi[3];
       bbox(parts[p], lo, hi);
+      // The j of the bounding box on the lattice (all of them on a periodic axis).
+      const int j0 = periodic[1] ? lo[1] : std::max(lo[1], 0), j1 = periodic[1] ? hi[1] : std::min(hi[1], n[1] - 1);
+      if (j1 < j0) continue;
       for (int k = lo[2]; k <= hi[2]; ++k) {
         const int kz = wrap_index(k, n[2], periodic[2]);
         if (kz < 0) continue;
-        for (int j = lo[1]; j <= hi[1]; ++j) {
-          const int jy = wrap_index(j, n[1], periodic[1]);
-          if (jy < 0) continue;
-          const std::size_t r = std::size_t(kz) * n[1] + jy;
-          if (pass == 0) ++row_start_[r + 1];
-          else row_entries_[row_start_[r]++] = {p, j, k};
-        }
+        std::size_t& c = pass == 0 ? slab_start_[std::size_t(kz) + 1] : slab_cursor_[std::size_t(kz)];
+        if (pass == 1)
+          for (int j = j0; j <= j1; ++j) slab_entries_[c + std::size_t(j - j0)] = {p, j, k};
+        c += std::size_t(j1 - j0 + 1);
       }
     }
   }
-  for (std::size_t r = nrow; r > 0; --r) row_start_[r] = row_start_[r - 1];  // undo the fill shift
-  row_start_[0] = 0;
+  row_entries_.resize(slab_start_[std::size_t(n[2])]);
+  row_start_.resize(nrow + 1);
+  row_start_[nrow] = slab_start_[std::size_t(n[2])];
+#pragma omp parallel num_threads(nthreads) if (nthreads > 1)
+  {
+    std::vector<std::size_t> pos(std::size_t(n[1]) + 1);
+#pragma omp for schedule(static)
+    for (int kz = 0; kz < n[2]; ++kz) {
+      std::fill(pos.begin(), pos.end(), 0);
+      const std::size_t q0 = slab_start_[std::size_t(kz)], q1 = slab_start_[std::size_t(kz) + 1];
+      for (std::size_t q = q0; q < q1; ++q) ++pos[std::size_t(wrap_index(slab_entries_[q].j, n[1], periodic[1])) + 1];
+      pos[0] = q0;
+      for (int j = 0; j < n[1]; ++j) pos[std::size_t(j) + 1] += pos[std::size_t(j)];
+      std::copy(pos.begin(), pos.end() - 1, row_start_.begin() + std::ptrdiff_t(std::size_t(kz) * std::size_t(n[1])));
+      for (std::size_t q = q0; q < q1; ++q) {
+        const RowEntry& en = slab_entries_[q];
+        row_entries_[pos[std::size_t(wrap_index(en.j, n[1], periodic[1]))]++] = en;
+      }
+    }
+  }
   // (2)
-  const int nthreads = np >= 64 ? std::max(1, omp_get_max_threads()) : 1;
   if (int(thread_out_.size()) < nthreads) thread_out_.resize(nthreads);
   if (out.cell_node.size() != ncell) out.cell_node.assign(ncell, -1);
   std::int32_t* cn = out.cell_node.data();

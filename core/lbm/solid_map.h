@@ -127,6 +127,8 @@ class SolidMapper {
   };
   std::vector<std::size_t> row_start_;
   std::vector<RowEntry> row_entries_;
+  std::vector<std::size_t> slab_start_, slab_cursor_;  // the first sort, by z slab
+  std::vector<RowEntry> slab_entries_;
   struct ThreadOut {
     std::vector<SolidNode> nodes;
     std::vector<SolidChord> chords;
