@@ -9,6 +9,8 @@ set(BEDLAB_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=
     -fno-omit-frame-pointer -g -O1)
 file(GLOB scene_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/scene/*.cpp)
 add_executable(fuzz_scene fuzz_scene.cpp ${scene_srcs}
+               ${PROJECT_SOURCE_DIR}/core/dem/damping.cpp
+               ${PROJECT_SOURCE_DIR}/core/dem/time_step.cpp
                ${PROJECT_SOURCE_DIR}/core/cfd/cfd_params.cpp
                ${PROJECT_SOURCE_DIR}/core/lbm/lbm_params.cpp)
 target_include_directories(fuzz_scene PRIVATE ${PROJECT_SOURCE_DIR}/core)

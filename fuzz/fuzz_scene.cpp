@@ -13,6 +13,7 @@
 
 #include "cfd/cfd_params.h"
 #include "common/errors.h"
+#include "dem/time_step.h"
 #include "lbm/lbm_params.h"
 #include "scene/scene.h"
 
@@ -32,7 +33,7 @@ void exercise(const bedlab::Json& j) {
     return;
   }
   // What the engine derives from an accepted scene before it builds anything.
-  volatile double sink = bedlab::time_step_s(s) + s.gas.inlet.at(0) + s.gas.inlet.at(s.run.duration_s) +
+  volatile double sink = bedlab::dem::time_step_s(s) + s.gas.inlet.at(0) + s.gas.inlet.at(s.run.duration_s) +
                          s.gas.inlet.end_time_s() + double(s.gas.inlet.plateaus(s.run.duration_s).size());
   (void)sink;
   // The gas sections are parsed by their modules when the effects are built.

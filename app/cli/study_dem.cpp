@@ -11,6 +11,8 @@
 #include <numbers>
 
 #include "dem/contact_law.h"
+#include "dem/damping.h"
+#include "dem/time_step.h"
 #include "engine/simulation.h"
 #include "scene/scene.h"
 #include "study_types.h"
@@ -64,7 +66,7 @@ struct CollisionResult {
 CollisionResult collide(const Scene& sc, double phase) {
   Particles p;
   p.resize(2);
-  const double dt = time_step_s(sc), c = 5 * kD;
+  const double dt = dem::time_step_s(sc), c = 5 * kD;
   const double gap = 2 * kV0 * dt + phase * kV0 * dt;
   for (int i = 0; i < 2; ++i) {
     p.set_sphere(i, kD, kRho);

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Rebound ratio of the discrete contact map vs dt (docs/robustness.md, bug 2).
+"""Rebound ratio of the discrete contact map vs dt (docs/models/dem.md "Time step and stable range").
 
 One degree of freedom, overlap x (time in 1/omega_0): x'' = -max(0, x + 2 eta x'), eta from the
-restitution with the max(0, ...) cut-off (as core/scene/damping.cpp "exact"). Integrated as
+restitution with the max(0, ...) cut-off (as core/dem/damping.cpp "exact"). Integrated as
 bedlab's velocity Verlet does it (kick-drift-kick, the dashpot on the half-step velocity), the
 contact starting at phase phi in [0, 1) of a step. Prints min / max / mean of e_measured / e
 over 40 onset phases for several dt = t_c / N (t_c = pi / omega_0).

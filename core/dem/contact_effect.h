@@ -16,7 +16,7 @@ class ContactEffect : public Effect {
   std::string name() const override { return "contacts"; }
   void setup(World& w) override;
   void add_forces(World& w) override;
-  // pair_stable_dt_limit_s (contact_law.h).
+  // pair_stable_dt_limit_s (time_step.h).
   double max_stable_dt_s() const override { return dt_limit_s_; }
   // Checkpoint: "contacts/build_positions" (the positions the neighbour list was built at, n x 3)
   // and "contacts/history" (NeighborList::history_records()). A resumed run rebuilds the very

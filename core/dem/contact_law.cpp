@@ -1,19 +1,10 @@
 #include "dem/contact_law.h"
 
-#include <algorithm>
-#include <numbers>
-
 #include "common/errors.h"
+#include "dem/damping.h"
 #include "scene/scene.h"
 
 namespace bedlab::dem {
-
-double pair_stable_dt_limit_s(const Scene& s) {
-  // The explicit dashpot (half-step velocity) is stable for (c_n / m_ij) dt < 2; allow half of that.
-  const double rate = normal_damping_rate_per_s(s.particles);
-  const double t = stable_dt_limit_s(s.particles);
-  return rate > 0 ? std::min(t, 1.0 / rate) : t;
-}
 
 ContactParams make_contact_params(const Scene& s) {
   const ParticleSpec& ps = s.particles;

@@ -19,22 +19,15 @@
 #include <string>
 
 #include "common/vec3.h"
-#include "scene/damping.h"
 
 namespace bedlab {
 struct Scene;
-struct Material;
 }
 
 namespace bedlab::dem {
 
-// eta_n from e (core/scene/damping.h), also under the dem namespace.
-using bedlab::eta_exact;
-using bedlab::eta_normal;
-using bedlab::eta_textbook;
-using bedlab::restitution_with_cutoff;
-
-// Everything the kernels need, derived once from the scene.
+// Everything the kernels need, derived once from the scene (eta_n from the restitution:
+// damping.h; the dt limits of the contact effects: time_step.h).
 struct ContactParams {
   double kn = 0, kt = 0, mu = 0;
   double eta_n = 0, eta_t = 0;
@@ -46,11 +39,6 @@ struct ContactParams {
   double min_diameter_m = 0, max_diameter_m = 0;  // bounds the scene's size distribution allows
 };
 ContactParams make_contact_params(const Scene& s);
-
-// Largest stable particle-particle dt: the undamped collision time of the lightest pair / 5
-// (scene.h stable_dt_limit_s), and at most m_ij / c_n of that pair, half the explicit dashpot's
-// stability limit (scene.h normal_damping_rate_per_s). The dt a run takes is time_step_s.
-double pair_stable_dt_limit_s(const Scene& s);
 
 // Output of one contact: force on i (on j: minus that) and n x F_t (torque on i is
 // -r_i n x F_t, on j -r_j n x F_t).

@@ -9,6 +9,7 @@
 
 #include "dem/kernel_variant.h"
 #include "dem/parallel.h"
+#include "dem/time_step.h"
 #include "scene/scene.h"
 
 namespace bedlab::dem {

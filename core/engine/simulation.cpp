@@ -6,6 +6,7 @@
 
 #include "common/errors.h"
 #include "dem/integrator.h"
+#include "dem/time_step.h"
 #include "engine/effect_list.h"
 #include "engine/initial_state.h"
 #include "metrics/particle_diagnostics.h"
@@ -27,7 +28,7 @@ Simulation::Simulation(Scene scene, const Particles& initial) : scene_(std::move
 }
 
 void Simulation::init() {
-  dt_ = time_step_s(scene_);
+  dt_ = dem::time_step_s(scene_);
   if (!scene_.effects.dem)  // fixed bed: particles keep their place, forces are still computed
     for (std::size_t i = 0; i < particles_.size(); ++i) particles_.inv_mass[i] = particles_.inv_inertia[i] = 0;
   plan_ = plan_effects(scene_);

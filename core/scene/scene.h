@@ -129,14 +129,10 @@ Scene load_scene_file(const std::string& path, const std::vector<std::string>& o
 // Apply "a.b.c=value" (value parsed as JSON if it parses, else as a string). Throws InputError.
 void apply_override(Json& j, const std::string& assignment);
 
-// Derived physics used by validation and the DEM.
+// Derived physics used by validation and the DEM (the time step a run takes, with its damping
+// cap, is dem/time_step.h time_step_s).
 double nominal_mass_kg(const ParticleSpec& p);
 double collision_time_s(const ParticleSpec& p);  // pi / omega for the nominal pair, undamped
 double stable_dt_limit_s(const ParticleSpec& p); // above this dt is refused (collision time / 5)
-// The dt the run uses: run.dt_s if set, else run.dt_fraction_of_collision_time x t_c; when
-// that fraction is the default, also at most 0.04 / (2 eta_n omega_0) (resolves strong damping).
-double time_step_s(const Scene& s);
-// 2 eta_n omega_0 = c_n / m_ij of the fastest-damped pair (1/s); the dashpot's relaxation rate.
-double normal_damping_rate_per_s(const ParticleSpec& p);
 
 }  // namespace bedlab

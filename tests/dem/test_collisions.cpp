@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "dem/contact_law.h"
+#include "dem/damping.h"
 #include "engine/simulation.h"
 #include "dem_test_util.h"
 

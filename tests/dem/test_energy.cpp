@@ -6,7 +6,7 @@
 //  - bound: the worst relative deviation stays below (omega dt)^2 / 4 = (pi f)^2 / 4 (f = dt/t_c),
 //    the energy-fluctuation amplitude of velocity Verlet on one harmonic contact;
 //  - order: halving dt lowers the seeds' mean worst deviation at least 2.5x (second order: 4x).
-// Measured (dt = f x the collision time of the smallest pair, scene.h time_step_s): f = 0.05:
+// Measured (dt = f x the collision time of the smallest pair, dem/time_step.h time_step_s): f = 0.05:
 // 6.6e-4 / 3.5e-4 / 5.0e-4 (bound 6.2e-3); f = 0.025: 1.8e-4 / 1.6e-4 / 2.2e-4 (bound 1.5e-3);
 // mean ratio 2.7. The worst deviation is an extreme over a run, so single seeds scatter by 3x
 // (with dt from the nominal pair, 8 % longer, the same seeds gave a ratio of 7.8).

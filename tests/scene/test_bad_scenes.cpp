@@ -1,6 +1,5 @@
 // Bad scenes are refused with a message that names the field and the allowed range.
 #include <gtest/gtest.h>
-#include <numbers>
 
 #include "scene/scene.h"
 
@@ -123,10 +122,8 @@ TEST(Scene, ValidSceneParsesWithDefaults) {
   EXPECT_EQ(s.particles.count, 100);
   EXPECT_EQ(s.gas.model, bedlab::GasModel::None);
   EXPECT_EQ(s.particles.sizes.kind, "paper");
-  // Default dt = collision time / 20 (t_c = pi / sqrt(kn / m_ij) of the smallest pair).
-  double m = 1000 * std::numbers::pi * std::pow(0.9e-3 * 0.95, 3) / 6;
-  double tc = std::numbers::pi / std::sqrt(1000 / (m / 2));
-  EXPECT_NEAR(bedlab::time_step_s(s), tc / 20, 1e-12);
+  EXPECT_DOUBLE_EQ(s.run.dt_fraction_of_collision_time, 0.05);
+  EXPECT_FALSE(s.run.dt_fraction_given);
 }
 
 TEST(Scene, OverrideSetsNestedValueAndRejectsMalformed) {

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "dem/time_step.h"
 #include "stability_util.h"
 
 namespace bedlab::stability {
@@ -91,7 +92,7 @@ TEST(StabilityDem, Restitution1p0) { check_restitution(1.0, 0.05, 1e-3); }
 // Verlet evaluates it with the half-step velocity and from an onset inside a step: the restitution
 // error is up to ~0.9 x 2 eta_n omega_0 dt, depending on the onset phase (the old dt scale used
 // the textbook eta = 0.69 and so under-resolved it 2.8x). The default dt is now also capped at
-// 0.04 / (2 eta_n omega_0) (scene.cpp time_step_s): dt = t_c / 306 here, error <= ~4 %.
+// 0.04 / (2 eta_n omega_0) (dem/time_step.cpp time_step_s): dt = t_c / 306 here, error <= ~4 %.
 TEST(StabilityDem, Restitution0p05AtDefaultDt) { check_restitution(0.05, -1, 0.05); }
 
 // A dt set explicitly far above the dashpot's time: e = 0.05 (c_n / m_ij = 12.2 / t_c) at
@@ -103,7 +104,7 @@ TEST(StabilityDem, StrongDampingAtLargeExplicitDtIsRefused) {
   const Scene s = parse_scene(j);
   const InputError err = expect_input_error([&] { Simulation sim(s, place({{0.004, 0.005, 0.005}, {0.006, 0.005, 0.005}})); });
   EXPECT_EQ(err.field(), "run.dt_s");
-  const double t_c = collision_time_s(s.particles), limit = 1.0 / normal_damping_rate_per_s(s.particles);
+  const double t_c = collision_time_s(s.particles), limit = 1.0 / dem::normal_damping_rate_per_s(s.particles);
   EXPECT_NEAR(limit / t_c, 1.0 / (2 * 1.945 * std::numbers::pi), 0.01 / (2 * 1.945 * std::numbers::pi));
   EXPECT_NE(std::string(err.what()).find("stable limit"), std::string::npos) << err.what();
   // The default dt for the same material is accepted (t_c / 306).

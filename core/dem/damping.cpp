@@ -1,4 +1,4 @@
-#include "scene/damping.h"
+#include "dem/damping.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "common/errors.h"
 #include "scene/scene.h"
 
-namespace bedlab {
+namespace bedlab::dem {
 
 double eta_textbook(double e) {
   if (e >= 1) return 0;
@@ -71,4 +71,4 @@ double eta_normal(const Material& m) {
   throw InputError("particles.material.normal_damping", "must be \"exact\" or \"textbook\"");
 }
 
-}  // namespace bedlab
+}  // namespace bedlab::dem

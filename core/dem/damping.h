@@ -1,10 +1,12 @@
-// Normal damping ratio eta_n from the restitution coefficient (a material property derived from
-// the scene input; used by the contact law in core/dem and by the default time step here).
+// Normal damping ratio eta_n from the restitution coefficient of the scene's material: used by
+// the contact law (contact_law.h) and by the time-step rule (time_step.h).
 #pragma once
 
 namespace bedlab {
-
 struct Material;
+}
+
+namespace bedlab::dem {
 
 // eta = -ln e / sqrt(pi^2 + ln^2 e): exact for the linear dashpot WITHOUT the max(0, ...)
 // cut-off (force allowed to turn attractive). With the cut-off it yields a higher e.
@@ -19,4 +21,4 @@ double eta_exact(double restitution);
 // eta_n for a material: "exact" (default) or "textbook".
 double eta_normal(const Material& m);
 
-}  // namespace bedlab
+}  // namespace bedlab::dem
