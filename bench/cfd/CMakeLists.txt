@@ -8,7 +8,7 @@ if(TARGET bedlab_headless)
 endif()
 
 # Whether a CFD-DEM bed above U_mf keeps moving (kinetic energy, dP fluctuation, solid-fraction
-# profile): the narrow-bed freeze study of docs/cfd-dem.md.
+# profile): the narrow-bed freeze study (docs/models/cfd-dem.md, docs/validation.md "CFD-DEM").
 add_executable(bedlab-cfd-freeze freeze_study.cpp)
 target_link_libraries(bedlab-cfd-freeze PRIVATE bedlab_engine)
 target_compile_options(bedlab-cfd-freeze PRIVATE -Wall -Wextra)

@@ -1,6 +1,7 @@
 #!/bin/sh
-# Interleaved old-vs-new timing of `bedlab-cli bench lbm` fluid-only and --coupled (the sequence behind
-# docs/lbm-dem.md "Coupled step", session 4): for each N and precision, REPS rounds of
+# Interleaved old-vs-new timing of `bedlab-cli bench lbm` fluid-only and --coupled (two builds side by
+# side; the coupled step figures are in docs/performance.md "LBM kernel beside the memory bandwidth"):
+# for each N and precision, REPS rounds of
 # old fluid, old coupled, new fluid, new coupled; one JSON line per run (CPU s per step, map / PSM
 # parts, force_y_sum, force_torque_hash, load).
 # usage: bench/lbm/coupled_vs_fluid.sh OLD_CLI NEW_CLI OUT.jsonl   (NS="4 6 8" REPS=3 TH=1 by default)

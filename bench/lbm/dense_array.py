@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Drag on a dense simple-cubic periodic array (resources/scenes/periodic-array.json) against
 Zick & Homsy (1982, Table 2): a sub-second stand-in for the packed bed, where the PSM drag error of
-partly covered nodes and 1-2-cell throats decides the bed's pressure drop (docs/lbm-dem.md).
+partly covered nodes and 1-2-cell throats decides the bed's pressure drop (docs/validation.md
+"Dense arrays").
 
 The box is an integer number n of cells and the sphere diameter N = n / (L/d) cells, so the array's
 solid fraction is exactly phi: L/d = (pi / (6 phi))^(1/3). tau is set through the lattice velocity:

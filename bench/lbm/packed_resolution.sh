@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Resolution series of the frozen settled Table 1 bed (the seed's Figure 1 LBM-DEM points; issue 5's
-# "packed bed within 15 % of Ergun" item): runs paper-lbm-dem-packed.json at one N with the given
+# Resolution series of the frozen settled Table 1 bed (the seed's Figure 1 LBM-DEM points, the packed bed
+# against Ergun; docs/validation.md "LBM-DEM"): runs paper-lbm-dem-packed.json at one N with the given
 # solid term and solid-fraction method, two holds (U = 0.06 and 0.24 m/s, 0.04 s each), TRT, float,
 # and the box cut to 36 mm tall (bed top 25.9 mm; the frozen bed does not need the freeboard).
 # Needs out/table1/snapshots.h5 (bedlab-cli run resources/scenes/paper-table1-settle.json --out out/table1).

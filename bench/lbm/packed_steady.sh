@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# How long the frozen settled Table 1 bed takes to reach a steady force (issue 5 packed-bed item):
+# How long the frozen settled Table 1 bed takes to reach a steady force (docs/known-limits.md "A packed
+# bed takes time to reach its steady drag"):
 # paper-lbm-dem-packed.json at one N and one U held for 5 x HOLD s (five pressure_drop_table rows,
 # each averaged over the second half of its HOLD), TRT, float, the box cut to 36 mm tall.
 # The lattice gas is compressible (c_s = U_max / (u_lat sqrt 3) ~ 4 m/s), so the bed fills like a

@@ -1,5 +1,6 @@
 #!/bin/sh
-# One quiet-machine sequence (docs/lbm-dem.md "Quiet-machine check"): STREAM (shared/peers/lbm/stream.c),
+# One quiet-machine sequence (docs/performance.md "LBM kernel beside the memory bandwidth" and "What the
+# LBM options cost on a moving bed"): STREAM (shared/peers/lbm/stream.c),
 # fluid-only MLUPS (cube 256 and the Table 1 box at N = 6/4/8, double/float, 2 and 1 threads), the
 # coupled step beside each, and the moving Table 1 bed at N = 4 (TRT, float) for 0.01 s.
 # usage: bench/lbm/quiet_check.sh BUILD_DIR OUT_FILE   (run with nothing else on the machine)
@@ -22,7 +23,8 @@ for n in 6 4 8; do st=12; [ $n = 8 ] && st=6
 done
 for t in 2 1; do
   echo "# Table 1 bed, LBM N = 4 TRT float, $t threads, 0.01 s"
-  # pinned to the session-3/4 options (the scene switched to SC3 + sampling + Lambda 0.01 + u_lat 0.05 in session 5)
+  # the first row of docs/performance.md "What the LBM options cost on a moving bed" (NT, closed form,
+  # Lambda 3/16, u_lat 0.1), set here so that the figure does not follow the scene's own gas.lbm options
   OMP_NUM_THREADS=$t timeout 300 $CLI run resources/scenes/paper-lbm-dem-bubbling.json --set gas.lbm.cells_per_diameter=4 \
     --set gas.lbm.collision=trt --set gas.lbm.precision=float --set run.duration_s=0.01 --set output.average_from_s=0 \
     --set gas.lbm.trt_magic=0.1875 --set gas.lbm.solid_term=noble_torczynski --set gas.lbm.solid_fraction=closed_form \

@@ -253,7 +253,7 @@ class LbmEffect final : public Effect {
   // The lattice gas is compressible, p = rho c_s^2 (rho0 = 1): holding a bed up takes a pressure drop
   // of its buoyant weight per cross-section, i.e. a lattice density change of W / (A rho c_s^2). He &
   // Luo's model is incompressible only while that stays << 1; it also sets how slowly the bed's
-  // pressure field settles (porous diffusion, time ~ u_lat^2): docs/lbm-dem.md "Time to steady".
+  // pressure field settles (porous diffusion, time ~ u_lat^2): docs/known-limits.md (LBM-DEM).
   double bed_density_swing(const Scene& sc, const Particles& P) const {
     const double g = std::sqrt(sc.gravity_m_per_s2.x * sc.gravity_m_per_s2.x + sc.gravity_m_per_s2.y * sc.gravity_m_per_s2.y +
                                sc.gravity_m_per_s2.z * sc.gravity_m_per_s2.z);

@@ -12,10 +12,10 @@
 //    the bed weight (Beetstra lies 10-18 % above Ergun for these beds, test_packed_bed.cpp, so
 //    U_mf is expected somewhat below Ergun's) -- i.e. the hysteresis is the bed's re-packing;
 //  - the de-fluidised bed is lower than the poured one by more than 1 % (the seed: 6 %).
-// Measured (2026-12-12, bedlab-cli run of the same bed, 390 s wall at load 3): rising 0.260,
-// falling 0.232 m/s, bed 26.03 -> 25.35 mm (eps 0.4235 -> 0.408). With 0.05 s holds and a
-// shallow 1000-particle bed (the earlier version of this test) the bed re-packed by 1.5 % only
-// and showed no hysteresis (0.265 / 0.350): re-packing needs time in the fluidised state.
+// Measured (bedlab-cli run of the same bed, 390 s wall at load 3): rising 0.260, falling
+// 0.232 m/s, bed 26.03 -> 25.35 mm (eps 0.4235 -> 0.408). With 0.05 s holds and a shallow
+// 1000-particle bed the bed re-packs by 1.5 % only and shows no hysteresis (0.265 / 0.350):
+// re-packing needs time in the fluidised state.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -31,7 +31,7 @@ TEST(ContactLaw, TextbookEtaValues) {
 }
 
 TEST(ContactLaw, CutoffRaisesRestitutionAsDocumented) {
-  // Issue 2: textbook eta with the max(0, ...) cut-off gives about 0.55 for 0.5, 0.902 for 0.9.
+  // The textbook eta with the max(0, ...) cut-off rebounds with about 0.55 for e = 0.5, 0.902 for 0.9.
   EXPECT_NEAR(restitution_with_cutoff(eta_textbook(0.5)), closed_form_e(eta_textbook(0.5)), 1e-7);
   EXPECT_NEAR(restitution_with_cutoff(eta_textbook(0.9)), closed_form_e(eta_textbook(0.9)), 1e-7);
   EXPECT_NEAR(restitution_with_cutoff(eta_textbook(0.5)), 0.55, 0.005);

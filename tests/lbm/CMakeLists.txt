@@ -4,7 +4,7 @@ add_executable(test_lbm test_lattice.cpp test_psm.cpp test_effect.cpp test_coupl
                         test_outlet_height.cpp)
 target_link_libraries(test_lbm PRIVATE bedlab_lbm bedlab_core GTest::gtest_main)
 gtest_discover_tests(test_lbm PROPERTIES LABELS "lbm" DISCOVERY_TIMEOUT 60)
-# PSM effective wall position (plane Poiseuille between partially saturated slabs, docs/lbm-dem.md "PSM wall position").
+# PSM effective wall position (plane Poiseuille between partially saturated slabs, docs/models/psm-wall-position.md).
 add_executable(test_lbm_wall test_psm_wall_position.cpp test_psm_wall_scans.cpp test_psm_wall_bed.cpp)
 target_link_libraries(test_lbm_wall PRIVATE bedlab_lbm bedlab_core GTest::gtest_main)
 gtest_discover_tests(test_lbm_wall PROPERTIES LABELS "lbm" DISCOVERY_TIMEOUT 60)

@@ -20,7 +20,7 @@
 //
 // Also here: a 45-degree inclined channel, a sub-cell gap between two particles, and one sphere in a
 // simple-cubic array (hydrodynamic radius from the Sangani-Acrivos drag). The scans behind
-// docs/lbm-dem.md "PSM wall position" are the DISABLED_ tests of test_psm_wall_scans.cpp:
+// docs/models/psm-wall-position.md are the DISABLED_ tests of test_psm_wall_scans.cpp:
 //   test_lbm_wall --gtest_also_run_disabled_tests --gtest_filter='LbmPsmWall.DISABLED_ScanTable'
 #pragma once
 #include <algorithm>

@@ -4,8 +4,8 @@
 // Bed: the CFD test's frozen FCC packing at void fraction 0.427 (d = 0.9 mm, Table 1 particles),
 // reduced to a 2 x 6 x 2 stack of FCC unit cells (96 spheres) with x/z periodic (a bulk bed, no
 // side walls), Zou-He inlet below / outlet above, and the FCC cell a = 1.540 d spanning a whole
-// number of lattice nodes (N = 6.49 cells per diameter, a = 10 nodes). Measured results and the
-// failure of the 15 % criterion: docs/lbm-dem.md ("Packed bed").
+// number of lattice nodes (N = 6.49 cells per diameter, a = 10 nodes). Measured results:
+// docs/validation.md ("LBM-DEM"); the failure of the 15 % criterion: docs/known-limits.md.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -80,11 +80,11 @@ std::vector<BedPoint> fcc_bed_points(const std::vector<double>& velocities, cons
   return out;
 }
 
-// The options the dense-array benchmark picks (docs/lbm-dem.md "Dense periodic arrays"): Owen's SC3
+// The options the dense-array benchmark picks (docs/validation.md "Dense arrays"): Owen's SC3
 // solid term, sampled solid fractions and TRT with Lambda = 0.01 at u_lat 0.05 (tau 0.5285). On a
 // simple-cubic array at phi = 0.45 they give K within 0.2 % / 4.5 % of Zick & Homsy at 8.6 / 12.4
-// cells per diameter, where NT + closed form is 35 % / 19 % low with TRT Lambda = 3/16 (what the paper
-// scenes used until session 5) and 21 % / 9 % low with BGK (unstable on the settled bed).
+// cells per diameter, where NT + closed form is 35 % / 19 % low with TRT Lambda = 3/16 (the gas.lbm
+// defaults) and 21 % / 9 % low with BGK (unstable on the settled bed).
 const Json kBenchmarkPickedOptions{{"solid_term", "owen_sc3"}, {"solid_fraction", "sampling"}, {"collision", "trt"},
                                    {"trt_magic", 0.01}, {"max_lattice_velocity", 0.05}};
 

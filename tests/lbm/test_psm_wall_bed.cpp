@@ -1,7 +1,7 @@
 // The frozen FCC bed of test_packed_bed.cpp (eps = 0.427, N = 6.49 or as set, U = 0.05 m/s) with the solid term
 // and the solid-fraction method from the environment (PSM_BED_TERM = noble_torczynski | owen_sc2 |
 // owen_sc3, PSM_BED_FRACTION = closed_form | sampling), to compare F/A : Ergun across the existing
-// options (docs/lbm-dem.md "PSM wall position"). Disabled: minutes per run.
+// options (docs/models/psm-wall-position.md). Disabled: minutes per run.
 // PSM_BED_SHIFT = "sx,sy,sz" moves every sphere by that many lattice cells (the packing stays FCC, only
 // its alignment with the lattice changes); PSM_BED_JITTER = J moves each sphere by an independent
 // uniform offset in [-J, J] cells per axis (fixed seed): does a random sub-cell placement, as in a

@@ -1,5 +1,5 @@
 // PSM effective wall position: the asserting checks (rig, method and numbers: psm_wall_rig.h,
-// docs/lbm-dem.md "PSM wall position"). Each test < 20 s on one core.
+// docs/models/psm-wall-position.md). Each test < 20 s on one core.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// PSM effective wall position: the scans behind the tables of docs/lbm-dem.md "PSM wall position"
+// PSM effective wall position: the scans behind the tables of docs/models/psm-wall-position.md
 // (disabled; run e.g. test_lbm_wall --gtest_also_run_disabled_tests --gtest_filter='*DISABLED_ScanTable').
 #include <gtest/gtest.h>
 
@@ -112,7 +112,7 @@ TEST(LbmPsmWall, DISABLED_SphereScan) {
 }
 
 TEST(LbmPsmWall, DISABLED_SphereAtPackedBedPoints) {
-  // The resolutions and tau of the packed-bed runs (docs/lbm-dem.md "Packed bed" and Figure 1 points).
+  // The resolutions and tau of the packed-bed runs (docs/validation.md "LBM-DEM": packed bed and Figure 1 points).
   struct P {
     double N;
     int L;
