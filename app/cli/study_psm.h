@@ -53,12 +53,6 @@ struct ArrayResult {
 // per cost among the sets that converge: BGK, Noble-Torczynski, sampled fractions at depth 4.
 PsmSet study_pick();
 
-// Zick & Homsy (1982) Table 2 for the simple-cubic array at its entries; between them: below
-// phi = 0.125 the Sangani & Acrivos (1982) series (within 0.06 % of the table), from 0.125 to
-// 0.216 the series scaled linearly onto the table (the series is 0.8 % low at 0.216), above that
-// log K linear in phi between the entries. Throws std::invalid_argument outside [0.01, 0.5236].
-double zick_homsy_K(double phi);
-
 ArrayResult run_array(const ArrayCase& c);
 
 }  // namespace bedlab::cli::study

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/correlations.h"
 #include "common/errors.h"
 #include "study_chart.h"
 #include "study_report.h"
@@ -176,7 +177,7 @@ void write_convergence_report(const std::vector<ConvergenceRow>& rows, const std
         if (std::get<1>(k) == tau && std::get<2>(k) == phi)
           for (auto* r : v) Ls.insert(r->r.L), N_of_L[r->r.L] = r->r.N;
       if (Ls.empty()) continue;
-      md << "\n### phi = " << phi << ", tau = " << tau << " (K_ZH = " << fmt("%.4g", zick_homsy_K(phi)) << ")\n\n| set |";
+      md << "\n### phi = " << phi << ", tau = " << tau << " (K_ZH = " << fmt("%.4g", zick_homsy_simple_cubic_K(phi)) << ")\n\n| set |";
       for (int L : Ls) md << " N " << fmt("%.2f", N_of_L[L]) << " |";
       md << " order p | converges | CPU s (finest) |\n|---|";
       for (std::size_t i = 0; i < Ls.size(); ++i) md << "---|";

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "common/correlations.h"
 #include "lbm/lattice.h"
 #include "lbm/psm.h"
 #include "lbm/solid_map.h"
@@ -82,9 +83,8 @@ DragResult periodic_drag(double phi, double N, double us = 0, double tau = 0.8, 
   return {K, bal, d};
 }
 
-// Zick & Homsy (1982), simple cubic array, Table 2 (K = F / (6 pi mu a U)).
-struct ZH { double phi, K; };
-constexpr ZH kZickHomsy[] = {{0.064, 2.810}, {0.125, 4.292}, {0.216, 7.442}};
+// Solid fractions of the simple-cubic arrays checked against Zick & Homsy's Table 2 entries.
+constexpr double kZickHomsyPhi[] = {0.064, 0.125, 0.216};
 }  // namespace
 
 TEST(LbmPsm, SolidFractionVolumeMatchesSphere) {
@@ -152,18 +152,19 @@ TEST(LbmPsm, SolidTermsGiveNoForceInUniformStream) {
 TEST(LbmPsm, PeriodicArrayDragApproachesZickHomsy) {
   // Independent numbers: Zick & Homsy (1982) K for a simple-cubic array. Error must fall as the
   // resolution rises (4 -> 8 -> 16 cells per diameter) and be below 8 % at 16 (measured 2.2, 3.4, 6.0 %).
-  for (const ZH& zh : kZickHomsy) {
+  for (const double phi : kZickHomsyPhi) {
+    const double K_zh = bedlab::zick_homsy_simple_cubic_K(phi);
     double prev = 1e9;
     for (double N : {4.0, 8.0, 16.0}) {
-      DragResult r = periodic_drag(zh.phi, N);
-      double err = std::abs(r.K / zh.K - 1);
+      DragResult r = periodic_drag(phi, N);
+      double err = std::abs(r.K / K_zh - 1);
       std::printf("Zick-Homsy phi=%.3f N=%.0f (d=%.2f cells): K=%.4f ref %.3f error %.2f %% (momentum balance %.1e)\n",
-                  zh.phi, N, r.d_cells, r.K, zh.K, 100 * err, r.momentum_balance);
-      EXPECT_LT(err, prev) << "phi " << zh.phi << " N " << N;
+                  phi, N, r.d_cells, r.K, K_zh, 100 * err, r.momentum_balance);
+      EXPECT_LT(err, prev) << "phi " << phi << " N " << N;
       EXPECT_LT(r.momentum_balance, 1e-3);
       prev = err;
     }
-    EXPECT_LT(prev, 0.08) << "phi " << zh.phi;
+    EXPECT_LT(prev, 0.08) << "phi " << phi;
   }
 }
 
@@ -176,7 +177,7 @@ TEST(LbmPsm, DenseArrayDragAtBedTauApproachesZickHomsyAndTrtLambdaSetsTheError) 
   // cells. Measured (bench/lbm/dense_array.py, the same case through the CLI): K / K_ZH = 0.785 / 0.910
   // (BGK), 0.754 / 0.888 (TRT 0.01), 0.650 / 0.810 (TRT 3/16); at 18 and 27 cells TRT 3/16 reaches 0.895 /
   // 0.958, TRT 0.01 0.951 / 0.993: every variant converges to Zick & Homsy, Lambda = 3/16 slowest.
-  const double phi = 0.45, K_zh = 28.1, tau = 0.52;
+  const double phi = 0.45, K_zh = bedlab::zick_homsy_simple_cubic_K(phi), tau = 0.52;
   struct Variant { const char* name; Collision c; double magic; double err[2]; };
   Variant v[] = {{"BGK", Collision::BGK, 3.0 / 16, {}}, {"TRT 0.01", Collision::TRT, 0.01, {}},
                  {"TRT 3/16", Collision::TRT, 3.0 / 16, {}}};

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/correlations.h"
 #include "study_psm.h"
 
 using namespace bedlab;
@@ -32,10 +33,10 @@ ArrayResult run(double phi, double N, double tau = 0.52) {
 
 TEST(PsmConvergence, ZickHomsyTableAndSeriesAgree) {
   // The series (Sangani & Acrivos 1982) that fills the table below phi 0.216 matches it at 0.1 %.
-  EXPECT_NEAR(zick_homsy_K(0.125), 4.292, 1e-12);
-  EXPECT_NEAR(zick_homsy_K(0.124999), 4.292, 0.005);
-  EXPECT_NEAR(zick_homsy_K(0.0640001), 2.810, 0.004);
-  EXPECT_THROW(zick_homsy_K(0.6), std::invalid_argument);
+  EXPECT_NEAR(zick_homsy_simple_cubic_K(0.125), 4.292, 1e-12);
+  EXPECT_NEAR(zick_homsy_simple_cubic_K(0.124999), 4.292, 0.005);
+  EXPECT_NEAR(zick_homsy_simple_cubic_K(0.0640001), 2.810, 0.004);
+  EXPECT_THROW(zick_homsy_simple_cubic_K(0.6), std::invalid_argument);
 }
 
 // Dense (phi 0.45, the packed bed's regime) and moderate (0.216) arrays at tau 0.52: the error falls
