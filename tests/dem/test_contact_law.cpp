@@ -77,21 +77,18 @@ TEST(ContactLaw, ParamsFromScene) {
 }
 
 TEST(TimeStep, DefaultIsTheCollisionTimeOver20AndASetFractionIsKept) {
-  Json j = Json::parse(R"({
-    "version": 1, "name": "t",
-    "domain": {"size_m": [0.0144, 0.0288, 0.0054]},
-    "particles": {"count": 100, "diameter_m": 0.0009, "density_kg_per_m3": 1000,
-                  "material": {"kn_N_per_m": 1000, "kt_N_per_m": 500, "restitution": 0.9, "friction": 0.1}},
-    "run": {"duration_s": 0.01}
-  })");
+  Scene s;  // the parser's defaults: fraction 0.05 not given, paper sizes 0.95-1.05, kn 1000 N/m, e 0.9
+  s.particles.diameter_m = 0.9e-3;
+  s.particles.density_kg_per_m3 = 1000;
   // Default dt = collision time / 20 (t_c = pi / sqrt(kn / m_ij) of the smallest pair, d = 0.95 x 0.9 mm).
   const double m = 1000 * std::numbers::pi * std::pow(0.9e-3 * 0.95, 3) / 6;
   const double tc = std::numbers::pi / std::sqrt(1000 / (m / 2));
-  EXPECT_NEAR(time_step_s(parse_scene(j)), tc / 20, 1e-12);
-  // A fraction the scene sets is used as it is, even where the default's damping cap would
-  // shorten the step (e = 0.05: the default is t_c / 306, docs/models/dem.md).
-  j["particles"]["material"]["restitution"] = 0.05;
-  EXPECT_NEAR(tc / time_step_s(parse_scene(j)), 306, 1);
-  j["run"]["dt_fraction_of_collision_time"] = 0.1;
-  EXPECT_NEAR(time_step_s(parse_scene(j)), tc / 10, 1e-12);
+  EXPECT_NEAR(time_step_s(s), tc / 20, 1e-12);
+  // Strong damping (e = 0.05) shortens the default to t_c / 306 (docs/models/dem.md); a fraction
+  // the scene sets is used as it is.
+  s.particles.material.restitution = 0.05;
+  EXPECT_NEAR(tc / time_step_s(s), 306, 1);
+  s.run.dt_fraction_of_collision_time = 0.1;
+  s.run.dt_fraction_given = true;
+  EXPECT_NEAR(time_step_s(s), tc / 10, 1e-12);
 }
