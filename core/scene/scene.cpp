@@ -9,6 +9,21 @@
 namespace bedlab {
 
 namespace {
+// The one table of the gas models' spellings: scene file (gas.model) and Frame::method.
+struct GasModelNames {
+  GasModel model;
+  const char* name;
+  const char* method;
+};
+constexpr GasModelNames kGasModels[] = {
+    {GasModel::None, "none", "dem"}, {GasModel::Cfd, "cfd", "cfd-dem"}, {GasModel::Lbm, "lbm", "lbm-dem"}};
+
+const GasModelNames& names_of(GasModel m) {
+  for (const GasModelNames& g : kGasModels)
+    if (g.model == m) return g;
+  return kGasModels[0];
+}
+
 Material parse_material(Fields f) {
   Material m;
   f.doc("normal spring stiffness k_n, N/m");
@@ -120,23 +135,9 @@ double collision_time_s(const ParticleSpec& p) {
 
 double stable_dt_limit_s(const ParticleSpec& p) { return collision_time_s(p) / 5.0; }
 
-const char* gas_model_name(GasModel m) {
-  switch (m) {
-    case GasModel::Cfd: return "cfd";
-    case GasModel::Lbm: return "lbm";
-    case GasModel::None: break;
-  }
-  return "none";
-}
+const char* gas_model_name(GasModel m) { return names_of(m).name; }
 
-const char* gas_method_name(GasModel m) {
-  switch (m) {
-    case GasModel::Cfd: return "cfd-dem";
-    case GasModel::Lbm: return "lbm-dem";
-    case GasModel::None: break;
-  }
-  return "dem";
-}
+const char* gas_method_name(GasModel m) { return names_of(m).method; }
 
 Scene parse_scene(const Json& j) {
   Scene s;
@@ -206,8 +207,11 @@ Scene parse_scene(const Json& j) {
   Fields gas = root.object("gas");
   {
     gas.doc("none: DEM only; cfd: CFD-DEM (volume-averaged gas); lbm: LBM-DEM (lattice Boltzmann)");
-    const std::string m = gas.choice("model", {"none", "cfd", "lbm"}, std::string("none"));
-    s.gas.model = m == "cfd" ? GasModel::Cfd : m == "lbm" ? GasModel::Lbm : GasModel::None;
+    std::vector<std::string> allowed;
+    for (const GasModelNames& g : kGasModels) allowed.emplace_back(g.name);
+    const std::string m = gas.choice("model", allowed, std::string(gas_model_name(GasModel::None)));
+    for (const GasModelNames& g : kGasModels)
+      if (m == g.name) s.gas.model = g.model;
   }
   gas.doc("gas density, kg/m^3");
   s.gas.density_kg_per_m3 = gas.number("density_kg_per_m3", 0, 1e4, 1.14, true);
