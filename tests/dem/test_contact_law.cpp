@@ -8,6 +8,8 @@
 #include <numbers>
 
 #include "dem/contact_law.h"
+#include "dem/damping.h"
+#include "dem/time_step.h"
 #include "scene/scene.h"
 
 using namespace bedlab;
@@ -29,7 +31,7 @@ TEST(ContactLaw, TextbookEtaValues) {
 }
 
 TEST(ContactLaw, CutoffRaisesRestitutionAsDocumented) {
-  // Issue 2: textbook eta with the max(0, ...) cut-off gives about 0.55 for 0.5, 0.902 for 0.9.
+  // The textbook eta with the max(0, ...) cut-off rebounds with about 0.55 for e = 0.5, 0.902 for 0.9.
   EXPECT_NEAR(restitution_with_cutoff(eta_textbook(0.5)), closed_form_e(eta_textbook(0.5)), 1e-7);
   EXPECT_NEAR(restitution_with_cutoff(eta_textbook(0.9)), closed_form_e(eta_textbook(0.9)), 1e-7);
   EXPECT_NEAR(restitution_with_cutoff(eta_textbook(0.5)), 0.55, 0.005);
@@ -72,4 +74,21 @@ TEST(ContactLaw, ParamsFromScene) {
   EXPECT_NEAR(pair_stable_dt_limit_s(s), bound, 1e-9 * bound);
   s.particles.material.damping_mass = "heavy";
   EXPECT_THROW(make_contact_params(s), InputError);
+}
+
+TEST(TimeStep, DefaultIsTheCollisionTimeOver20AndASetFractionIsKept) {
+  Scene s;  // the parser's defaults: fraction 0.05 not given, paper sizes 0.95-1.05, kn 1000 N/m, e 0.9
+  s.particles.diameter_m = 0.9e-3;
+  s.particles.density_kg_per_m3 = 1000;
+  // Default dt = collision time / 20 (t_c = pi / sqrt(kn / m_ij) of the smallest pair, d = 0.95 x 0.9 mm).
+  const double m = 1000 * std::numbers::pi * std::pow(0.9e-3 * 0.95, 3) / 6;
+  const double tc = std::numbers::pi / std::sqrt(1000 / (m / 2));
+  EXPECT_NEAR(time_step_s(s), tc / 20, 1e-12);
+  // Strong damping (e = 0.05) shortens the default to t_c / 306 (docs/models/dem.md); a fraction
+  // the scene sets is used as it is.
+  s.particles.material.restitution = 0.05;
+  EXPECT_NEAR(tc / time_step_s(s), 306, 1);
+  s.run.dt_fraction_of_collision_time = 0.1;
+  s.run.dt_fraction_given = true;
+  EXPECT_NEAR(time_step_s(s), tc / 10, 1e-12);
 }
