@@ -70,9 +70,8 @@ class GasSolverT final : public GasSolver {
   }
 
  private:
-  // The solid fractions depend only on the centres and radii: a particle's fractions are rebuilt
-  // only when its centre moved (by more than gas.lbm.remap_distance_cells from where they were last
-  // mapped; default 0 = any change, exact) or its radius changed.
+  // The solid fractions depend only on the centres and radii: the map is rebuilt only when they
+  // changed (by more than gas.lbm.remap_distance_cells, default 0 = any change; identical result).
   void map(const std::vector<ParticleState>& parts) { mapper_.map_if_moved(lat_.spec(), parts, fraction_, nodes_); }
   Lattice<T> lat_;
   SolidMapOptions fraction_;

@@ -541,31 +541,16 @@ void SolidMapper::join_chords(int used, std::size_t nrow, SolidNodes& out) {
 
 bool SolidMapper::map_if_moved(const LatticeSpec& spec, const std::vector<ParticleState>& parts,
                                const SolidMapOptions& opt, SolidNodes& out) {
+  bool same = mapped_ && parts.size() == last_.size();
   const double lim2 = opt.remap_distance * opt.remap_distance;
-  if (!mapped_ || parts.size() != last_.size() || lim2 <= 0) {
-    bool same = mapped_ && parts.size() == last_.size();
-    for (std::size_t i = 0; same && i < parts.size(); ++i) {
-      const Vec3 d = parts[i].x - last_[i].x;
-      same = parts[i].r == last_[i].r && d.x == 0 && d.y == 0 && d.z == 0;
-    }
-    if (same) return false;
-    remap(spec, parts, opt, out);
-    last_ = parts;
-    mapped_ = true;
-    return true;
-  }
-  // Lagged: a particle keeps the centre it was last mapped at until it has moved more than
-  // remap_distance from it (or its radius changed); remap() then rebuilds the rows it covers.
-  bool any = false;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
+  for (std::size_t i = 0; same && i < parts.size(); ++i) {
     const Vec3 d = parts[i].x - last_[i].x;
-    if (parts[i].r != last_[i].r || dot(d, d) > lim2) {
-      last_[i] = parts[i];
-      any = true;
-    }
+    same = parts[i].r == last_[i].r && (lim2 > 0 ? dot(d, d) <= lim2 : (d.x == 0 && d.y == 0 && d.z == 0));
   }
-  if (!any) return false;
-  remap(spec, last_, opt, out);
+  if (same) return false;
+  remap(spec, parts, opt, out);
+  last_ = parts;
+  mapped_ = true;
   return true;
 }
 

@@ -37,9 +37,8 @@ enum class FractionMethod { ClosedForm, Sampling };
 struct SolidMapOptions {
   FractionMethod method = FractionMethod::ClosedForm;
   int samples_per_axis = 4;
-  // map_if_moved(): each particle's fractions are re-mapped once its centre has moved more than this
-  // (lattice units) from the centre they were last mapped at, or its radius changed; the others keep
-  // their last-mapped centre. 0 = every particle whenever anything moved (exact).
+  // map_if_moved(): remap only once some centre has moved more than this (lattice units) since the
+  // last map, or a radius / the particle count changed. 0 = whenever anything moved (exact).
   double remap_distance = 0;
 };
 
@@ -111,8 +110,7 @@ class SolidMapper {
   // particle count, lattice or options.
   void remap(const LatticeSpec& spec, const std::vector<ParticleState>& parts, const SolidMapOptions& opt,
              SolidNodes& out);
-  // remap() of the particles that moved (see SolidMapOptions::remap_distance); returns whether it did.
-  // last_mapped() holds, per particle, the state its fractions were built from.
+  // remap() only when the particles moved (see SolidMapOptions::remap_distance); returns whether it did.
   bool map_if_moved(const LatticeSpec& spec, const std::vector<ParticleState>& parts, const SolidMapOptions& opt,
                     SolidNodes& out);
   const std::vector<ParticleState>& last_mapped() const { return last_; }

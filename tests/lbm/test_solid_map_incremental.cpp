@@ -86,10 +86,10 @@ TEST(SolidMapIncremental, EqualsFullMapOnMovingBedClosedForm) { run_moving_bed(F
 
 TEST(SolidMapIncremental, EqualsFullMapOnMovingBedSampling) { run_moving_bed(FractionMethod::Sampling); }
 
-// Lagged re-map (remap_distance > 0): every particle keeps the centre it was last mapped at until it
-// has moved more than the distance from it. The node list must then be exactly the full map of those
-// last-mapped centres, no mapped centre may lag its particle by more than the distance, and a
-// particle that has not moved that far is not re-mapped.
+// Lagged re-map (remap_distance > 0): the map is rebuilt only once some centre has moved more than the
+// distance since the last map, and then from every particle's current centre. So no mapped centre
+// lags its particle by more than the distance, the node list is exactly the full map of the mapped
+// centres, and the number of maps follows from the fastest particle.
 TEST(SolidMapIncremental, LaggedRemapKeepsEveryParticleWithinItsDistance) {
   LatticeSpec s;
   s.nx = 40; s.ny = 36; s.nz = 24;
@@ -98,13 +98,14 @@ TEST(SolidMapIncremental, LaggedRemapKeepsEveryParticleWithinItsDistance) {
   std::uniform_real_distribution<double> ux(0, s.nx), uy(4, s.ny - 4), uz(0, s.nz), ur(2.0, 4.0), dir(-1, 1);
   std::vector<ParticleState> parts(150);
   std::vector<Vec3> vel(parts.size());
+  double vmax = 0;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     parts[i] = {{ux(rng), uy(rng), uz(rng)}, {}, {}, ur(rng)};
-    // Speeds from 0 to 0.06 cells per step: the slow ones must not be re-mapped every step.
-    const double speed = 0.06 * double(i) / double(parts.size());
     Vec3 u{dir(rng), dir(rng), dir(rng)};
     u = u * (1 / std::sqrt(dot(u, u)));
+    const double speed = 0.03 * double(i) / double(parts.size());  // cells per step, straight lines
     vel[i] = u * speed;
+    vmax = std::max(vmax, speed);
   }
   SolidMapOptions opt;
   opt.method = FractionMethod::Sampling;
@@ -112,41 +113,25 @@ TEST(SolidMapIncremental, LaggedRemapKeepsEveryParticleWithinItsDistance) {
   SolidMapper lag;
   SolidNodes nl;
   lag.map_if_moved(s, parts, opt, nl);
-  long long remapped = 0, particle_steps = 0;
-  for (int it = 0; it < 40; ++it) {
-    std::vector<ParticleState> before = lag.last_mapped();
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-      parts[i].x = parts[i].x + vel[i];
-      parts[i].x.y = std::clamp(parts[i].x.y, 3.0, s.ny - 3.0);
-    }
-    lag.map_if_moved(s, parts, opt, nl);
+  const int steps = 40;
+  int maps = 0;
+  for (int it = 0; it < steps; ++it) {
+    for (std::size_t i = 0; i < parts.size(); ++i) parts[i].x = parts[i].x + vel[i];
+    if (lag.map_if_moved(s, parts, opt, nl)) ++maps;
     const std::vector<ParticleState>& m = lag.last_mapped();
     ASSERT_EQ(m.size(), parts.size());
     for (std::size_t i = 0; i < parts.size(); ++i) {
       const Vec3 d = parts[i].x - m[i].x;
       ASSERT_LE(std::sqrt(dot(d, d)), opt.remap_distance * (1 + 1e-12)) << "particle " << i << " step " << it;
-      const bool moved = !(m[i].x.x == before[i].x.x && m[i].x.y == before[i].x.y && m[i].x.z == before[i].x.z);
-      if (moved) {
-        ++remapped;
-        ASSERT_EQ(m[i].x.x, parts[i].x.x) << "a re-mapped particle takes its current centre";
-      }
-      ++particle_steps;
     }
     SolidMapper full;
     SolidNodes nf;
     full.map(s, m, opt, nf);
     expect_same(nl, nf, it);
   }
-  // Particle i moves in a straight line at v = 0.06 i / 150 cells per step, so it is re-mapped every
-  // p = floor(0.1 / v) + 1 steps: floor(40 / p) times in the 40 steps (never when v = 0).
-  double expected = 0;
-  for (std::size_t i = 1; i < parts.size(); ++i) {
-    const double v = 0.06 * double(i) / double(parts.size());
-    expected += std::floor(40 / (std::floor(opt.remap_distance / v) + 1));
-  }
-  expected /= double(particle_steps);
-  const double share = double(remapped) / double(particle_steps);
-  EXPECT_NEAR(share, expected, 0.01) << "re-maps per particle-step against straight-line counting";
-  std::printf("lagged re-map (0.1 cell): %.4f of the particle-steps re-mapped (straight-line count %.4f), nodes "
-              "equal the full map of the mapped centres\n", share, expected);
+  // The fastest particle exceeds the distance every floor(0.1 / vmax) + 1 steps.
+  const int period = int(std::floor(opt.remap_distance / vmax)) + 1;
+  EXPECT_EQ(maps, steps / period);
+  std::printf("lagged re-map (0.1 cell, fastest particle %.4f cells per step): %d maps in %d steps, nodes equal the "
+              "full map of the mapped centres\n", vmax, maps, steps);
 }
