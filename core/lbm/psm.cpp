@@ -52,7 +52,13 @@ inline __attribute__((always_inline)) void node_update(T* __restrict g, T* __res
     const T eu = T(EX[i]) * m.ux + T(EY[i]) * m.uy + T(EZ[i]) * m.uz;
     // g^eq_i(u) and g^eq_-i(u) share the even part: w (drho + 9/2 (e.u)^2 - 3/2 u^2) +- 3 w e.u.
     const T even = T(W[i]) * (m.drho + T(4.5) * eu * eu - T(1.5) * usq), odd = T(W[i]) * T(3) * eu;
-    if constexpr (K == SolidTerm::NobleTorczynski) om[i] = B * (g[o] - g[i] - (even - odd)) + S;
+    if constexpr (K == SolidTerm::NobleTorczynski) {
+      // A fully covered node (B = 1) reflects about U_s (the SC3 form): with g^eq_-i(u) there the
+      // quadratic terms do not cancel over the links to the partial shell and gas is pumped into
+      // the particle (psm.h).
+      const T So = T(W[i]) * (B * m.drho - T(3) * eP + T(4.5) * eMe - T(1.5) * trM);
+      om[i] = B * (g[o] - g[i]) + S - (B >= T(1) ? So : B * (even - odd));
+    }
     else if constexpr (K == SolidTerm::OwenSC2) om[i] = S - B * g[i] + B * (T(1) - wp) * (g[i] - (even + odd));
     else {
       const T So = T(W[i]) * (B * m.drho - T(3) * eP + T(4.5) * eMe - T(1.5) * trM);

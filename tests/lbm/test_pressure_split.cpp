@@ -114,3 +114,12 @@ TEST(LbmPressureSplit, FrozenFccBedAtRestStaysAtRest) {
   EXPECT_LT(std::abs(rest.p_ref), 1e-9);
   EXPECT_LT(std::abs(rest.gas_dp), 1e-9);
 }
+
+// Mass through the particles: on the frozen FCC bed at U = 0.2 m/s with the Noble-Torczynski term
+// and sampled fractions, the outflow must equal the inflow within 0.5 % (with g^eq_-i(u) on fully
+// covered nodes the particle interiors kept 9 % of the gas), and the gas dP must equal F/A.
+TEST(LbmPressureSplit, FrozenFccBedNobleTorczynskiKeepsNoGasInsideParticles) {
+  const SplitPoint nt = fcc_point(0.2, Json{{"solid_term", "noble_torczynski"}, {"solid_fraction", "sampling"}});
+  EXPECT_NEAR(nt.outflow, 1, 0.005);
+  EXPECT_NEAR(nt.gas_dp / nt.force_per_area, 1, 0.01);
+}
