@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "lbm/lattice.h"
+#include "lbm/lbm_params.h"
 
 namespace bedlab::cli::study {
 namespace {
@@ -40,6 +41,17 @@ PsmSet study_pick() {
   s.term = lbm::SolidTerm::NobleTorczynski;
   s.fraction = lbm::FractionMethod::Sampling;
   s.sampling_depth = 4;
+  return s;
+}
+
+PsmSet default_psm_set() {
+  const lbm::LbmParams p = lbm::parse_lbm_params(Json::object(), 0);
+  PsmSet s;
+  s.collision = p.collision;
+  s.trt_magic = p.trt_magic;
+  s.term = p.psm.term;
+  s.fraction = p.fraction.method;
+  s.sampling_depth = p.fraction.samples_per_axis;
   return s;
 }
 

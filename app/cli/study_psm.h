@@ -53,6 +53,9 @@ struct ArrayResult {
 // per cost among the sets that converge: BGK, Noble-Torczynski, sampled fractions at depth 4.
 PsmSet study_pick();
 
+// The PSM options of an empty gas.lbm section (the shipped defaults, core/lbm/lbm_params.cpp).
+PsmSet default_psm_set();
+
 // Zick & Homsy (1982) Table 2 for the simple-cubic array at its entries; between them: below
 // phi = 0.125 the Sangani & Acrivos (1982) series (within 0.06 % of the table), from 0.125 to
 // 0.216 the series scaled linearly onto the table (the series is 0.8 % low at 0.216), above that

@@ -4,27 +4,21 @@
 // (docs/accuracy/psm-convergence.md has the whole study).
 #include <cstdio>
 
-#include "lbm/lbm_params.h"
 #include "study_psm.h"
 #include "study_types.h"
 
 namespace bedlab::cli::study {
 
-PsmSet default_psm_set() {
-  const lbm::LbmParams p = lbm::parse_lbm_params(Json::object(), 0);
-  PsmSet s;
-  s.collision = p.collision;
-  s.trt_magic = p.trt_magic;
-  s.term = p.psm.term;
-  s.fraction = p.fraction.method;
-  s.sampling_depth = p.fraction.samples_per_axis;
-  return s;
-}
-
 std::vector<Point> run_psm(const Options& o) {
   std::vector<Point> out;
-  std::vector<std::pair<std::string, PsmSet>> sets{{"defaults", default_psm_set()}};
-  if (study_pick().label() != sets[0].second.label()) sets.push_back({"study pick", study_pick()});
+  // Tags in parentheses after the set's label; "(study pick) (defaults)" when the defaults are the pick.
+  std::vector<std::pair<std::string, PsmSet>> sets;
+  if (study_pick().label() == default_psm_set().label()) {
+    sets.push_back({"(study pick) (defaults)", study_pick()});
+  } else {
+    sets.push_back({"(defaults)", default_psm_set()});
+    sets.push_back({"(study pick)", study_pick()});
+  }
   if (!o.quick) {
     PsmSet nt;  // Noble & Torczynski's original: BGK, NT, closed-form fractions
     PsmSet paper;
@@ -54,8 +48,8 @@ std::vector<Point> run_psm(const Options& o) {
         const ArrayResult r = run_array(c);
         char setting[16], knob[160], note[128], problem[64];
         std::snprintf(setting, sizeof setting, "%.3g", r.N);
-        std::snprintf(knob, sizeof knob, "phi %g: %s%s%s%s", phi, set.label().c_str(), tag.empty() ? "" : " (",
-                      tag.c_str(), tag.empty() ? "" : ")");
+        std::snprintf(knob, sizeof knob, "phi %g: %s%s%s", phi, set.label().c_str(), tag.empty() ? "" : " ",
+                      tag.c_str());
         std::snprintf(problem, sizeof problem, "periodic SC array, phi %g, tau %g", phi, tau);
         std::snprintf(note, sizeof note, "%d^3 nodes, %lld LBM steps, %s, CPU %.3g s", r.L, r.steps,
                       r.steady ? "steady" : "NOT steady", r.cpu_s);

@@ -16,15 +16,17 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
   p.trt_magic = f.number("trt_magic", 0.01, 1, 3.0 / 16);
   f.doc("floating-point type of the populations");
   p.single_precision = f.choice("precision", {"double", "float"}, "double") == "float";
-  f.doc("node solid fraction: closed_form (analytic sphere-cell overlap) or sampling (sub-samples)");
-  p.fraction.method = f.choice("solid_fraction", {"closed_form", "sampling"}, "closed_form") == "sampling"
+  f.doc("node solid fraction: sampling (sub-samples) or closed_form (analytic sphere-cell overlap)");
+  const bool sampled_by_default = p.fraction.method == FractionMethod::Sampling;
+  p.fraction.method = f.choice("solid_fraction", {"closed_form", "sampling"},
+                               sampled_by_default ? "sampling" : "closed_form") == "sampling"
                           ? FractionMethod::Sampling
                           : FractionMethod::ClosedForm;
   f.doc("sampling: sub-samples per axis and node");
-  p.fraction.samples_per_axis = int(f.integer("sampling_depth", 2, 16, 4));
-  f.doc("re-map solid fractions only after a particle moved this far since the last map, lattice cells (0: after any "
-        "move)");
-  p.fraction.remap_distance = f.number("remap_distance_cells", 0, 0.5, 0.0);
+  p.fraction.samples_per_axis = int(f.integer("sampling_depth", 2, 16, p.fraction.samples_per_axis));
+  f.doc("each particle's solid fractions are re-mapped once its centre has moved this far from where they were last "
+        "mapped, lattice cells (0: after any move, exact)");
+  p.fraction.remap_distance = f.number("remap_distance_cells", 0, 0.5, p.fraction.remap_distance);
   f.doc("solid collision term of the partially saturated method (seed_printed is refused: unstable)");
   const std::string term =
       f.choice("solid_term", {"noble_torczynski", "seed_printed", "owen_sc2", "owen_sc3"}, "noble_torczynski");

@@ -3,13 +3,15 @@
 //   collision              "bgk" (default) | "trt"
 //   trt_magic              [0.01, 1], default 3/16   TRT Lambda
 //   precision              "double" (default) | "float"
-//   solid_fraction         "closed_form" (default) | "sampling"
+//   solid_fraction         "sampling" (default) | "closed_form"
 //   sampling_depth         [2, 16], default 4        sub-samples per axis (sampling only)
-//                          The PSM convergence study on simple-cubic arrays (docs/accuracy/psm-convergence.md)
-//                          picks "sampling" at depth 4 with BGK + noble_torczynski: 3x smaller drag error than
-//                          the closed form at N ~ 6 (phi 0.45, tau 0.52: -14 % vs -43 %); owen_sc3 does not converge.
-//   remap_distance_cells   [0, 0.5], default 0       re-map solid fractions only after a particle moved
-//                          this far (lattice cells) since the last map; 0 = after any move (exact)
+//                          The defaults (BGK + noble_torczynski + sampling at depth 4) are the set the PSM
+//                          convergence study on simple-cubic arrays picks (docs/accuracy/psm-convergence.md): it
+//                          converges with the smallest error per cost (phi 0.45, tau 0.52: -14 % at N ~ 6 where
+//                          the closed form is -43 %); owen_sc3 does not converge.
+//   remap_distance_cells   [0, 0.5], default 0       each particle's solid fractions are re-mapped once its
+//                          centre has moved this far from where they were last mapped (lattice cells);
+//                          0 = after any move (exact)
 //   solid_term             "noble_torczynski" (default) | "owen_sc2" | "owen_sc3" ("seed_printed" is refused: unstable)
 //   weighting              "noble_torczynski" (default) | "solid_fraction"  (B = eps)
 //   wall                   "no_slip" (default) | "free_slip"  (gas condition on faces of kind "wall")
@@ -42,7 +44,8 @@ struct LbmParams {
   Collision collision = Collision::BGK;
   double trt_magic = 3.0 / 16;
   bool single_precision = false;
-  SolidMapOptions fraction;
+  // The parser's defaults for solid_fraction / sampling_depth / remap_distance_cells (one home).
+  SolidMapOptions fraction{FractionMethod::Sampling, 4, 0};
   PsmOptions psm;
   bool free_slip_walls = false;
   int coupling_interval = 0;
