@@ -53,6 +53,9 @@ struct ArrayResult {
 // per cost among the sets that converge: BGK, Noble-Torczynski, sampled fractions at depth 4.
 PsmSet study_pick();
 
+// The PSM options of an empty gas.lbm section (the shipped defaults, core/lbm/lbm_params.cpp).
+PsmSet default_psm_set();
+
 ArrayResult run_array(const ArrayCase& c);
 
 }  // namespace bedlab::cli::study
