@@ -24,8 +24,8 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
                           : FractionMethod::ClosedForm;
   f.doc("sampling: sub-samples per axis and node");
   p.fraction.samples_per_axis = int(f.integer("sampling_depth", 2, 16, p.fraction.samples_per_axis));
-  f.doc("each particle's solid fractions are re-mapped once its centre has moved this far from where they were last "
-        "mapped, lattice cells (0: after any move, exact)");
+  f.doc("the solid fractions are re-mapped once some particle centre has moved this far since the last map, lattice "
+        "cells (0: after any move, exact)");
   p.fraction.remap_distance = f.number("remap_distance_cells", 0, 0.5, p.fraction.remap_distance);
   f.doc("solid collision term of the partially saturated method (seed_printed is refused: unstable)");
   const std::string term =

@@ -9,9 +9,9 @@
 //                          convergence study on simple-cubic arrays picks (docs/accuracy/psm-convergence.md): it
 //                          converges with the smallest error per cost (phi 0.45, tau 0.52: -14 % at N ~ 6 where
 //                          the closed form is -43 %); owen_sc3 does not converge.
-//   remap_distance_cells   [0, 0.5], default 0       each particle's solid fractions are re-mapped once its
-//                          centre has moved this far from where they were last mapped (lattice cells);
-//                          0 = after any move (exact)
+//   remap_distance_cells   [0, 0.5], default 0       the solid fractions are re-mapped once some particle
+//                          centre has moved this far since the last map (lattice cells); 0 = after any
+//                          move (exact)
 //   solid_term             "noble_torczynski" (default) | "owen_sc2" | "owen_sc3" ("seed_printed" is refused: unstable)
 //   weighting              "noble_torczynski" (default) | "solid_fraction"  (B = eps)
 //   wall                   "no_slip" (default) | "free_slip"  (gas condition on faces of kind "wall")

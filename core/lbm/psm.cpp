@@ -53,11 +53,9 @@ inline __attribute__((always_inline)) void node_update(T* __restrict g, T* __res
     // g^eq_i(u) and g^eq_-i(u) share the even part: w (drho + 9/2 (e.u)^2 - 3/2 u^2) +- 3 w e.u.
     const T even = T(W[i]) * (m.drho + T(4.5) * eu * eu - T(1.5) * usq), odd = T(W[i]) * T(3) * eu;
     if constexpr (K == SolidTerm::NobleTorczynski) {
-      // A fully covered node (B = 1) reflects about U_s (the SC3 form): with g^eq_-i(u) there the
-      // quadratic terms do not cancel over the links to the partial shell and gas is pumped into
-      // the particle (psm.h).
-      const T So = T(W[i]) * (B * m.drho - T(3) * eP + T(4.5) * eMe - T(1.5) * trM);
-      om[i] = B * (g[o] - g[i]) + S - (B >= T(1) ? So : B * (even - odd));
+      // A fully covered node (B = 1) keeps only the linear part of NT's equilibria (psm.h): their
+      // quadratic terms pumped gas into the particle.
+      om[i] = B >= T(1) ? g[o] - g[i] + T(3) * T(W[i]) * (eu + eP) : B * (g[o] - g[i] - (even - odd)) + S;
     }
     else if constexpr (K == SolidTerm::OwenSC2) om[i] = S - B * g[i] + B * (T(1) - wp) * (g[i] - (even + odd));
     else {

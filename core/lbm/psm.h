@@ -6,11 +6,11 @@
 // Solid collision term Omega_i^s, U_s = V + w x (x - X) the particle velocity at the node:
 //   noble_torczynski (default; Owen et al. 2011 eq. 28 "SC1"):
 //       f_-i - f_i + f_i^eq(rho, U_s) - f_-i^eq(rho, u)
-//   on partially covered nodes; on a node one particle covers fully (B = 1) the SC3 form below,
-//   f_-i - f_i + f_i^eq(rho, U_s) - f_-i^eq(rho, U_s): the populations leave as they arrived plus
-//   6 w_i e_i.U_s. (With f_-i^eq(rho, u) there the quadratic terms w_i (1.5 u^2 - 4.5 (e_i.u)^2) do
-//   not cancel over the links to the partial shell, and the interiors of a frozen bed kept 9 % of the
-//   gas at 0.2 m/s: LbmPressureSplit.FrozenFccBedNobleTorczynskiKeepsNoGasInsideParticles.)
+//   on partially covered nodes. On a node one particle covers fully (B = 1) only the linear part of
+//   its equilibria, f_-i - f_i + 3 w_i e_i.(U_s + u): the same mass and momentum, but NT's quadratic
+//   terms w_i (4.5 (e_i.U_s)^2 - 1.5 U_s^2 - 4.5 (e_i.u)^2 + 1.5 u^2) do not cancel over the links to
+//   the partial shell and pump gas into the particle (a frozen FCC bed at 0.2 m/s kept 9 % of the
+//   gas: LbmPressureSplit.FrozenFccBedNobleTorczynskiKeepsNoGasInsideParticles).
 //   (The seed paper's printed text has f_i^eq(rho, u) in place of f_-i^eq(rho, u): not zero when the
 //   fluid moves with the solid, and it maps the momentum j of a fully covered node to -2 j every
 //   step, so it diverges; the scene parser refuses it and the kernel has no case for it.)

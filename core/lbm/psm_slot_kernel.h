@@ -60,10 +60,10 @@ struct SlotGeometry {
 };
 
 // One component of sum_i Omega_i^s e_i at a node (formulas above).
-// b: the slot's weight B_s; b = 1 only on a node the particle covers fully (NT reflects there).
+// (b: the slot's weight; the B = 1 form of psm.h carries the same momentum.)
 template <SolidTerm K>
 inline __attribute__((always_inline)) double slot_moment(double us, double u, double j, double wpd, double b) {
-  if constexpr (K == SolidTerm::NobleTorczynski) return b >= 1 ? 2 * us - 2 * j : us + u - 2 * j;
+  if constexpr (K == SolidTerm::NobleTorczynski) return us + u - 2 * j;
   else if constexpr (K == SolidTerm::OwenSC2) return us - j + (1 - wpd) * (j - u);
   else return 2 * us - 2 * j;
 }
