@@ -15,9 +15,13 @@ for v in "$@"; do
   IFS=: read -r name split ulat remap <<< "$v"
   ts="$out/$name/timeseries.csv"
   [ -f "$ts" ] || { echo "$name: no timeseries.csv" >&2; continue; }
-  wall=$(grep -o '"wall_s": *[0-9.e+-]*' "$out/$name/summary.json" | tail -1 | grep -o '[0-9.e+-]*$' || echo nan)
-  steps=$(grep -o '"lbm_steps": *[0-9]*' "$out/$name/summary.json" | grep -o '[0-9]*$' || echo nan)
-  awk -F, -v T0="$T0" -v T1="$T1" -v name="$name" -v ulat="$ulat" -v split="$split" -v remap="$remap" \
+  # Run wall time: the largest wall_s of summary.json (the others are per effect); LBM steps: DEM
+  # steps / DEM steps per LBM step.
+  wall=$(grep -o '"wall_s": *[0-9.e+-]*' "$out/$name/summary.json" | grep -o '[0-9.e+-]*$' | sort -g | tail -1)
+  dem=$(grep -o '"steps": *[0-9]*' "$out/$name/summary.json" | head -1 | grep -o '[0-9]*$')
+  k=$(grep -o '"lbm_dem_steps_per_lbm_step": *[0-9.]*' "$out/$name/summary.json" | head -1 | grep -o '[0-9.]*$')
+  steps=$(awk -v d="$dem" -v k="$k" 'BEGIN { printf "%d", d / k }')
+  awk -F, -v T0="$T0" -v T1="$T1" -v name="$name" -v ulat="$ulat" -v psplit="$split" -v remap="$remap" \
       -v wall="$wall" -v steps="$steps" -v ref="$ref" -v refcsv="$csv" '
     NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
     { t = $c["time_s"]; if (t < T0 || t > T1 || $c["pressure_drop_Pa"] == "nan") next
@@ -35,7 +39,7 @@ for v in "$@"; do
     function emit(q) {
       d = "nan"
       if (ref != "" && (q in rm)) d = sprintf("%.2f", (R_mean - rm[q]) / sqrt(R_se ^ 2 + rs[q] ^ 2 + 1e-300))
-      printf "%s,%s,%s,%s,%s,%s,%s,%.6g,%.3g,%s\n", name, ulat, split, remap, steps, wall, q, R_mean, R_se, d }
+      printf "%s,%s,%s,%s,%s,%s,%s,%.6g,%.3g,%s\n", name, ulat, psplit, remap, steps, wall, q, R_mean, R_se, d }
     END {
       if (ref != "") while ((getline line < refcsv) > 0) { split(line, f, ","); if (f[1] == ref) { rm[f[7]] = f[8]; rs[f[7]] = f[9] } }
       if (n < 8) { print name ": fewer than 8 samples in the window" > "/dev/stderr"; exit 1 }
