@@ -85,3 +85,53 @@ void run_moving_bed(FractionMethod method) {
 TEST(SolidMapIncremental, EqualsFullMapOnMovingBedClosedForm) { run_moving_bed(FractionMethod::ClosedForm); }
 
 TEST(SolidMapIncremental, EqualsFullMapOnMovingBedSampling) { run_moving_bed(FractionMethod::Sampling); }
+
+// Lagged re-map (remap_distance > 0): the map is rebuilt only once some centre has moved more than the
+// distance since the last map, and then from every particle's current centre. So no mapped centre
+// lags its particle by more than the distance, the node list is exactly the full map of the mapped
+// centres, and the number of maps follows from the fastest particle.
+TEST(SolidMapIncremental, LaggedRemapKeepsEveryParticleWithinItsDistance) {
+  LatticeSpec s;
+  s.nx = 40; s.ny = 36; s.nz = 24;
+  s.bc = {Bc::Periodic, Bc::Periodic, Bc::NoSlip, Bc::NoSlip, Bc::Periodic, Bc::Periodic};
+  std::mt19937 rng(777);
+  std::uniform_real_distribution<double> ux(0, s.nx), uy(4, s.ny - 4), uz(0, s.nz), ur(2.0, 4.0), dir(-1, 1);
+  std::vector<ParticleState> parts(150);
+  std::vector<Vec3> vel(parts.size());
+  double vmax = 0;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    parts[i] = {{ux(rng), uy(rng), uz(rng)}, {}, {}, ur(rng)};
+    Vec3 u{dir(rng), dir(rng), dir(rng)};
+    u = u * (1 / std::sqrt(dot(u, u)));
+    const double speed = 0.03 * double(i) / double(parts.size());  // cells per step, straight lines
+    vel[i] = u * speed;
+    vmax = std::max(vmax, speed);
+  }
+  SolidMapOptions opt;
+  opt.method = FractionMethod::Sampling;
+  opt.remap_distance = 0.1;
+  SolidMapper lag;
+  SolidNodes nl;
+  lag.map_if_moved(s, parts, opt, nl);
+  const int steps = 40;
+  int maps = 0;
+  for (int it = 0; it < steps; ++it) {
+    for (std::size_t i = 0; i < parts.size(); ++i) parts[i].x = parts[i].x + vel[i];
+    if (lag.map_if_moved(s, parts, opt, nl)) ++maps;
+    const std::vector<ParticleState>& m = lag.last_mapped();
+    ASSERT_EQ(m.size(), parts.size());
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const Vec3 d = parts[i].x - m[i].x;
+      ASSERT_LE(std::sqrt(dot(d, d)), opt.remap_distance * (1 + 1e-12)) << "particle " << i << " step " << it;
+    }
+    SolidMapper full;
+    SolidNodes nf;
+    full.map(s, m, opt, nf);
+    expect_same(nl, nf, it);
+  }
+  // The fastest particle exceeds the distance every floor(0.1 / vmax) + 1 steps.
+  const int period = int(std::floor(opt.remap_distance / vmax)) + 1;
+  EXPECT_EQ(maps, steps / period);
+  std::printf("lagged re-map (0.1 cell, fastest particle %.4f cells per step): %d maps in %d steps, nodes equal the "
+              "full map of the mapped centres\n", vmax, maps, steps);
+}
