@@ -5,7 +5,7 @@
 // crack) then sees the cell's mean of slab and gap, far less drag than a packed layer has, and
 // all particles of the cell see the same value whether they sit at the gap or inside the slab.
 // Above U_mf a narrow bed (16 d x 6 d, 5 x 2 cells) then splits into motionless slabs whose
-// gaps are pinned to the cell faces (kinetic energy ~1e-22 J; docs/cfd-dem.md).
+// gaps are pinned to the cell faces (kinetic energy ~1e-22 J; docs/models/cfd-dem.md).
 //
 // "centred_box" (default): the smaller of eps_i above and the void fraction of a box of one
 // cell's edges centred on the particle (shifted inward at a wall, so it always spans a full cell

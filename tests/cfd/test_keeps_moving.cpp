@@ -2,7 +2,7 @@
 // gas cells of ~3 d, 1200 particles, 1.4 U_mf) is the case in which the gas used to freeze the
 // bed: with each particle's drag taken at its fixed cell's void fraction, sub-cell gaps under
 // packed slabs are averaged away and the slabs sit motionless, pinned to the cell faces
-// (kinetic energy ~1e-22 J, dP constant to 1e-5 of its mean; docs/cfd-dem.md).
+// (kinetic energy ~1e-22 J, dP constant to 1e-5 of its mean; docs/models/cfd-dem.md).
 //
 // Independent numbers: the bed's buoyant weight per area (W - B)/A, the plateau a fluidised bed
 // carries (10 %); pressure fluctuations, the signature of bubbling (Bi 2007, Chem. Eng. Sci.
