@@ -5,9 +5,9 @@
 #
 # Duration on the 2-core machine (docs/validation.md, docs/performance.md):
 #   settle (paper-table1-settle)         a few minutes
-#   CFD-DEM (paper-cfd-dem-bubbling)     about 18 min (1083 s wall with dt = 0.1 t_c)
-#   LBM-DEM (paper-lbm-dem-bubbling)     about 17 h (0.30 s per LBM step on one thread, ~207 000 steps)
-# The LBM-DEM run checkpoints; `bedlab-cli resume out/table1-pair/lbm-dem` continues it.
+#   CFD-DEM (paper-cfd-dem-bubbling)     about 13 min on one thread (774 s wall at dt = 0.05 t_c)
+#   LBM-DEM (paper-lbm-dem-bubbling)     about 5 h on two threads (~207 000 LBM steps, 0.36 CPU-s each)
+# The LBM-DEM run checkpoints every 0.01 s; `bedlab-cli resume out/table1-pair/lbm-dem` continues it.
 # Usage: bash scripts/compare-table1-pair.sh [--no-gui]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +17,7 @@ OUT=out/table1-pair
 mkdir -p "$OUT"
 [ -f out/table1/snapshots.h5 ] || "$CLI" run resources/scenes/paper-table1-settle.json --out out/table1
 [ -f "$OUT/cfd-dem/summary.json" ] || nice -n 10 "$CLI" run resources/scenes/paper-cfd-dem-bubbling.json \
-  --set run.dt_fraction_of_collision_time=0.1 --out "$OUT/cfd-dem"
+  --out "$OUT/cfd-dem"
 [ -f "$OUT/lbm-dem/summary.json" ] || nice -n 10 "$CLI" run resources/scenes/paper-lbm-dem-bubbling.json --out "$OUT/lbm-dem"
 "$CLI" render --compare "$OUT/cfd-dem" "$OUT/lbm-dem" --out "$OUT/compare.png"
 [ "${1:-}" = "--no-gui" ] || "$GUI" --compare "$OUT/cfd-dem" "$OUT/lbm-dem"
