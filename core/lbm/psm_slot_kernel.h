@@ -60,9 +60,9 @@ struct SlotGeometry {
 };
 
 // One component of sum_i Omega_i^s e_i at a node (formulas above).
-// (b: the slot's weight; the B = 1 form of psm.h carries the same momentum.)
+// (The B = 1 form of NT in psm.h carries the same momentum.)
 template <SolidTerm K>
-inline __attribute__((always_inline)) double slot_moment(double us, double u, double j, double wpd, double b) {
+inline __attribute__((always_inline)) double slot_moment(double us, double u, double j, double wpd) {
   if constexpr (K == SolidTerm::NobleTorczynski) return us + u - 2 * j;
   else if constexpr (K == SolidTerm::OwenSC2) return us - j + (1 - wpd) * (j - u);
   else return 2 * us - 2 * j;
@@ -72,7 +72,7 @@ inline __attribute__((always_inline)) double slot_moment(double us, double u, do
 template <SolidTerm K>
 inline Vec3 slot_force(const SlotKin& k, const double u[3], const double j[3], double wpd) {
   Vec3 e;
-  for (int a = 0; a < 3; ++a) e[a] = slot_moment<K>(k.us[a], u[a], j[a], wpd, k.b);
+  for (int a = 0; a < 3; ++a) e[a] = slot_moment<K>(k.us[a], u[a], j[a], wpd);
   return e * (-k.b);
 }
 
@@ -160,9 +160,9 @@ void chord_row_end(const SolidNodes& nodes, const SlotGeometry& geo, std::size_t
       double rx, ux, uy, uz, b;
       cl.at(x, e[k], rx, ux, uy, uz, b);
       // slot_force and cross(r, F), written out component by component
-      const double gx = slot_moment<K>(ux, double(U0[x]), double(J0[x]), wpd, b) * (-b);
-      const double gy = slot_moment<K>(uy, double(U1[x]), double(J1[x]), wpd, b) * (-b);
-      const double gz = slot_moment<K>(uz, double(U2[x]), double(J2[x]), wpd, b) * (-b);
+      const double gx = slot_moment<K>(ux, double(U0[x]), double(J0[x]), wpd) * (-b);
+      const double gy = slot_moment<K>(uy, double(U1[x]), double(J1[x]), wpd) * (-b);
+      const double gz = slot_moment<K>(uz, double(U2[x]), double(J2[x]), wpd) * (-b);
       fx[k] = gx; fy[k] = gy; fz[k] = gz;
       tx[k] = cl.ry * gz - cl.rz * gy;
       ty[k] = cl.rz * gx - rx * gz;
