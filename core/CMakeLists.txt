@@ -20,6 +20,9 @@ bedlab_module(common)                         # Vec3, errors, shared correlation
 bedlab_module(scene DEPS common)              # scene file, validation, inlet schedule
 bedlab_module(model DEPS common)              # the contract floor: Particles, Effect, World, Frame, registry
 bedlab_module(dem DEPS scene model)           # soft-sphere DEM and its effects
+# sqrt in the contact kernels inlines to one instruction without errno (the DEM never reads errno);
+# trajectories are bitwise the same.
+target_compile_options(bedlab_dem PRIVATE -fno-math-errno)
 bedlab_module(cfd DEPS scene model LIBS Eigen3::Eigen)  # CFD-DEM gas model
 bedlab_module(lbm DEPS scene model)           # LBM-DEM gas model
 bedlab_module(io DEPS scene model LIBS bedlab_hdf5)     # HDF5 / XDMF / summary writers and readers

@@ -1,23 +1,41 @@
 #!/usr/bin/env bash
-# Records the seed's Table 1 pair, CFD-DEM and LBM-DEM at U = 0.3 m/s for 1.25 s from the same
-# settled bed, then opens both side by side (bedlab --compare) and writes a headless picture of
-# the last snapshot (out/table1-pair/compare.png).
+# Records the seed's Table 1 pair, CFD-DEM and LBM-DEM from the same settled bed, then opens both
+# side by side (bedlab --compare) and writes a headless picture of the last snapshot
+# (OUT/compare.png).
 #
-# Duration on the 2-core machine (docs/validation.md, docs/performance.md):
+#   bash scripts/compare-table1-pair.sh [--half] [--no-gui]
+#
+# Default: the Table 1 bed at U = 0.3 m/s for 1.25 s (out/table1-pair). Duration on the 2-core machine
+# (docs/performance.md):
 #   settle (paper-table1-settle)         a few minutes
 #   CFD-DEM (paper-cfd-dem-bubbling)     about 13 min on one thread (774 s wall at dt = 0.05 t_c)
 #   LBM-DEM (paper-lbm-dem-bubbling)     about 5 h on two threads (~207 000 LBM steps, 0.36 CPU-s each)
-# The LBM-DEM run checkpoints every 0.01 s; `bedlab-cli resume out/table1-pair/lbm-dem` continues it.
-# Usage: bash scripts/compare-table1-pair.sh [--no-gui]
+# --half: the half Table 1 bed (table1-half-*: half the width and height, the full 6 d thickness) at
+# U = 0.4 m/s (out/table1-half-pair): settle 25 s, CFD-DEM about 3 min, LBM-DEM about 2 h on two threads.
+# The LBM-DEM run checkpoints every 0.01 s; `bedlab-cli resume OUT/lbm-dem` continues it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CLI=./build/app/cli/bedlab-cli
 GUI=./build/app/gui/bedlab
-OUT=out/table1-pair
+half=0; gui=1
+for a in "$@"; do
+  case "$a" in
+    --half) half=1 ;;
+    --no-gui) gui=0 ;;
+    *) echo "compare-table1-pair.sh: unknown argument $a (allowed: --half, --no-gui)" >&2; exit 2 ;;
+  esac
+done
+if [ "$half" = 1 ]; then
+  OUT=out/table1-half-pair; SETTLE=table1-half-settle; PACK=out/table1-half; CFD=table1-half-cfd-dem; LBM=table1-half-lbm-dem
+else
+  OUT=out/table1-pair; SETTLE=paper-table1-settle; PACK=out/table1; CFD=paper-cfd-dem-bubbling; LBM=paper-lbm-dem-bubbling
+fi
 mkdir -p "$OUT"
-[ -f out/table1/snapshots.h5 ] || "$CLI" run resources/scenes/paper-table1-settle.json --out out/table1
-[ -f "$OUT/cfd-dem/summary.json" ] || nice -n 10 "$CLI" run resources/scenes/paper-cfd-dem-bubbling.json \
-  --out "$OUT/cfd-dem"
-[ -f "$OUT/lbm-dem/summary.json" ] || nice -n 10 "$CLI" run resources/scenes/paper-lbm-dem-bubbling.json --out "$OUT/lbm-dem"
+[ -f "$PACK/snapshots.h5" ] || "$CLI" run "resources/scenes/$SETTLE.json" --out "$PACK"
+[ -f "$OUT/cfd-dem/summary.json" ] || nice -n 10 "$CLI" run "resources/scenes/$CFD.json" --out "$OUT/cfd-dem"
+if [ ! -f "$OUT/lbm-dem/summary.json" ]; then
+  if [ -f "$OUT/lbm-dem/checkpoint.h5" ]; then nice -n 10 "$CLI" resume "$OUT/lbm-dem"
+  else nice -n 10 "$CLI" run "resources/scenes/$LBM.json" --out "$OUT/lbm-dem"; fi
+fi
 "$CLI" render --compare "$OUT/cfd-dem" "$OUT/lbm-dem" --out "$OUT/compare.png"
-[ "${1:-}" = "--no-gui" ] || "$GUI" --compare "$OUT/cfd-dem" "$OUT/lbm-dem"
+[ "$gui" = 0 ] || "$GUI" --compare "$OUT/cfd-dem" "$OUT/lbm-dem"

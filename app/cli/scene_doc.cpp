@@ -31,8 +31,8 @@ std::vector<Json> variants() {
   Json cells = base;
   cells["gas"] = {{"model", "cfd"}, {"cfd", {{"cells", {4, 8, 2}}}}};
   v.push_back(cells);
-  Json split = base;  // gas.lbm.pressure_split is read only when given
-  split["gas"] = {{"model", "lbm"}, {"lbm", {{"pressure_split", "none"}}}};
+  Json split = base;  // gas.lbm.pressure_split and inlet_gap_cells are read only when given
+  split["gas"] = {{"model", "lbm"}, {"lbm", {{"pressure_split", "none"}, {"inlet_gap_cells", 2}}}};
   v.push_back(split);
   return v;
 }

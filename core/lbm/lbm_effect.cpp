@@ -68,7 +68,7 @@ class LbmEffect final : public Effect {
                                                         format_number(sc.box_m.y) + "] m, or 0 for the box top");
       n[1] = std::max(3, int(std::lround(p_.outlet_height_m / u_.dx_m)));
     }
-    s.nx = n[0]; s.ny = n[1]; s.nz = n[2];
+    s.nx = n[0]; s.nz = n[2];
     const Bc wall = p_.free_slip_walls ? Bc::FreeSlip : Bc::NoSlip;
     for (int f = 0; f < 6; ++f) {
       if (sc.walls.face[f] == "periodic") { s.bc[f] = Bc::Periodic; continue; }
@@ -99,7 +99,12 @@ class LbmEffect final : public Effect {
                        "allowed here: \"none\"");
     if (p_.outlet_height_m > 0 && !column)
       throw InputError("gas.lbm.outlet_height_m", "needs a column (gas inlet at y_min, outlet at y_max); allowed here: 0");
+    if (p_.inlet_gap_cells.value_or(0) > 0 && !column)
+      throw InputError("gas.lbm.inlet_gap_cells", "needs a column (gas inlet at y_min, outlet at y_max); allowed here: 0");
     split_ = p_.pressure_split.value_or(column && kSplitColumnsByDefault);
+    // Lattice layers [0, gap_) lie below the particle floor y = 0 (the inlet under the distributor).
+    gap_ = column ? p_.inlet_gap_cells.value_or(kInletGapCells) : 0;
+    s.ny = n[1] + gap_;
     outlet_top_m_ = n[1] * u_.dx_m;
     trimmed_ = p_.outlet_height_m > 0 && outlet_top_m_ < sc.box_m.y * (1 - 1e-9);
     if (trimmed_) check_below_outlet(w.particles, w.time_s, true);
@@ -200,33 +205,37 @@ class LbmEffect final : public Effect {
     const int kz = s.nz / 2;
     slice->normal_axis = 2; slice->u_axis = 0; slice->v_axis = 1;
     slice->position_m = (kz + 0.5) * dx;
-    slice->nu = s.nx; slice->nv = s.ny;
+    // The frame covers the box (y >= 0): lattice layers from gap_ up.
+    const int ny = s.ny - gap_;
+    slice->nu = s.nx; slice->nv = ny;
     slice->du = slice->dv = dx;
-    const std::size_t m = std::size_t(s.nx) * s.ny;
+    const std::size_t m = std::size_t(s.nx) * ny;
     auto& uy = slice->values["gas_velocity_y_m_per_s"];
     auto& sp = slice->values["gas_speed_m_per_s"];
     auto& pr = slice->values["pressure_Pa"];
     auto& sf = slice->values["solid_fraction"];
     uy.resize(m); sp.resize(m); pr.resize(m); sf.assign(m, 0.f);
 #pragma omp parallel for schedule(static)
-    for (int y = 0; y < s.ny; ++y)
+    for (int v = 0; v < ny; ++v)
       for (int x = 0; x < s.nx; ++x) {
+        const int y = v + gap_;
         Moments<double> q = solver_->macroscopic(x, y, kz);
-        std::size_t c = std::size_t(y) * s.nx + x;
+        std::size_t c = std::size_t(v) * s.nx + x;
         uy[c] = float(q.uy * vs);
         sp[c] = float(std::sqrt(q.ux * q.ux + q.uy * q.uy + q.uz * q.uz) * vs);
         pr[c] = float(u_.pressure_to_si(q.drho) + p_ref_si(y));
       }
     const std::size_t nxy = std::size_t(s.nx) * s.ny;  // node record: cell only (x fastest)
+    const std::size_t below = std::size_t(gap_) * s.nx;
     for (const SolidNode& nd : solver_->solids().nodes)
-      if (nd.cell / nxy == std::size_t(kz))
-        for (int q = 0; q < int(nd.count); ++q) sf[nd.cell % nxy] += nd.eps[q];
+      if (nd.cell / nxy == std::size_t(kz) && nd.cell % nxy >= below)
+        for (int q = 0; q < int(nd.count); ++q) sf[nd.cell % nxy - below] += nd.eps[q];
     fr.slice = slice;
 
     auto field = std::make_shared<GasField3D>();
-    const double cells = double(s.nx) * s.ny * s.nz;
+    const double cells = double(s.nx) * ny * s.nz;
     const int st = std::max(1, int(std::ceil(std::cbrt(cells / double(p_.field_max_cells)))));
-    field->nx = (s.nx + st - 1) / st; field->ny = (s.ny + st - 1) / st; field->nz = (s.nz + st - 1) / st;
+    field->nx = (s.nx + st - 1) / st; field->ny = (ny + st - 1) / st; field->nz = (s.nz + st - 1) / st;
     field->spacing = {st * dx, st * dx, st * dx};
     field->origin = {0, 0, 0};
     const std::size_t fm = std::size_t(field->nx) * field->ny * field->nz;
@@ -240,7 +249,7 @@ class LbmEffect final : public Effect {
       for (int j = 0; j < field->ny; ++j)
         for (int i = 0; i < field->nx; ++i) {
           // Cell (i, j, k) covers nodes [i st, i st + st); its value is the node nearest its centre.
-          int x = std::min(s.nx - 1, i * st + st / 2), y = std::min(s.ny - 1, j * st + st / 2),
+          int x = std::min(s.nx - 1, i * st + st / 2), y = gap_ + std::min(ny - 1, j * st + st / 2),
               z = std::min(s.nz - 1, k * st + st / 2);
           Moments<double> q = solver_->macroscopic(x, y, z);
           std::size_t c = (std::size_t(k) * field->ny + j) * field->nx + i;
@@ -293,7 +302,7 @@ class LbmEffect final : public Effect {
     const double inv_dx = 1 / u_.dx_m, vl = u_.dt_s / u_.dx_m;
     parts_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
-      parts_[i] = {P.pos[i] * inv_dx, P.vel[i] * vl, P.omega[i] * u_.dt_s, P.radius[i] * inv_dx};
+      parts_[i] = {P.pos[i] * inv_dx + Vec3{0, double(gap_), 0}, P.vel[i] * vl, P.omega[i] * u_.dt_s, P.radius[i] * inv_dx};
     const Vec3 u_in{0, w.inlet_velocity_m_per_s * vl, 0};
     if (advance) solver_->advance(parts_, u_in, f_lat_, t_lat_);
     else solver_->probe_forces(parts_, u_in, f_lat_, t_lat_);
@@ -329,7 +338,7 @@ class LbmEffect final : public Effect {
         eps += nd.eps[q];
         bsum += psm_weight(nd.eps[q], s.tau, p_.psm.weighting);
       }
-    const double ncell = double(s.nx) * s.ny * s.nz;
+    const double ncell = double(s.nx) * (s.ny - gap_) * s.nz;  // the box's nodes (y >= 0)
     solid_fraction_ = eps / ncell;
     const double g = norm(s.body_force);
     if (!all_periodic_ || g <= 0 || f_lat_.empty()) return;
@@ -356,6 +365,7 @@ class LbmEffect final : public Effect {
   double density_swing_ = 0;
   double area_ = 1;
   bool split_ = false, trimmed_ = false;
+  int gap_ = 0;  // lattice layers below the particle floor (gas.lbm.inlet_gap_cells)
   double outlet_top_m_ = 0;
   long long first_step_ = 0;
 };

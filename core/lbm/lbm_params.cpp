@@ -2,6 +2,7 @@
 #include "lbm/lbm_params.h"
 
 #include <algorithm>
+#include <string>
 
 namespace bedlab::lbm {
 
@@ -68,6 +69,10 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
   }
   f.doc("height where the gas lattice ends (its Zou-He outlet), m (0: the box top)");
   p.outlet_height_m = f.number("outlet_height_m", 0, 100, 0.0);
+  f.doc("gas cells below the particle floor: the Zou-He inlet lies this far under the distributor, so that no "
+        "particle resting on the floor covers an inlet node (columns only)",
+        std::to_string(kInletGapCells) + " for a column (gas inlet at y_min)");
+  if (f.has("inlet_gap_cells")) p.inlet_gap_cells = int(f.integer("inlet_gap_cells", 0, 16, kInletGapCells));
   f.finish();
   return p;
 }

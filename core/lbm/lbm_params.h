@@ -25,6 +25,10 @@
 //                          "none" otherwise (pressure_split.h); "feedback" without a column is refused
 //   outlet_height_m        [0, 100], default 0 = the box top: the gas lattice ends (Zou-He outlet) at
 //                          this height; a particle reaching it stops the run (exit 3) naming this field
+//   inlet_gap_cells        [0, 16], default 2 for a column: gas layers below the particle floor y = 0, the
+//                          Zou-He inlet at their bottom. A velocity inlet forces its flux through the nodes a
+//                          particle resting on the floor covers; at tau near 1/2 that spins the particle up and
+//                          the lattice blows up there (docs/models/lbm-dem.md). Refused without a column.
 #pragma once
 #include <optional>
 #include <string>
@@ -38,6 +42,8 @@ namespace bedlab::lbm {
 
 // Upper bound of gas.lbm.expected_max_velocity_m_per_s (m/s).
 constexpr double kMaxExpectedVelocity_m_per_s = 100;
+// Default gas.lbm.inlet_gap_cells of a column.
+constexpr int kInletGapCells = 2;
 
 struct LbmParams {
   double cells_per_diameter = 6;
@@ -55,6 +61,7 @@ struct LbmParams {
   Vec3 body_force_Pa_per_m;
   std::optional<bool> pressure_split;  // unset: by geometry (see above)
   double outlet_height_m = 0;          // 0 = box top
+  std::optional<int> inlet_gap_cells;  // unset: kInletGapCells for a column
 };
 
 // `inlet_max_m_per_s` sets the default expected_max_velocity_m_per_s.

@@ -34,6 +34,9 @@ const std::map<std::string, List>& expected() {
       {"teach-bubbles", plus(kDem, {"gas:cfd", "drag:beetstra"})},
       {"demo-bubbling", plus(kDem, {"gas:cfd", "drag:beetstra"})},  // the default demo: a CFD-DEM bubbling bed
       {"paper-lbm-dem-bubbling", plus(kDem, {"gas:lbm"})},
+      {"table1-half-settle", kDem},                              // the half Table 1 bed, no gas
+      {"table1-half-cfd-dem", plus(kDem, {"gas:cfd", "drag:beetstra"})},
+      {"table1-half-lbm-dem", plus(kDem, {"gas:lbm"})},
       {"teach-convection", plus(kDem, {"gas:lbm"})},
       {"paper-lbm-dem-packed", {"gas:lbm"}},  // effects.dem = false: a frozen bed, gas only
       {"periodic-array", {"gas:lbm"}},        // every DEM switch off, one fixed sphere
