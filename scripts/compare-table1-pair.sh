@@ -11,7 +11,7 @@
 #   CFD-DEM (paper-cfd-dem-bubbling)     about 13 min on one thread (774 s wall at dt = 0.05 t_c)
 #   LBM-DEM (paper-lbm-dem-bubbling)     about 5 h on two threads (~207 000 LBM steps, 0.36 CPU-s each)
 # --half: the half Table 1 bed (table1-half-*: half the width and height, the full 6 d thickness) at
-# U = 0.4 m/s (out/table1-half-pair): settle 25 s, CFD-DEM about 3 min, LBM-DEM about 2 h on two threads.
+# U = 0.4 m/s (out/table1-half-pair): settle 25 s, CFD-DEM about 3 min, LBM-DEM 1.4 h (5 005 s) on two threads.
 # The LBM-DEM run checkpoints every 0.01 s; `bedlab-cli resume OUT/lbm-dem` continues it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
