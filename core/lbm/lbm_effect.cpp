@@ -295,9 +295,29 @@ class LbmEffect final : public Effect {
     }
   }
 
+  // A particle that crosses a whole cell per LBM step has left everything the coupling assumes (a
+  // solid map that moves by a fraction of a cell, a Mach number well below 1): the coupled gas has
+  // diverged, as it did on the half Table 1 bed with free-slip walls (docs/known-limits.md). Stops the
+  // run naming the particle, instead of letting it fly to the outlet check.
+  void check_particle_speeds(const Particles& P, double t) const {
+    constexpr double kCellsPerStep = 1;
+    const double vmax = kCellsPerStep * u_.velocity_to_si();
+    for (std::size_t i = 0; i < P.n_local; ++i) {
+      const double v = norm(P.vel[i]);
+      if (v <= vmax) continue;
+      throw NumericalError("gas:lbm: particle " + std::to_string(P.id[i]) + " moves at " + format_number(v) +
+                           " m/s at t = " + format_number(t) + " s (y = " + format_number(P.pos[i].y) +
+                           " m), more than one lattice cell per LBM step (" + format_number(vmax) +
+                           " m/s): the coupled gas diverged there; lower "
+                           "gas.lbm.max_lattice_velocity or raise gas.lbm.cells_per_diameter (or "
+                           "gas.lbm.expected_max_velocity_m_per_s if particles are meant to move this fast)");
+    }
+  }
+
   void lbm_step(World& w, bool advance) {
     const Particles& P = w.particles;
     const std::size_t n = P.n_local;
+    check_particle_speeds(P, w.time_s);
     if (trimmed_) check_below_outlet(P, w.time_s, false);
     const double inv_dx = 1 / u_.dx_m, vl = u_.dt_s / u_.dx_m;
     parts_.resize(n);

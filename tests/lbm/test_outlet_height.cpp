@@ -82,3 +82,24 @@ TEST(LbmOutletHeight, ParticleAtTheOutletIsAClearErrorNamingTheField) {
     EXPECT_THROW(test::set_up_gas(w, 0.05), InputError);
   }
 }
+
+// A particle that crosses more than a lattice cell per LBM step (the gas diverged around it) stops
+// the run before it reaches the outlet, naming the particle and the fields to change.
+TEST(LbmOutletHeight, ParticleOutrunningTheLatticeIsNamedAsADivergence) {
+  test::FccBed bed = bed_with_outlet(10.0);
+  Particles P = bed.particles;
+  World w{bed.scene, P};
+  auto eff = test::set_up_gas(w, 0.05);
+  eff->add_forces(w);
+  P.vel[5] = {0, 1e3, 0};  // 1 km/s: thousands of cells per LBM step
+  w.step = 1;
+  try {
+    eff->add_forces(w);
+    FAIL() << "a particle outrunning the lattice was not stopped";
+  } catch (const NumericalError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("particle 5"), std::string::npos) << m;
+    EXPECT_NE(m.find("diverged"), std::string::npos) << m;
+    EXPECT_NE(m.find("gas.lbm.max_lattice_velocity"), std::string::npos) << m;
+  }
+}
