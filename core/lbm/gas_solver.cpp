@@ -51,6 +51,7 @@ class GasSolverT final : public GasSolver {
     const double n = double(lat_.cells());
     return {ux / n, uy / n, uz / n};
   }
+  double max_speed(std::size_t* where) const override { return lat_.max_speed(where); }
   long long steps_done() const override { return lat_.steps_done(); }
   Moments<double> macroscopic(int x, int y, int z) const override { return lat_.macroscopic(x, y, z); }
   const SolidNodes& solids() const override { return nodes_; }

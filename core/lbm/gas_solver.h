@@ -26,6 +26,8 @@ class GasSolver {
                             std::vector<Vec3>& force, std::vector<Vec3>& torque) = 0;
   // Mean gas velocity over all nodes (lattice units, Guo-shifted), and the number of steps done.
   virtual Vec3 mean_velocity() const = 0;
+  // Largest gas speed on any node (lattice units; Lattice::max_speed).
+  virtual double max_speed(std::size_t* where = nullptr) const = 0;
   virtual long long steps_done() const = 0;
   virtual Moments<double> macroscopic(int x, int y, int z) const = 0;
   virtual const SolidNodes& solids() const = 0;

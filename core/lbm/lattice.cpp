@@ -3,6 +3,7 @@
 #include "lbm/lattice_sweep.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <new>
@@ -248,6 +249,25 @@ double Lattice<T>::total_mass_deviation() const {
     for (std::size_t c = 0; c < ncell_; ++c) s += double(p[c]);
   }
   return s;
+}
+
+template <class T>
+double Lattice<T>::max_speed(std::size_t* where) const {
+  auto speed2 = [&](std::size_t c) {
+    double j[3] = {0, 0, 0};
+    for (int i = 1; i < Q; ++i) {
+      const double g = double(cur_[std::size_t(i) * stride_ + c]);
+      j[0] += EX[i] * g; j[1] += EY[i] * g; j[2] += EZ[i] * g;
+    }
+    return j[0] * j[0] + j[1] * j[1] + j[2] * j[2];
+  };
+  double m2 = 0;
+#pragma omp parallel for reduction(max : m2) schedule(static) if (ncell_ >= kParallelCells)
+  for (std::size_t c = 0; c < ncell_; ++c) m2 = std::max(m2, speed2(c));
+  if (where)
+    for (std::size_t c = 0; c < ncell_; ++c)
+      if (speed2(c) >= m2) { *where = c; break; }
+  return std::sqrt(m2);
 }
 
 template <class T>

@@ -115,6 +115,9 @@ class Lattice {
   // Mass crossing the plane between y and y + 1 in one step (exact, from the stored populations).
   double plane_flux_y(int y) const;
   double total_mass_deviation() const;  // sum of all g (conserved by periodic/no-slip lattices)
+  // Largest |sum e_i g_i| over all nodes (the stored post-collision momentum, rho0 = 1): the gas's
+  // peak lattice speed, for the Mach guard of the coupled run; `where` (if given) gets its cell.
+  double max_speed(std::size_t* where = nullptr) const;
 
   // Pull offsets (relative to cur_ + cell) of node (x, y, z)'s class; the interior class has no open face.
   const std::ptrdiff_t* pull_offsets(int x, int y, int z) const { return pull_class(x, y, z).off; }

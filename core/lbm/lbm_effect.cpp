@@ -29,6 +29,7 @@ UnitInputs unit_inputs(const Scene& sc, const LbmParams& p, double dem_dt) {
   in.dem_dt_s = dem_dt;
   in.coupling_interval = p.coupling_interval;
   in.collision = p.collision;
+  in.open_column = sc.walls.face[2] != "periodic";  // y inlet and outlet (Zou-He), see setup()
   return in;
 }
 
@@ -137,6 +138,8 @@ class LbmEffect final : public Effect {
       w.diagnostics["lbm_lattice_density_range"] = ps->lattice_density_range();
     }
     w.diagnostics["lbm_dem_steps_per_lbm_step"] = u_.dem_steps_per_lbm_step;
+    w.diagnostics["lbm_peak_gas_lattice_velocity"] = peak_speed_lat_;
+    w.diagnostics["lbm_peak_grid_reynolds"] = peak_speed_lat_ / u_.nu_lattice;
     w.diagnostics["lbm_solid_nodes"] = double(solver_->solids().size());
     w.diagnostics["solid_fraction"] = solid_fraction_;
     if (drag_K_) w.diagnostics["drag_K"] = *drag_K_;
@@ -151,7 +154,7 @@ class LbmEffect final : public Effect {
     long long steps = 0;
     solver_->export_state(st["gas:lbm/populations"], steps);
     st["gas:lbm/counters"] = {double(steps), double(first_step_), solid_fraction_, drag_K_ ? 1.0 : 0.0,
-                              drag_K_.value_or(0.0), superficial_m_per_s_};
+                              drag_K_.value_or(0.0), superficial_m_per_s_, peak_speed_lat_};
     held_.save(st["gas:lbm/held_force_torque"]);
     auto& lp = st["gas:lbm/last_particles"];
     lp.clear();
@@ -169,8 +172,9 @@ class LbmEffect final : public Effect {
     const auto& c = get("gas:lbm/counters");
     const auto& hf = get("gas:lbm/held_force_torque");
     const auto& lp = get("gas:lbm/last_particles");
-    if (c.size() != 6 || hf.size() % 6 != 0 || lp.size() % 10 != 0)
-      throw InputError("checkpoint", "gas:lbm state has the wrong layout (counters 6, forces 6 per particle, particles 10)");
+    // Counters: 7 (6 in checkpoints written before the peak gas speed was kept; it restarts at 0).
+    if ((c.size() != 6 && c.size() != 7) || hf.size() % 6 != 0 || lp.size() % 10 != 0)
+      throw InputError("checkpoint", "gas:lbm state has the wrong layout (counters 7, forces 6 per particle, particles 10)");
     try {
       solver_->import_state(get("gas:lbm/populations"), (long long)c[0]);
     } catch (const std::invalid_argument& e) {
@@ -181,6 +185,7 @@ class LbmEffect final : public Effect {
     drag_K_.reset();
     if (c[3] != 0) drag_K_ = c[4];
     superficial_m_per_s_ = c[5];
+    peak_speed_lat_ = c.size() > 6 ? c[6] : 0.0;
     held_.load(hf);
     parts_.resize(lp.size() / 10);
     for (std::size_t i = 0; i < parts_.size(); ++i) {
@@ -314,6 +319,34 @@ class LbmEffect final : public Effect {
     }
   }
 
+  // The gas's peak speed (units.h: kMaxGasLatticeSpeed, kDivergentGridReynolds*): kept for the
+  // summary, and past either limit the run stops naming the node, both numbers and the fields to change.
+  void check_gas_speed(double t) {
+    std::size_t c = 0;
+    const double u = solver_->max_speed(&c);
+    peak_speed_lat_ = std::max(peak_speed_lat_, u);
+    const bool bgk = p_.collision == Collision::BGK;
+    const double re = u / u_.nu_lattice, re_lim = bgk ? kDivergentGridReynoldsBgk : kDivergentGridReynoldsTrt;
+    if (u <= kMaxGasLatticeSpeed && re <= re_lim && std::isfinite(u)) return;
+    const LatticeSpec& s = solver_->spec();
+    const std::size_t nxy = std::size_t(s.nx) * s.ny;
+    const double dx = u_.dx_m;
+    const int x = int(c % std::size_t(s.nx)), y = int(c / std::size_t(s.nx) % std::size_t(s.ny)), z = int(c / nxy);
+    const bool mach = !(u <= kMaxGasLatticeSpeed);
+    throw NumericalError(
+        "gas:lbm: the gas reaches " + format_number(u * u_.velocity_to_si()) + " m/s at (" + format_number((x + 0.5) * dx) +
+        ", " + format_number((y - gap_ + 0.5) * dx) + ", " + format_number((z + 0.5) * dx) + ") m at t = " + format_number(t) +
+        " s: lattice speed " + format_number(u) + " (limit " + format_number(kMaxGasLatticeSpeed) +
+        "), grid Reynolds number u dx/nu = " + format_number(re) + " (limit " + format_number(re_lim) + " for \"" +
+        (bgk ? "bgk" : "trt") + "\"); the lattice gas diverges past these. " +
+        (mach ? "Lower gas.lbm.max_lattice_velocity (now " + format_number(p_.max_lattice_velocity) +
+                    ") or raise gas.lbm.expected_max_velocity_m_per_s (now " +
+                    format_number(p_.expected_max_velocity_m_per_s) + " m/s)"
+              : std::string("Raise gas.lbm.cells_per_diameter (now ") + format_number(p_.cells_per_diameter) + ")" +
+                    (bgk ? " or use gas.lbm.collision \"trt\"" : "") +
+                    "; a smaller time step does not lower u dx/nu"));
+  }
+
   void lbm_step(World& w, bool advance) {
     const Particles& P = w.particles;
     const std::size_t n = P.n_local;
@@ -326,6 +359,7 @@ class LbmEffect final : public Effect {
     const Vec3 u_in{0, w.inlet_velocity_m_per_s * vl, 0};
     if (advance) solver_->advance(parts_, u_in, f_lat_, t_lat_);
     else solver_->probe_forces(parts_, u_in, f_lat_, t_lat_);
+    if (advance && solver_->steps_done() % kGasSpeedCheckSteps == 0) check_gas_speed(w.time_s);
     update_fraction_and_drag();
     held_.resize(n);
     std::vector<Vec3>&hf = held_.force(), &ht = held_.torque();
@@ -376,6 +410,7 @@ class LbmEffect final : public Effect {
   double mach_dt_;
   bool all_periodic_ = false;
   double solid_fraction_ = 0, superficial_m_per_s_ = 0, w_diameter_ = 0;
+  double peak_speed_lat_ = 0;  // largest gas lattice speed seen by check_gas_speed
   std::optional<double> drag_K_;
   Units u_;
   std::unique_ptr<GasSolver> solver_;

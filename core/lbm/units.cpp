@@ -43,7 +43,8 @@ Units derive_units(const UnitInputs& in) {
                          std::to_string(int(std::floor(dt_mach / in.dem_dt_s))) + " (or 0 = auto)");
   u.nu_lattice = in.viscosity_Pa_s / in.density_kg_per_m3 * u.dt_s / (u.dx_m * u.dx_m);
   u.tau = 0.5 + 3 * u.nu_lattice;
-  const double lim = in.collision == Collision::BGK ? kMinTauExcessBgk : kMinTauExcessTrt;
+  const double lim = in.collision == Collision::BGK ? (in.open_column ? kMinTauExcessBgkOpen : kMinTauExcessBgk)
+                                                   : kMinTauExcessTrt;
   const double ex = u.tau - 0.5;
   if (ex < lim) {
     // tau - 1/2 grows like N (auto dt ~ dx) or N^2 (fixed dt): the N that reaches the limit.
@@ -52,8 +53,10 @@ Units derive_units(const UnitInputs& in) {
     throw InputError("gas.lbm.cells_per_diameter",
                      "= " + format_number(in.cells_per_diameter) + " gives tau - 1/2 = " + format_number(ex) +
                          ", below the stable limit " + format_number(lim) + " for collision \"" +
-                         (in.collision == Collision::BGK ? "bgk" : "trt") + "\"; use cells_per_diameter >= " +
-                         format_number(std::ceil(n_min * 100) / 100) + ", a larger max_lattice_velocity" +
+                         (in.collision == Collision::BGK ? "bgk" : "trt") + "\"" +
+                         (in.collision == Collision::BGK && in.open_column ? " with a Zou-He inlet and outlet" : "") +
+                         "; use cells_per_diameter >= " + format_number(std::ceil(n_min * 100) / 100) +
+                         ", a larger max_lattice_velocity" +
                          (in.collision == Collision::BGK ? ", or collision \"trt\" (limit 0.002)" : ""));
   }
   const double re_lim = in.collision == Collision::BGK ? kMaxGridReynoldsBgk : kMaxGridReynoldsTrt;

@@ -33,8 +33,8 @@ float max_gas_speed(const Simulation& sim) {
 }
 
 // tau - 1/2 = 0.001 exactly: N = 4 (dx = 0.25 mm), one DEM step per LBM step of dt = 1 us, and the
-// viscosity that gives nu_lat = nu dt / dx^2 = 0.001 / 3. Below both limits (BGK 0.01, TRT
-// 0.002): refused with InputError on gas.lbm.cells_per_diameter, the message giving the value,
+// viscosity that gives nu_lat = nu dt / dx^2 = 0.001 / 3. Below both limits of this column (BGK with
+// its Zou-He inlet and outlet 0.05, TRT 0.002): refused with InputError on gas.lbm.cells_per_diameter, the message giving the value,
 // the limit of that collision and the N that would reach it.
 void check_tau(const char* collision, const char* limit) {
   const double dx = kD / 4, dt = 1e-6, rho_g = 1.14;
@@ -50,7 +50,7 @@ void check_tau(const char* collision, const char* limit) {
   EXPECT_NE(m.find(std::string("\"") + collision + "\""), std::string::npos) << m;
   EXPECT_NE(m.find("cells_per_diameter >="), std::string::npos) << m;
 }
-TEST(StabilityLbm, TauExcess0p001BgkIsRefused) { check_tau("bgk", "0.01"); }
+TEST(StabilityLbm, TauExcess0p001BgkIsRefused) { check_tau("bgk", "0.05"); }
 TEST(StabilityLbm, TauExcess0p001TrtIsRefused) { check_tau("trt", "0.002"); }
 
 // Just above the TRT limit (tau - 1/2 = 0.0025, same set-up): accepted, and 300 LBM steps of
