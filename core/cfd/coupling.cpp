@@ -43,8 +43,10 @@ double Coupling::beta(const DragLaw& law, const Particles& p, std::size_t i, con
   return law.coefficient(in);
 }
 
+// Interstitial gas velocity at the particle: the superficial velocity over the void fraction the
+// drag law is given (Beetstra's F(eps, Re) pairs eps with the slip U_s / eps - v of the same volume).
 Vec3 Coupling::gas_velocity(std::size_t i, const Particles& p, const GasState& s) const {
-  return interpolate_faces(s.grid, flux_, p.pos[i]) * (1.0 / particle_eps(i, s));
+  return interpolate_faces(s.grid, flux_, p.pos[i]) * (1.0 / drag_eps(i, s));
 }
 
 void Coupling::drag_sources(const DragLaw& law, const Particles& p, GasState& s) {
@@ -57,9 +59,13 @@ void Coupling::drag_sources(const DragLaw& law, const Particles& p, GasState& s)
     const CellShare& sh = shares_[i];
     if (sh.n == 0) continue;
     const double b = beta(law, p, i, s, gas_velocity(i, p, s));
+    // The particle sees u_i = U_s / eps_drag (gas_velocity), the gas solves for u = U_s / eps_cell:
+    // B gets r = eps_cell / eps_drag so that the gas loses b (r u - v) = b (u_i - v), the force the
+    // particle gains (Newton's third law, both still implicit in u).
+    const double r = particle_eps(i, s) / drag_eps(i, s);
     for (int k = 0; k < sh.n; ++k) {
       const double wb = sh.w[k] * b * inv_v;
-      s.drag_coef[sh.cell[k]] += wb;
+      s.drag_coef[sh.cell[k]] += wb * r;
       for (int a = 0; a < 3; ++a) s.drag_src[a][sh.cell[k]] += wb * p.vel[i][a];
     }
   }

@@ -1,5 +1,5 @@
-// A CFD-DEM bed above U_mf keeps moving. A narrow, thin bed (16 d x 6 d cross-section, 5 x 2
-// gas cells of ~3 d, 1200 particles, 1.4 U_mf) is the case in which the gas used to freeze the
+// A CFD-DEM bed above U_mf keeps moving. A narrow, thin bed (16 d x 6 d cross-section, 5 x 10 x 2
+// gas cells of ~3 d, 1200 particles, just above U_mf to 1.4 U_mf) is the case in which the gas used to freeze the
 // bed: with each particle's drag taken at its fixed cell's void fraction, sub-cell gaps under
 // packed slabs are averaged away and the slabs sit motionless, pinned to the cell faces
 // (kinetic energy ~1e-22 J, dP constant to 1e-5 of its mean; docs/models/cfd-dem.md).
@@ -22,36 +22,61 @@
 namespace bedlab::cfd {
 namespace {
 
-TEST(KeepsMoving, NarrowBedAboveUmfKeepsBubbling) {
-  Json j = test::cfd_dem_bed(0.0144, 1200, {0, 0.2}, {0, 0.42});
+struct Window {
+  double mean_dp = 0, sd_dp = 0, ke_min = 0, ke_floor = 0, w = 0;
+};
+// The narrow bed at inlet U from 0.2 s, statistics over [t0, t1).
+Window narrow_bed(double U, double t0, double t1) {
+  Json j = test::cfd_dem_bed(0.0144, 1200, {0, 0.2}, {0, U});
   j["domain"]["size_m"] = {0.0144, 0.0288, 0.0054};
   j["packing"]["fill_height_m"] = 0.028;
   j["run"]["dt_fraction_of_collision_time"] = 0.1;
   Simulation sim(parse_scene(j));
   RunRecorder rec(sim.scene());
-  const double t0 = 0.5, t1 = 0.7, U = 0.42;
   test::run_sampled(sim, rec, t1, 1e-3);
   double mass = 0;
   for (std::size_t i = 0; i < sim.particles().size(); ++i) mass += sim.particles().mass[i];
-  const double ke_floor = 0.5 * mass * (0.01 * U) * (0.01 * U);
-  double n = 0, s = 0, s2 = 0, ke_min = 1e300;
+  Window r;
+  r.ke_floor = 0.5 * mass * (0.01 * U) * (0.01 * U);
+  double n = 0, s = 0, s2 = 0;
+  r.ke_min = 1e300;
   for (const auto& x : rec.samples()) {
     if (x.time_s < t0 || x.time_s >= t1) continue;
     const double dp = x.values.at("pressure_drop_Pa");
     n += 1;
     s += dp;
     s2 += dp * dp;
-    ke_min = std::min(ke_min, x.values.at("kinetic_energy_J"));
+    r.ke_min = std::min(r.ke_min, x.values.at("kinetic_energy_J"));
   }
-  ASSERT_GT(n, 100);
-  const double mean = s / n, sd = std::sqrt(std::max(0.0, (s2 - s * s / n) / (n - 1)));
-  const double w = test::buoyant_weight_per_area(sim);
-  std::printf("  window %.1f-%.1f s: <dP> = %.2f Pa (W - B)/A = %.2f Pa, sd(dP) = %.3f Pa (%.1f %%), KE min = %.3g J "
-              "(floor %.3g J)\n",
-              t0, t1, mean, w, sd, 100 * sd / w, ke_min, ke_floor);
-  EXPECT_NEAR(mean / w, 1.0, 0.10);
-  EXPECT_GT(sd, 0.01 * w) << "dP does not fluctuate: the bed is frozen";
-  EXPECT_GT(ke_min, ke_floor) << "the bed stopped moving";
+  EXPECT_GT(n, 100);
+  r.mean_dp = s / n;
+  r.sd_dp = std::sqrt(std::max(0.0, (s2 - s * s / n) / (n - 1)));
+  r.w = test::buoyant_weight_per_area(sim);
+  std::printf("  U = %.2f m/s, window %.1f-%.1f s: <dP> = %.2f Pa (W - B)/A = %.2f Pa, sd(dP) = %.3f Pa (%.1f %%), "
+              "KE min = %.3g J (floor %.3g J)\n",
+              U, t0, t1, r.mean_dp, r.w, r.sd_dp, 100 * r.sd_dp / r.w, r.ke_min, r.ke_floor);
+  return r;
+}
+
+TEST(KeepsMoving, NarrowBedAboveUmfKeepsBubbling) {
+  const Window r = narrow_bed(0.42, 0.5, 0.7);
+  EXPECT_NEAR(r.mean_dp / r.w, 1.0, 0.10);
+  EXPECT_GT(r.sd_dp, 0.01 * r.w) << "dP does not fluctuate: the bed is frozen";
+  EXPECT_GT(r.ke_min, r.ke_floor) << "the bed stopped moving";
+}
+
+// Just above U_mf (~0.30 m/s here) the same bed used to freeze into slabs with a gap pinned under a
+// cell face even with the centred-box drag: at U = 0.31 and 0.36 m/s the kinetic energy over
+// 0.8-1.0 s was 5e-23 and 9e-26 J and dP constant (sd 0.000 Pa), because the particles above the gap
+// took their interstitial velocity from the gap's dilute cell. With the interstitial velocity over
+// the drag's void fraction both keep moving (KE >= 4.7e-8 J, sd(dP) 6.3 and 10.4 % of (W - B)/A).
+TEST(KeepsMoving, NarrowBedJustAboveUmfKeepsMoving) {
+  for (double U : {0.31, 0.36}) {
+    const Window r = narrow_bed(U, 0.8, 1.0);
+    EXPECT_NEAR(r.mean_dp / r.w, 1.0, 0.10) << "U = " << U;
+    EXPECT_GT(r.sd_dp, 0.01 * r.w) << "U = " << U << ": dP does not fluctuate, the bed is frozen";
+    EXPECT_GT(r.ke_min, r.ke_floor) << "U = " << U << ": the bed stopped moving";
+  }
 }
 
 }  // namespace
