@@ -38,6 +38,8 @@ CfdParams parse_cfd_params(const Scene& scene) {
   p.fluid_dt_s = f.number("fluid_dt_s", 0, 0.01, 0.0, true);
   f.doc("DEM steps per fluid step (0: the most that keep the fluid step <= 1e-4 s)");
   p.dem_substeps = static_cast<int>(f.integer("dem_substeps", 1, 1000000, 0));
+  f.doc("gas condition on the side (x) and front/rear (z) walls: free_slip (no shear, the seed's) or no_slip");
+  p.simple.no_slip_walls = f.choice("wall", {"free_slip", "no_slip"}, std::string("free_slip")) == "no_slip";
   f.doc("Beetstra's size correction of the drag (gas.drag = beetstra only)");
   p.polydisperse_correction = f.boolean("polydisperse_correction", false);
   if (p.polydisperse_correction && p.drag != "beetstra")

@@ -19,6 +19,9 @@ struct SimpleSettings {
   double velocity_relaxation = 0.5;  // Patankar's alpha_u
   double pressure_relaxation = 0.8;  // Patankar's alpha_p
   int momentum_sweeps = 4;         // Gauss-Seidel sweeps of each momentum equation per iteration
+  // Gas condition on the x and z walls (gas.cfd.wall): full slip (the seed's), or no slip (the
+  // tangential velocity 0 on the wall face, half a cell from the first velocity node).
+  bool no_slip_walls = false;
 };
 
 struct CfdParams {

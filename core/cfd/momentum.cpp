@@ -72,6 +72,10 @@ void SimpleSolver::assemble_momentum(int a, const GasState& s, double dt) {
             kind = Nb::fixed;
           } else if (b == 1) {  // outlet: zero gradient
             kind = Nb::same;
+          } else if (set_.no_slip_walls) {  // no-slip wall: no flux, tangential velocity 0 on the face
+            F = 0;
+            D = mu_ * eps_f * Ab / (0.5 * hb);
+            kind = Nb::fixed;
           } else {  // full slip wall: no flux, no shear
             F = D = 0;
           }

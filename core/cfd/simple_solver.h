@@ -16,7 +16,8 @@
 // in the non-conservative a_P = sum a_nb + a_P^0 form (Patankar eq. 5.62), which uses the
 // discrete continuity with d(eps)/dt. Boundaries (seed paper): uniform inflow eps v = U at
 // y = 0 (tangential velocity 0), p = 0 at the top face y = L (zero-gradient outflow),
-// full slip on the four side walls (no normal flow, no shear).
+// full slip on the four side walls (no normal flow, no shear), or with gas.cfd.wall = "no_slip"
+// tangential velocity 0 on the wall face (shear mu eps u / (h/2), as the inlet's).
 //
 // Pressure correction: the p' system is symmetric positive definite (Dirichlet p' = 0 at the
 // outlet face) with a pattern that never changes, so it is solved with Eigen's SimplicialLDLT:

@@ -1,9 +1,11 @@
 // Empty column: plug flow, zero pressure drop, per-cell mass conservation (also with a void
-// fraction that changes in time), and the pressure needed to accelerate the gas column.
+// fraction that changes in time), the pressure needed to accelerate the gas column, and with
+// no-slip walls the developed laminar flow of a rectangular duct.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "cfd_test_util.h"
 
@@ -94,6 +96,41 @@ TEST(EmptyColumn, MassConservedPerCellWhileTheVoidFractionChanges) {
   const GasState& s = c.gas->state();
   for (int k = 0; k < g.cells(); ++k) change = std::max(change, std::abs(s.eps[k] - s.eps_old[k]));
   EXPECT_GT(change, 1e-4);
+}
+
+
+// gas.cfd.wall = "no_slip": the empty Table 1 column (28.8 x 5.4 mm cross-section, 16 x 40 x 5
+// cells, U = 0.3 m/s, Re = U 2b / nu = 102) develops the laminar flow of a rectangular duct. Its
+// pressure gradient in the upper half (developed: the entry length ~0.06 Re 2b = 33 mm is below
+// it) against the duct's series solution (White, Viscous Fluid Flow, eq. 3-48): with half-widths
+// a = 14.4 mm, b = 2.7 mm, U = b^2 G / (3 mu) [1 - 192 b / (pi^5 a) sum_{n odd} tanh(n pi a / 2b) / n^5].
+// Five cells across 2b resolve the parabola to a few per cent (the wall's half cell is linear):
+// tolerance 6 %. Free slip keeps plug flow (gradient 0).
+TEST(EmptyColumn, NoSlipWallsGiveTheLaminarDuctPressureGradient) {
+  const double U = 0.3, mu = 1.8e-5, a = 0.0144, b = 0.0027;
+  auto gradient = [&](const char* wall) {
+    Column c(Json{{"cells", {16, 40, 5}}, {"wall", wall}, {"fluid_dt_s", 1e-3}, {"simple", {{"tolerance", 1e-9}}}}, 1e-3);
+    for (int n = 0; n < 1200; ++n) test::call_step(*c.gas, *c.world);
+    const GasState& s = c.gas->state();
+    const Grid& g = s.grid;
+    auto row_mean = [&](int j) {
+      double sum = 0;
+      for (int k = 0; k < g.n[2]; ++k)
+        for (int i = 0; i < g.n[0]; ++i) sum += s.p[g.cell({i, j, k})];
+      return sum / (g.n[0] * g.n[2]);
+    };
+    const int j0 = 24, j1 = 36;
+    return (row_mean(j0) - row_mean(j1)) / ((j1 - j0) * g.h[1]);  // -dp/dy, Pa/m
+  };
+  double sum = 0;
+  for (int n = 1; n < 200; n += 2) sum += std::tanh(n * std::numbers::pi * a / (2 * b)) / std::pow(n, 5);
+  const double bracket = 1 - 192 * b / (std::pow(std::numbers::pi, 5) * a) * sum;
+  const double G = 3 * mu * U / (b * b * bracket);
+  const double g_noslip = gradient("no_slip"), g_free = gradient("free_slip");
+  std::printf("  duct 28.8 x 5.4 mm, U = 0.3 m/s: -dp/dy %.2f Pa/m (no slip) vs %.2f Pa/m (series), ratio %.4f; free slip %.3g Pa/m\n",
+              g_noslip, G, g_noslip / G, g_free);
+  EXPECT_NEAR(g_noslip / G, 1.0, 0.06);
+  EXPECT_NEAR(g_free, 0.0, 1e-3 * G);
 }
 
 }  // namespace
