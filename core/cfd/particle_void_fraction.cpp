@@ -114,7 +114,10 @@ void BoxVoidFraction::compute(const Particles& p, double eps_min, std::vector<do
     const double vs = prefix(hi[0], hi[1], hi[2]) - prefix(lo[0], hi[1], hi[2]) - prefix(hi[0], lo[1], hi[2]) -
                       prefix(hi[0], hi[1], lo[2]) + prefix(lo[0], lo[1], hi[2]) + prefix(lo[0], hi[1], lo[2]) +
                       prefix(hi[0], lo[1], lo[2]) - prefix(lo[0], lo[1], lo[2]);
-    const double e = 1.0 - vs / vol;
+    // The box always holds the particle itself: its own volume is left out (solid fraction of the
+    // rest of the box), else a uniform packing reads denser around every particle than it is.
+    const double vp = 4.0 / 3.0 * kPi * p.radius[i] * p.radius[i] * p.radius[i];
+    const double e = 1.0 - std::max(0.0, vs - vp) / (vol - vp);
     eps[i] = (e >= eps_min) ? std::min(e, 1.0) : eps_min;
   }
 }

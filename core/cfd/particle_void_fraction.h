@@ -9,7 +9,9 @@
 //
 // "centred_box" (default): the smaller of eps_i above and the void fraction of a box of one
 // cell's edges centred on the particle (shifted inward at a wall, so it always spans a full cell
-// volume). Both are averages over a cell-sized volume that contains the particle; empty space
+// volume), the particle's own volume left out of both the box's solid and its volume: a box centred
+// on a particle always holds that particle, so with it a uniform packing reads denser around every
+// particle than it is (a 3 d box: phi + ~0.01, Beetstra's drag + ~6 %). Both are averages over a cell-sized volume that contains the particle; empty space
 // (a gap, the freeboard) in the volume only dilutes them, so the denser one is the better
 // estimate of the packing the particle sits in. The box moves with the particle: particles at
 // a gap see less solid than those inside the slab, and a slab's drag no longer drops because a

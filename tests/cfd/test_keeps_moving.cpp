@@ -69,7 +69,7 @@ TEST(KeepsMoving, NarrowBedAboveUmfKeepsBubbling) {
 // cell face even with the centred-box drag: at U = 0.31 and 0.36 m/s the kinetic energy over
 // 0.8-1.0 s was 5e-23 and 9e-26 J and dP constant (sd 0.000 Pa), because the particles above the gap
 // took their interstitial velocity from the gap's dilute cell. With the interstitial velocity over
-// the drag's void fraction both keep moving (KE >= 4.7e-8 J, sd(dP) 6.3 and 10.4 % of (W - B)/A).
+// the drag's void fraction both keep moving (KE >= 3.4e-8 J, sd(dP) 6.9 and 10.0 % of (W - B)/A).
 TEST(KeepsMoving, NarrowBedJustAboveUmfKeepsMoving) {
   for (double U : {0.31, 0.36}) {
     const Window r = narrow_bed(U, 0.8, 1.0);
