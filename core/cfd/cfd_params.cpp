@@ -27,9 +27,10 @@ CfdParams parse_cfd_params(const Scene& scene) {
   f.doc("divided: each particle's volume is split over the cells it overlaps; centre: it goes to the cell of its "
         "centre");
   p.mapping = f.choice("void_fraction_mapping", {"divided", "centre"}, std::string("divided"));
-  f.doc("void fraction a particle's drag sees: centred_box (a box around the particle) or cell_shares (its cells')");
+  f.doc("void fraction a particle's drag sees: centred_box (a box around the particle), cell_shares (its cells'), or "
+        "paired_box (the box without the particle itself, also for its interstitial gas velocity)");
   p.particle_void_fraction =
-      f.choice("particle_void_fraction", {"centred_box", "cell_shares"}, std::string("centred_box"));
+      f.choice("particle_void_fraction", {"centred_box", "cell_shares", "paired_box"}, std::string("centred_box"));
   f.doc("lower clamp of the cell void fraction");
   p.min_void_fraction = f.number("min_void_fraction", 0.1, 0.6, 0.3);
   if (f.has("fluid_dt_s") && f.has("dem_substeps"))

@@ -28,7 +28,7 @@ struct CfdParams {
   double cell_size_diameters = 3.0;     // cell edge / nominal diameter (seed: 3)
   std::array<int, 3> cells{0, 0, 0};    // explicit cell counts (0: derived from cell_size_diameters)
   std::string mapping = "divided";      // void fraction: "divided" or "centre"
-  // eps of a particle's drag: "centred_box" or "cell_shares" (particle_void_fraction.h)
+  // eps of a particle's drag: "centred_box", "cell_shares" or "paired_box" (particle_void_fraction.h)
   std::string particle_void_fraction = "centred_box";
   double min_void_fraction = 0.3;       // clamp (see void_fraction.h for the reason)
   double fluid_dt_s = 0;                // 0: derived (dem_substeps * DEM dt)

@@ -9,13 +9,14 @@ namespace bedlab::cfd {
 
 void Coupling::set_particle_void_fraction(ParticleVoidFraction mode, const Grid& g, double bin_m) {
   peps_mode_ = mode;
-  if (mode == ParticleVoidFraction::centred_box) box_.setup(g, bin_m);
+  if (mode != ParticleVoidFraction::cell_shares) box_.setup(g, bin_m);
 }
 
 int Coupling::map(Mapping mapping, double eps_min, const Particles& p, GasState& s) {
   map_particles(s.grid, mapping, p, shares_);
   solid_volume(s.grid, p, shares_, vs_);
-  if (peps_mode_ == ParticleVoidFraction::centred_box) box_.compute(p, eps_min, peps_);
+  if (peps_mode_ != ParticleVoidFraction::cell_shares)
+    box_.compute(p, eps_min, peps_, peps_mode_ == ParticleVoidFraction::paired_box);
   return void_fraction(s.grid, vs_, eps_min, s.eps);
 }
 
@@ -28,8 +29,9 @@ double Coupling::particle_eps(std::size_t i, const GasState& s) const {
 
 double Coupling::drag_eps(std::size_t i, const GasState& s) const {
   const double e = particle_eps(i, s);
-  // centred_box: the denser of the two averages that contain the particle (particle_void_fraction.h).
-  return peps_mode_ == ParticleVoidFraction::centred_box ? std::min(e, peps_[i]) : e;
+  // centred_box, paired_box: the denser of the two averages that contain the particle
+  // (particle_void_fraction.h).
+  return peps_mode_ == ParticleVoidFraction::cell_shares ? e : std::min(e, peps_[i]);
 }
 
 double Coupling::beta(const DragLaw& law, const Particles& p, std::size_t i, const GasState& s, const Vec3& u) const {
@@ -43,10 +45,12 @@ double Coupling::beta(const DragLaw& law, const Particles& p, std::size_t i, con
   return law.coefficient(in);
 }
 
-// Interstitial gas velocity at the particle: the superficial velocity over the void fraction the
-// drag law is given (Beetstra's F(eps, Re) pairs eps with the slip U_s / eps - v of the same volume).
+// Interstitial gas velocity at the particle: the superficial velocity over eps_p; with paired_box
+// over the void fraction the drag law is given (Beetstra's F(eps, Re) pairs eps with the slip
+// U_s / eps - v of the same volume).
 Vec3 Coupling::gas_velocity(std::size_t i, const Particles& p, const GasState& s) const {
-  return interpolate_faces(s.grid, flux_, p.pos[i]) * (1.0 / drag_eps(i, s));
+  const double e = peps_mode_ == ParticleVoidFraction::paired_box ? drag_eps(i, s) : particle_eps(i, s);
+  return interpolate_faces(s.grid, flux_, p.pos[i]) * (1.0 / e);
 }
 
 void Coupling::drag_sources(const DragLaw& law, const Particles& p, GasState& s) {
@@ -59,10 +63,10 @@ void Coupling::drag_sources(const DragLaw& law, const Particles& p, GasState& s)
     const CellShare& sh = shares_[i];
     if (sh.n == 0) continue;
     const double b = beta(law, p, i, s, gas_velocity(i, p, s));
-    // The particle sees u_i = U_s / eps_drag (gas_velocity), the gas solves for u = U_s / eps_cell:
-    // B gets r = eps_cell / eps_drag so that the gas loses b (r u - v) = b (u_i - v), the force the
-    // particle gains (Newton's third law, both still implicit in u).
-    const double r = particle_eps(i, s) / drag_eps(i, s);
+    // paired_box: the particle sees u_i = U_s / eps_drag (gas_velocity), the gas solves for
+    // u = U_s / eps_cell: B gets r = eps_cell / eps_drag so that the gas loses b (r u - v) =
+    // b (u_i - v), the force the particle gains (Newton's third law, both still implicit in u).
+    const double r = peps_mode_ == ParticleVoidFraction::paired_box ? particle_eps(i, s) / drag_eps(i, s) : 1.0;
     for (int k = 0; k < sh.n; ++k) {
       const double wb = sh.w[k] * b * inv_v;
       s.drag_coef[sh.cell[k]] += wb * r;

@@ -37,7 +37,9 @@ AxisBins axis_bins(double x, double r, double h, int nbin) {
 ParticleVoidFraction particle_void_fraction_from_name(const std::string& name) {
   if (name == "centred_box") return ParticleVoidFraction::centred_box;
   if (name == "cell_shares") return ParticleVoidFraction::cell_shares;
-  throw InputError("gas.cfd.particle_void_fraction", "= \"" + name + "\" is not allowed; use \"centred_box\" or \"cell_shares\"");
+  if (name == "paired_box") return ParticleVoidFraction::paired_box;
+  throw InputError("gas.cfd.particle_void_fraction",
+                   "= \"" + name + "\" is not allowed; use \"centred_box\", \"cell_shares\" or \"paired_box\"");
 }
 
 void BoxVoidFraction::setup(const Grid& g, double bin_m) {
@@ -68,7 +70,7 @@ double BoxVoidFraction::prefix(double x, double y, double z) const {
   return y0 + t[2] * (y1 - y0);
 }
 
-void BoxVoidFraction::compute(const Particles& p, double eps_min, std::vector<double>& eps) {
+void BoxVoidFraction::compute(const Particles& p, double eps_min, std::vector<double>& eps, bool exclude_self) {
   std::fill(bins_.begin(), bins_.end(), 0.0);
   const std::size_t np = p.n_local;
   const int nx = nb_[0], nxy = nb_[0] * nb_[1];
@@ -114,9 +116,9 @@ void BoxVoidFraction::compute(const Particles& p, double eps_min, std::vector<do
     const double vs = prefix(hi[0], hi[1], hi[2]) - prefix(lo[0], hi[1], hi[2]) - prefix(hi[0], lo[1], hi[2]) -
                       prefix(hi[0], hi[1], lo[2]) + prefix(lo[0], lo[1], hi[2]) + prefix(lo[0], hi[1], lo[2]) +
                       prefix(hi[0], lo[1], lo[2]) - prefix(lo[0], lo[1], lo[2]);
-    // The box always holds the particle itself: its own volume is left out (solid fraction of the
-    // rest of the box), else a uniform packing reads denser around every particle than it is.
-    const double vp = 4.0 / 3.0 * kPi * p.radius[i] * p.radius[i] * p.radius[i];
+    // paired_box: the box always holds the particle itself, so its own volume is left out (solid
+    // fraction of the rest of the box); with it a uniform packing reads denser around every particle.
+    const double vp = exclude_self ? 4.0 / 3.0 * kPi * p.radius[i] * p.radius[i] * p.radius[i] : 0.0;
     const double e = 1.0 - std::max(0.0, vs - vp) / (vol - vp);
     eps[i] = (e >= eps_min) ? std::min(e, 1.0) : eps_min;
   }

@@ -9,9 +9,7 @@
 //
 // "centred_box" (default): the smaller of eps_i above and the void fraction of a box of one
 // cell's edges centred on the particle (shifted inward at a wall, so it always spans a full cell
-// volume), the particle's own volume left out of both the box's solid and its volume: a box centred
-// on a particle always holds that particle, so with it a uniform packing reads denser around every
-// particle than it is (a 3 d box: phi + ~0.01, Beetstra's drag + ~6 %). Both are averages over a cell-sized volume that contains the particle; empty space
+// volume). Both are averages over a cell-sized volume that contains the particle; empty space
 // (a gap, the freeboard) in the volume only dilutes them, so the denser one is the better
 // estimate of the packing the particle sits in. The box moves with the particle: particles at
 // a gap see less solid than those inside the slab, and a slab's drag no longer drops because a
@@ -35,15 +33,17 @@
 
 namespace bedlab::cfd {
 
-enum class ParticleVoidFraction { cell_shares, centred_box };
-ParticleVoidFraction particle_void_fraction_from_name(const std::string& name);  // "cell_shares" | "centred_box"
+enum class ParticleVoidFraction { cell_shares, centred_box, paired_box };
+// "cell_shares" | "centred_box" | "paired_box"
+ParticleVoidFraction particle_void_fraction_from_name(const std::string& name);
 
 class BoxVoidFraction {
  public:
   // Bins of edge ~bin_m (at least one per axis) over the grid's box; averaging box = one cell.
   void setup(const Grid& g, double bin_m);
   // eps of every particle (1 for particles whose centre is outside the box), clamped to [eps_min, 1].
-  void compute(const Particles& p, double eps_min, std::vector<double>& eps);
+  // exclude_self: leave each particle's own volume out of its box ("paired_box").
+  void compute(const Particles& p, double eps_min, std::vector<double>& eps, bool exclude_self = false);
 
  private:
   double prefix(double x, double y, double z) const;  // solid volume in [0,x] x [0,y] x [0,z]

@@ -25,9 +25,10 @@ namespace {
 struct Window {
   double mean_dp = 0, sd_dp = 0, ke_min = 0, ke_floor = 0, w = 0;
 };
-// The narrow bed at inlet U from 0.2 s, statistics over [t0, t1).
-Window narrow_bed(double U, double t0, double t1) {
+// The narrow bed at inlet U from 0.2 s with gas.cfd.particle_void_fraction `peps`, statistics over [t0, t1).
+Window narrow_bed(double U, double t0, double t1, const char* peps = "centred_box") {
   Json j = test::cfd_dem_bed(0.0144, 1200, {0, 0.2}, {0, U});
+  j["gas"]["cfd"]["particle_void_fraction"] = peps;
   j["domain"]["size_m"] = {0.0144, 0.0288, 0.0054};
   j["packing"]["fill_height_m"] = 0.028;
   j["run"]["dt_fraction_of_collision_time"] = 0.1;
@@ -65,14 +66,14 @@ TEST(KeepsMoving, NarrowBedAboveUmfKeepsBubbling) {
   EXPECT_GT(r.ke_min, r.ke_floor) << "the bed stopped moving";
 }
 
-// Just above U_mf (~0.30 m/s here) the same bed used to freeze into slabs with a gap pinned under a
-// cell face even with the centred-box drag: at U = 0.31 and 0.36 m/s the kinetic energy over
-// 0.8-1.0 s was 5e-23 and 9e-26 J and dP constant (sd 0.000 Pa), because the particles above the gap
-// took their interstitial velocity from the gap's dilute cell. With the interstitial velocity over
-// the drag's void fraction both keep moving (KE >= 3.4e-8 J, sd(dP) 6.9 and 10.0 % of (W - B)/A).
-TEST(KeepsMoving, NarrowBedJustAboveUmfKeepsMoving) {
+// Just above U_mf (~0.30 m/s here) the same bed freezes into slabs with a gap pinned under a cell
+// face with the default centred_box: at U = 0.31 and 0.36 m/s the kinetic energy over 0.8-1.0 s is
+// 5e-23 and 9e-26 J and dP constant (sd 0.000 Pa), because the particles above the gap take their
+// interstitial velocity from the gap's dilute cell. With paired_box (the interstitial velocity over
+// the drag's void fraction) both keep moving (KE >= 3.7e-8 J, sd(dP) 8.4 and 10.3 % of (W - B)/A).
+TEST(KeepsMoving, NarrowBedJustAboveUmfKeepsMovingWithPairedBox) {
   for (double U : {0.31, 0.36}) {
-    const Window r = narrow_bed(U, 0.8, 1.0);
+    const Window r = narrow_bed(U, 0.8, 1.0, "paired_box");
     EXPECT_NEAR(r.mean_dp / r.w, 1.0, 0.10) << "U = " << U;
     EXPECT_GT(r.sd_dp, 0.01 * r.w) << "U = " << U << ": dP does not fluctuate, the bed is frozen";
     EXPECT_GT(r.ke_min, r.ke_floor) << "U = " << U << ": the bed stopped moving";

@@ -12,8 +12,8 @@
 //    the bed weight (Beetstra lies 10-18 % above Ergun for these beds, test_packed_bed.cpp, so
 //    U_mf is expected somewhat below Ergun's) -- i.e. the hysteresis is the bed's re-packing;
 //  - the de-fluidised bed is lower than the poured one by more than 1 % (the seed: 6 %).
-// Measured (this test, 300 s wall at load 4): rising 0.249, falling 0.218 m/s, bed 26.06 ->
-// 25.28 mm (eps 0.424 -> 0.406). With 0.05 s holds and a shallow
+// Measured (bedlab-cli run of the same bed, 390 s wall at load 3): rising 0.260, falling
+// 0.232 m/s, bed 26.03 -> 25.35 mm (eps 0.4235 -> 0.408). With 0.05 s holds and a shallow
 // 1000-particle bed the bed re-packs by 1.5 % only and shows no hysteresis (0.265 / 0.350):
 // re-packing needs time in the fluidised state.
 #include <gtest/gtest.h>
