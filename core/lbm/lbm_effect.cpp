@@ -322,12 +322,13 @@ class LbmEffect final : public Effect {
   // The gas's peak speed (units.h: kMaxGasLatticeSpeed, kDivergentGridReynolds*): kept for the
   // summary, and past either limit the run stops naming the node, both numbers and the fields to change.
   void check_gas_speed(double t) {
-    std::size_t c = 0;
-    const double u = solver_->max_speed(&c);
+    const double u = solver_->max_speed();  // the node is looked up only when a limit is passed
     peak_speed_lat_ = std::max(peak_speed_lat_, u);
     const bool bgk = p_.collision == Collision::BGK;
     const double re = u / u_.nu_lattice, re_lim = bgk ? kDivergentGridReynoldsBgk : kDivergentGridReynoldsTrt;
     if (u <= kMaxGasLatticeSpeed && re <= re_lim && std::isfinite(u)) return;
+    std::size_t c = 0;
+    solver_->max_speed(&c);
     const LatticeSpec& s = solver_->spec();
     const std::size_t nxy = std::size_t(s.nx) * s.ny;
     const double dx = u_.dx_m;
