@@ -41,6 +41,8 @@ TEST(CfdParams, EveryBadFieldIsNamed) {
   EXPECT_EQ(field_of_error({{"void_fraction_mapping", "nearest"}}), "gas.cfd.void_fraction_mapping");
   EXPECT_EQ(field_of_error({{"min_void_fraction", 0.05}}), "gas.cfd.min_void_fraction");
   EXPECT_EQ(field_of_error({{"wall", "sticky"}}), "gas.cfd.wall");
+  EXPECT_EQ(field_of_error({{"particle_void_fraction", "paired"}}), "gas.cfd.particle_void_fraction");
+  EXPECT_EQ(field_of_error({{"particle_void_fraction", "paired_box"}}), "(no error)");
   EXPECT_EQ(field_of_error({{"wall", "no_slip"}}), "(no error)");
   EXPECT_EQ(field_of_error({{"fluid_dt_s", 0}}), "gas.cfd.fluid_dt_s");
   EXPECT_EQ(field_of_error({{"fluid_dt_s", 1e-4}, {"dem_substeps", 10}}), "gas.cfd.dem_substeps");
