@@ -15,7 +15,8 @@ namespace bedlab::cli {
 namespace {
 const char* kLbmHelp =
     "usage: bedlab-cli bench lbm [--cells-per-diameter N] [--precision float|double] [--threads N]\n"
-    "                            [--coupled [--moving [--speed V] [--full-map]] [--coupled-only]]\n"
+    "                            [--coupled [--moving [--speed V] [--remap-distance C] [--full-map]]\n"
+    "                            [--coupled-only]]\n"
     "                            [--fraction closed_form|sampling] [--sampling-depth S]\n"
     "                            [--solid-term noble_torczynski|owen_sc2|owen_sc3]\n"
     "                            [--steps S] [--collision bgk|trt] [--trt-magic L] [--plain-stores]\n"
@@ -25,8 +26,10 @@ const char* kLbmHelp =
     "the partially-saturated pass, each coupled step interleaved with a fluid-only step on the same\n"
     "lattice (coupled_over_fluid: their median ratio; --coupled-only: no fluid steps). --moving: every\n"
     "particle moves (random velocity of rms V per component, default 0.1 m/s, and angular velocity\n"
-    "V / radius) and is re-mapped as a run does; its defaults are the paper scene's options (N 8,\n"
-    "float, TRT Lambda 0.01, sampled fractions, owen_sc3); --full-map: a fresh full map every step.\n"
+    "V / radius) and is re-mapped as a run does (once some centre has moved --remap-distance C cells,\n"
+    "gas.lbm.remap_distance_cells; 0 = after any move); its defaults are paper-lbm-dem-bubbling's\n"
+    "options (N 8, float, TRT Lambda 0.01, sampled fractions, noble_torczynski, C = 0.1);\n"
+    "--full-map: a fresh full map every step.\n"
     "--cube L: a periodic L^3 box instead. The run also measures a STREAM-like triad (--no-triad:\n"
     "not) and states the fluid sweep's bytes per node update as a fraction of it. Prints one JSON line.\n";
 }
@@ -34,7 +37,7 @@ const char* kLbmHelp =
 int cmd_bench_lbm(const ArgList& argv) {
   Args a(argv,
          {"--cells-per-diameter", "--precision", "--threads", "--steps", "--collision", "--cube", "--speed",
-          "--fraction", "--sampling-depth", "--solid-term", "--trt-magic"},
+          "--fraction", "--sampling-depth", "--solid-term", "--trt-magic", "--remap-distance"},
          {"--coupled", "--moving", "--full-map", "--coupled-only", "--plain-stores", "--no-triad", "--help"});
   if (a.has("--help")) { std::fputs(kLbmHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1 || a.positional()[0] != "lbm")
@@ -55,7 +58,7 @@ int cmd_bench_lbm(const ArgList& argv) {
   const std::string col = choice("--collision", moving ? "trt" : "bgk", {"bgk", "trt"});
   const std::string frac = choice("--fraction", moving ? "sampling" : "closed_form", {"closed_form", "sampling"});
   const std::string term =
-      choice("--solid-term", moving ? "owen_sc3" : "noble_torczynski", {"noble_torczynski", "owen_sc2", "owen_sc3"});
+      choice("--solid-term", "noble_torczynski", {"noble_torczynski", "owen_sc2", "owen_sc3"});
   const double n = a.number("--cells-per-diameter", moving ? 8 : 6, 2, 16);
   const long long threads = a.integer("--threads", 0, 0, 1024);
   const long long steps = a.integer("--steps", 20, 1, 100000);
@@ -63,6 +66,8 @@ int cmd_bench_lbm(const ArgList& argv) {
   const double speed = a.number("--speed", 0.1, 0, 10);
   const long long depth = a.integer("--sampling-depth", 4, 2, 16);
   const double magic = a.number("--trt-magic", moving ? 0.01 : 3.0 / 16, 1e-4, 1);
+  if (a.value("--remap-distance") && !moving) throw InputError("--remap-distance", "needs --coupled --moving");
+  const double remap = a.number("--remap-distance", 0.1, 0, 0.5);
 #ifdef BEDLAB_HAVE_LBM_BENCH
   bench::LbmBenchOptions o;
   o.cells_per_diameter = n;
@@ -79,6 +84,7 @@ int cmd_bench_lbm(const ArgList& argv) {
   o.trt_magic = magic;
   o.map.method = frac == "sampling" ? lbm::FractionMethod::Sampling : lbm::FractionMethod::ClosedForm;
   o.map.samples_per_axis = int(depth);
+  o.map.remap_distance = moving && !a.has("--full-map") ? remap : 0;
   o.psm.term = term == "owen_sc3"   ? lbm::SolidTerm::OwenSC3
                : term == "owen_sc2" ? lbm::SolidTerm::OwenSC2
                                     : lbm::SolidTerm::NobleTorczynski;
@@ -88,7 +94,7 @@ int cmd_bench_lbm(const ArgList& argv) {
   std::fflush(stdout);
   return kExitOk;
 #else
-  (void)n; (void)threads; (void)steps; (void)cube; (void)speed; (void)depth; (void)magic;
+  (void)n; (void)threads; (void)steps; (void)cube; (void)speed; (void)depth; (void)magic; (void)remap;
   throw InputError("bench", "this build has no LBM benchmark (configure with -DBEDLAB_BENCH=ON)");
 #endif
 }

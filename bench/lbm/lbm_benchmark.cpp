@@ -47,6 +47,12 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 double cpu_now() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0 : s / double(v.size());
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -126,7 +132,7 @@ std::string run(const LbmBenchOptions& o, int threads) {
   const SolidMapOptions& mo = o.map;
   const PsmOptions& po = o.psm;
   std::vector<double> t_fluid, t_coupled, t_map, t_psm, c_fluid, c_coupled, c_map, c_psm, ratio;
-  int step_no = 0;
+  int step_no = 0, maps = 0;
   auto coupled_step = [&](bool record) {
     const int K = std::abs(o.move_every);  // < 0: the same motion with the full map (cross-check)
     if (moving) {
@@ -140,7 +146,7 @@ std::string run(const LbmBenchOptions& o, int threads) {
     const double cm0 = cpu_now();
     if (moving) {
       if (o.full_map) mapper.map(lat.spec(), parts, mo, nodes);
-      else mapper.map_if_moved(lat.spec(), parts, mo, nodes);  // as GasSolver::advance
+      else if (mapper.map_if_moved(lat.spec(), parts, mo, nodes) && record) ++maps;  // as GasSolver::advance
     } else if (o.move_every > 0) {
       mapper.remap(lat.spec(), parts, mo, nodes);
     } else {
@@ -207,10 +213,13 @@ std::string run(const LbmBenchOptions& o, int threads) {
   };
   for (const std::vector<Vec3>* v : {&F, &Tq})
     for (const Vec3& f : *v) { mix(f.x); mix(f.y); mix(f.z); }
-  // Steps per second: fluid-only steps (interleaved or alone) and coupled steps, medians.
-  const double fluid_s = t_fluid.empty() ? 0 : median(t_fluid);
-  const double coupled_s = t_coupled.empty() ? 0 : median(t_coupled);
-  const double map_s = median(t_map), psm_s = median(t_psm);
+  // Steps per second: fluid-only steps (interleaved or alone) and coupled steps, medians; means when
+  // the moving bed re-maps only on some steps (remap distance > 0), so the maps are counted.
+  const bool by_mean = moving && !o.full_map && mo.remap_distance > 0;
+  const auto avg = [by_mean](const std::vector<double>& v) { return by_mean ? mean(v) : median(v); };
+  const double fluid_s = t_fluid.empty() ? 0 : avg(t_fluid);
+  const double coupled_s = t_coupled.empty() ? 0 : avg(t_coupled);
+  const double map_s = avg(t_map), psm_s = avg(t_psm);
   const double step_s = coupled ? coupled_s : fluid_s;
   const double bytes = double(sizeof(T)) * Q * (o.plain_stores ? 3 : 2);
   const double fluid_GBs = fluid_s > 0 ? bytes * cells / fluid_s / 1e9 : 0;
@@ -233,23 +242,25 @@ std::string run(const LbmBenchOptions& o, int threads) {
       fluid_s > 0 ? cells / fluid_s / 1e6 : 0.0);
   if (coupled) {
     add("\"coupled_seconds_per_step\": %.5f, \"coupled_over_fluid\": %.3f, ", coupled_s,
-        interleave ? median(ratio) : 0.0);
+        interleave ? (by_mean ? coupled_s / fluid_s : median(ratio)) : 0.0);
     add("\"map_seconds_per_step\": %.5f, \"psm_seconds_per_step\": %.5f, \"rest_seconds_per_step\": %.5f, ", map_s,
         psm_s, std::max(0.0, coupled_s - map_s - psm_s));
     add("\"map_over_fluid\": %.3f, \"psm_over_fluid\": %.3f, ", fluid_s > 0 ? map_s / fluid_s : 0.0,
         fluid_s > 0 ? psm_s / fluid_s : 0.0);
-    add("\"map_cpu_seconds_per_step\": %.5f, \"psm_cpu_seconds_per_step\": %.5f, ", median(c_map), median(c_psm));
+    add("\"map_cpu_seconds_per_step\": %.5f, \"psm_cpu_seconds_per_step\": %.5f, ", avg(c_map), avg(c_psm));
     if (interleave)
       add("\"fluid_cpu_seconds_per_step\": %.5f, \"coupled_cpu_seconds_per_step\": %.5f, \"cpu_coupled_over_fluid\": %.3f, ",
-          median(c_fluid), median(c_coupled), median(c_coupled) / std::max(1e-12, median(c_fluid)));
+          avg(c_fluid), avg(c_coupled), avg(c_coupled) / std::max(1e-12, avg(c_fluid)));
+    add("\"averaging\": \"%s\", ", by_mean ? "mean" : "median");
     add("\"fraction_method\": \"%s\", \"samples_per_axis\": %d, \"solid_term\": \"%s\", \"map\": \"%s\", ",
         method_name(mo.method), mo.samples_per_axis, term_name(po.term),
         moving ? (o.full_map ? "full" : "as_run") : (o.move_every > 0 ? "incremental" : "full"));
     add("\"solid_nodes\": %zu, \"chords\": %zu, \"dropped_fraction\": %.4g, ", nodes.size(), nodes.chords.size(),
         nodes.dropped_fraction);
     if (moving)
-      add("\"particle_speed_m_per_s\": %g, \"particle_displacement_cells_per_step\": %.5f, \"dt_s\": %.4g, ",
-          o.speed_m_per_s, v_lat, dt);
+      add("\"particle_speed_m_per_s\": %g, \"particle_displacement_cells_per_step\": %.5f, \"dt_s\": %.4g, "
+          "\"remap_distance_cells\": %g, \"maps_per_step\": %.3f, ",
+          o.speed_m_per_s, v_lat, dt, mo.remap_distance, double(maps) / o.steps);
   }
   add("\"cpu_seconds_per_step\": %.5f, \"mlups_per_cpu_thread\": %.2f, \"stores\": \"%s\", ",
       cpu / o.steps, cells * o.steps * (interleave ? 2 : 1) / (cpu / threads) / 1e6,

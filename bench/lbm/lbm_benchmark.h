@@ -22,7 +22,7 @@ struct LbmBenchOptions {
   int move_every = 0;  // > 0 (coupled): every K-th particle moves each step, incremental remap; < 0 same motion, full map
   // Coupled, moving as in a run: every particle has a random velocity (speed_m_per_s per component,
   // rms) and angular velocity, its centre advances each LBM step, and the map is re-made each step
-  // the way GasSolver does (SolidMapper::map_if_moved).
+  // the way GasSolver does (SolidMapper::map_if_moved, map.remap_distance cells).
   bool moving = false;
   double speed_m_per_s = 0.1;
   bool full_map = false;       // moving: a fresh SolidMapper::map every step (reference for the hash)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# LBM time-step convergence on a moving bed: the small bed of bed.json (settled by settle.json)
-# fluidised for 0.2 s at several max_lattice_velocity values, split and unsplit pressure, and a
-# lagged solid re-map; then stats.sh compares their statistics over 0.05-0.25 s.
+# LBM time-step convergence on a moving bed: the quarter Table 1 bed of bed.json (settled by
+# settle.json) fluidised for 0.35 s at several max_lattice_velocity values, split and unsplit
+# pressure; then stats.sh compares their statistics over 0.15-0.35 s against the first variant.
 # usage: bench/lbm/timestep/run.sh OUT_DIR [CLI] [THREADS] [VARIANT...]
 #   VARIANT: name:pressure_split:max_lattice_velocity:remap_distance_cells
 set -euo pipefail
@@ -11,8 +11,8 @@ cli=${2:-build/app/cli/bedlab-cli}
 threads=${3:-1}
 shift $(( $# < 3 ? $# : 3 ))
 variants=("$@")
-[ ${#variants[@]} -gt 0 ] || variants=(split-0.05:feedback:0.05:0 split-0.1:feedback:0.1:0
-                                      split-0.2:feedback:0.2:0 split-0.1-lag:feedback:0.1:0.1)
+[ ${#variants[@]} -gt 0 ] || variants=(unsplit-0.025:none:0.025:0.1 split-0.025:feedback:0.025:0.1
+                                      split-0.05:feedback:0.05:0.1 split-0.1:feedback:0.1:0.1)
 mkdir -p "$out"
 if [ ! -f "$out/settle/snapshots.h5" ]; then
   "$cli" run "$here/settle.json" --out "$out/settle" --threads "$threads" > "$out/settle.log" 2>&1

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# Statistics of the time-step runs (run.sh) over t in [T0, T1] (default 0.05-0.2 s): mean and
+# Statistics of the time-step runs (run.sh) over t in [T0, T1] (default 0.15-0.35 s): mean and
 # standard error (4 consecutive blocks: SE = std of the block means / sqrt(4)) of the gas pressure
 # drop, the bed height, the RMS of the pressure-drop fluctuation, the particles' RMS speed
-# sqrt(2 KE / M) (M: 600 spheres of the nominal 0.9 mm, 1000 kg/m3) and the convection index.
+# sqrt(2 KE / M) (M: bed.json's count of spheres of the nominal 0.9 mm, 1000 kg/m3) and the convection index.
 # Each row also gives its difference from the first variant in units of the combined error.
 # usage: stats.sh OUT_DIR VARIANT... (name:... as in run.sh); writes OUT_DIR/timestep.csv
 set -euo pipefail
 out=$1; shift
-T0=${T0:-0.05} T1=${T1:-0.2}
+T0=${T0:-0.15} T1=${T1:-0.35}
+count=$(grep -o '"count": *[0-9]*' "$(dirname "$0")/bed.json" | grep -o '[0-9]*$')
 csv="$out/timestep.csv"
 echo "variant,max_lattice_velocity,pressure_split,remap_distance_cells,lbm_steps,wall_s,quantity,mean,se,diff_over_error" > "$csv"
 ref=""
@@ -22,11 +23,11 @@ for v in "$@"; do
   k=$(grep -o '"lbm_dem_steps_per_lbm_step": *[0-9.]*' "$out/$name/summary.json" | head -1 | grep -o '[0-9.]*$')
   steps=$(awk -v d="$dem" -v k="$k" 'BEGIN { printf "%d", d / k }')
   awk -F, -v T0="$T0" -v T1="$T1" -v name="$name" -v ulat="$ulat" -v psplit="$split" -v remap="$remap" \
-      -v wall="$wall" -v steps="$steps" -v ref="$ref" -v refcsv="$csv" '
+      -v count="$count" -v wall="$wall" -v steps="$steps" -v ref="$ref" -v refcsv="$csv" '
     NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
     { t = $c["time_s"]; if (t < T0 || t > T1 || $c["pressure_drop_Pa"] == "nan") next
       n++; T[n] = t; P[n] = $c["pressure_drop_Pa"]; H[n] = $c["bed_height_m"]
-      V[n] = sqrt(2 * $c["kinetic_energy_J"] / (600 * 1000 * 3.14159265358979 / 6 * 0.0009^3))
+      V[n] = sqrt(2 * $c["kinetic_energy_J"] / (count * 1000 * 3.14159265358979 / 6 * 0.0009^3))
       C[n] = $c["convection_index_m_per_s"] }
     function blockstats(X, what,   b, i, lo, hi, m, s, k, bm, mean, se) {
       mean = 0; for (b = 0; b < 4; ++b) { lo = int(b * n / 4) + 1; hi = int((b + 1) * n / 4); s = 0; k = 0
