@@ -34,3 +34,5 @@ for v in "${variants[@]}"; do
   exec 9>&-
 done
 "$here/stats.sh" "$out" "${variants[@]}"
+names=(); for v in "${variants[@]}"; do names+=("${v%%:*}"); done
+python3 "$here/snapshot_stats.py" "$out" "${names[@]}"
