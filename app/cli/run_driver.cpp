@@ -132,7 +132,7 @@ int drive(Simulation& sim, const DriveOptions& o) {
     bool sample = t >= next_sample - eps || last, snap = t >= next_snap - eps || last,
          shot = pngs && (t >= next_png - eps || last), ckpt = t >= next_ckpt - eps && !last;
     if (sample || snap || shot) {
-      Frame f = sim.make_frame();
+      Frame f = sim.make_frame(snap || shot);  // the gas fields only where they are written
       if (sample) {
         rec.add({t, f.inlet_velocity_m_per_s, f.diagnostics});
         csv_row(rec.samples().back());

@@ -171,7 +171,7 @@ EffectState Simulation::save_state() {
   return s;
 }
 
-Frame Simulation::make_frame() const {
+Frame Simulation::make_frame(bool gas_fields) const {
   Frame f;
   f.time_s = time_;
   f.step = step_;
@@ -196,7 +196,8 @@ Frame Simulation::make_frame() const {
   }
   f.diagnostics = world_->diagnostics;
   for (const auto& [k, v] : particle_diagnostics(scene_, particles_)) f.diagnostics[k] = v;
-  for (const auto& e : effects_) e->fill_frame(f);
+  if (gas_fields)
+    for (const auto& e : effects_) e->fill_frame(f);
   return f;
 }
 

@@ -24,7 +24,9 @@ class Simulation {
 
   void step();                       // one DEM step
   void advance_to(double t_s);       // steps until time() >= t_s
-  Frame make_frame() const;
+  // The particles and diagnostics; with gas_fields also each effect's gas slice and 3-D field
+  // (fill_frame), which a time-series sample does not need.
+  Frame make_frame(bool gas_fields = true) const;
 
   double time_s() const { return time_; }
   long long step_count() const { return step_; }

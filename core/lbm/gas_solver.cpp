@@ -55,6 +55,7 @@ class GasSolverT final : public GasSolver {
   long long steps_done() const override { return lat_.steps_done(); }
   Moments<double> macroscopic(int x, int y, int z) const override { return lat_.macroscopic(x, y, z); }
   const SolidNodes& solids() const override { return nodes_; }
+  long long map_count() const override { return maps_; }
   const LatticeSpec& spec() const override { return lat_.spec(); }
   void export_state(std::vector<double>& g, long long& steps) const override {
     lat_.export_state(g);
@@ -73,7 +74,9 @@ class GasSolverT final : public GasSolver {
  private:
   // The solid fractions depend only on the centres and radii: the map is rebuilt only when they
   // changed (by more than gas.lbm.remap_distance_cells, default 0 = any change; identical result).
-  void map(const std::vector<ParticleState>& parts) { mapper_.map_if_moved(lat_.spec(), parts, fraction_, nodes_); }
+  void map(const std::vector<ParticleState>& parts) {
+    if (mapper_.map_if_moved(lat_.spec(), parts, fraction_, nodes_)) ++maps_;
+  }
   Lattice<T> lat_;
   SolidMapOptions fraction_;
   PsmOptions psm_;
@@ -81,6 +84,7 @@ class GasSolverT final : public GasSolver {
   SolidNodes nodes_;
   std::optional<PressureSplit> split_;
   std::vector<double> layer_drho_;
+  long long maps_ = 0;
 };
 
 }  // namespace

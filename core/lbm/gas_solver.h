@@ -31,6 +31,8 @@ class GasSolver {
   virtual long long steps_done() const = 0;
   virtual Moments<double> macroscopic(int x, int y, int z) const = 0;
   virtual const SolidNodes& solids() const = 0;
+  // How many times the solid map has been built (solids() changes only when this does).
+  virtual long long map_count() const = 0;
   virtual const LatticeSpec& spec() const = 0;
   // Checkpoint: populations + step count out / in (bitwise); remap() rebuilds the solid nodes for
   // `parts` without touching the lattice (after a restore, with mapped_particles() of the saved run).

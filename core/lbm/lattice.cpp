@@ -253,17 +253,26 @@ double Lattice<T>::total_mass_deviation() const {
 
 template <class T>
 double Lattice<T>::max_speed(std::size_t* where) const {
-  auto speed2 = [&](std::size_t c) {
-    double j[3] = {0, 0, 0};
+  const T* __restrict g0 = cur_;
+  const std::size_t st = stride_;
+  // j = sum_i e_i g_i in the order of i, the zero components skipped (the same sums as with them).
+  auto speed2 = [g0, st](std::size_t c) {
+    double jx = 0, jy = 0, jz = 0;
+#pragma GCC unroll 19
     for (int i = 1; i < Q; ++i) {
-      const double g = double(cur_[std::size_t(i) * stride_ + c]);
-      j[0] += EX[i] * g; j[1] += EY[i] * g; j[2] += EZ[i] * g;
+      const double g = double(g0[std::size_t(i) * st + c]);
+      if (EX[i]) jx += EX[i] > 0 ? g : -g;
+      if (EY[i]) jy += EY[i] > 0 ? g : -g;
+      if (EZ[i]) jz += EZ[i] > 0 ? g : -g;
     }
-    return j[0] * j[0] + j[1] * j[1] + j[2] * j[2];
+    return jx * jx + jy * jy + jz * jz;
   };
   double m2 = 0;
-#pragma omp parallel for reduction(max : m2) schedule(static) if (ncell_ >= kParallelCells)
-  for (std::size_t c = 0; c < ncell_; ++c) m2 = std::max(m2, speed2(c));
+#pragma omp parallel for simd reduction(max : m2) schedule(static) if (ncell_ >= kParallelCells)
+  for (std::size_t c = 0; c < ncell_; ++c) {
+    const double s2 = speed2(c);
+    m2 = s2 > m2 ? s2 : m2;
+  }
   if (where)
     for (std::size_t c = 0; c < ncell_; ++c)
       if (speed2(c) >= m2) { *where = c; break; }

@@ -384,17 +384,23 @@ class LbmEffect final : public Effect {
   // Zick & Homsy 1982 definition): F = hydrodynamic force + g sum B (the body force acting through
   // the solid term; = g V_box / n at steady state), a the nominal radius, U the superficial velocity
   // (mean of u over all nodes, particles at rest) along g.
+  // The sums over the solid nodes are redone only when the map was rebuilt.
   void update_fraction_and_drag() {
     const SolidNodes& nodes = solver_->solids();
     const LatticeSpec& s = solver_->spec();
-    double eps = 0, bsum = 0;
-    for (const SolidNode& nd : nodes.nodes)
-      for (int q = 0; q < nd.count; ++q) {
-        eps += nd.eps[q];
-        bsum += psm_weight(nd.eps[q], s.tau, p_.psm.weighting);
-      }
-    const double ncell = double(s.nx) * (s.ny - gap_) * s.nz;  // the box's nodes (y >= 0)
-    solid_fraction_ = eps / ncell;
+    if (solver_->map_count() != summed_map_) {
+      summed_map_ = solver_->map_count();
+      double eps = 0;
+      bsum_ = 0;
+      for (const SolidNode& nd : nodes.nodes)
+        for (int q = 0; q < nd.count; ++q) {
+          eps += nd.eps[q];
+          bsum_ += psm_weight(nd.eps[q], s.tau, p_.psm.weighting);
+        }
+      const double ncell = double(s.nx) * (s.ny - gap_) * s.nz;  // the box's nodes (y >= 0)
+      solid_fraction_ = eps / ncell;
+    }
+    const double bsum = bsum_;
     const double g = norm(s.body_force);
     if (!all_periodic_ || g <= 0 || f_lat_.empty()) return;
     const Vec3 e = s.body_force * (1 / g);
@@ -411,6 +417,8 @@ class LbmEffect final : public Effect {
   double mach_dt_;
   bool all_periodic_ = false;
   double solid_fraction_ = 0, superficial_m_per_s_ = 0, w_diameter_ = 0;
+  double bsum_ = 0;            // sum of B over the solid nodes of map number summed_map_
+  long long summed_map_ = -1;
   double peak_speed_lat_ = 0;  // largest gas lattice speed seen by check_gas_speed
   std::optional<double> drag_K_;
   Units u_;
