@@ -19,6 +19,7 @@ namespace bedlab::runner {
 SolverRunner::SolverRunner(StepperFactory factory, RunnerOptions options)
     : factory_(std::move(factory)), opt_(options), history_(options.history_capacity) {
   running_ = opt_.start_running;
+  if (opt_.lock) lock_id_ = opt_.lock->join();
   // Every stepper call, construction included, happens on the solver thread (OpenMP thread
   // counts and the engine's per-thread scratch stay consistent); a factory error is rethrown.
   std::promise<void> built;
@@ -27,8 +28,10 @@ SolverRunner::SolverRunner(StepperFactory factory, RunnerOptions options)
     configure_thread();
     try {
       stepper_ = factory_();
+      report_lock();
       publish();  // latest() is never null
     } catch (...) {
+      report_lock(true);
       built.set_exception(std::current_exception());
       return;
     }
@@ -84,34 +87,83 @@ void SolverRunner::loop() {
       dirty_ = true;
     }
     if (stop_) break;
+    report_lock();
     if (!running_ && pending_steps_ == 0) {
       if (dirty_) publish();
       queue_.wait(std::chrono::milliseconds(50));
       continue;
     }
+    LockStep* lock = opt_.lock.get();
+    if (lock && running_ && pending_steps_ == 0 && !lock->may_step(lock_id_, stepper_->time_s())) {
+      // At a meeting point, ahead of another member of the lock: wait there.
+      if (pause_at_meeting_ && !must_cross_) {
+        running_ = pause_at_meeting_ = false;
+        dirty_ = true;
+      }
+      if (dirty_) publish();
+      report_lock();
+      queue_.wait(std::chrono::milliseconds(1));
+      continue;
+    }
+    const long long meeting = lock ? lock->meeting(stepper_->time_s()) : 0;
     do_step();
+    const bool crossed = lock && lock->meeting(stepper_->time_s()) != meeting;
+    if (crossed) {
+      must_cross_ = false;
+      if (pause_at_meeting_) running_ = pause_at_meeting_ = false;
+    }
     const bool burst_done = !running_ && pending_steps_ == 0;
     const double since = std::chrono::duration<double>(Clock::now() - last_publish_).count();
-    if (burst_done || dirty_ || since >= opt_.publish_interval_s) publish();
+    const bool due = lock ? crossed : dirty_ || since >= opt_.publish_interval_s;
+    if (burst_done || due) publish();
+    report_lock();  // after the publish: the frame at a meeting point is out before others go on
     if (running_) throttle();
   }
+  report_lock(true);  // a stopped runner holds no one
+}
+
+void SolverRunner::report_lock(bool stopping) {
+  if (!opt_.lock) return;
+  using S = LockStep::State;
+  const S state = stopping || failed_ ? S::Released : running_ ? S::Running : S::Paused;
+  opt_.lock->report(lock_id_, stepper_ ? stepper_->time_s() : 0.0, state);
 }
 
 void SolverRunner::apply(const Command& c) {
   try {
     switch (c.kind) {
-      case Command::Kind::Pause: running_ = false; pending_steps_ = 0; break;
+      case Command::Kind::Pause:
+        if (opt_.lock && running_) {
+          pause_at_meeting_ = true;
+          must_cross_ = false;
+        } else {
+          running_ = false;
+        }
+        pending_steps_ = 0;
+        break;
       case Command::Kind::Resume:
         running_ = true;
+        pause_at_meeting_ = must_cross_ = failed_ = false;
         stats_.error.clear();
         throttle_wall_ = speed_wall_ = Clock::now();
         throttle_sim_ = speed_sim_ = stepper_->time_s();
         break;
-      case Command::Kind::Step: running_ = false; pending_steps_ += c.steps < 1 ? 1 : c.steps; break;
+      case Command::Kind::Step:
+        if (opt_.lock) {  // on to the next meeting point, even from one the others hold it at
+          running_ = pause_at_meeting_ = must_cross_ = true;
+          failed_ = false;
+          stats_.error.clear();
+        } else {
+          running_ = false;
+          pending_steps_ += c.steps < 1 ? 1 : c.steps;
+        }
+        break;
       case Command::Kind::Reset: {
         stepper_ = factory_();  // back to the scene's own inlet schedule
         ++stats_.generation;
         pending_steps_ = 0;
+        failed_ = false;
+        last_frame_ = previous_meeting_ = nullptr;
         stats_.error.clear();
         speed_sim_ = throttle_sim_ = stepper_->time_s();
         break;
@@ -133,6 +185,7 @@ void SolverRunner::do_step() {
   } catch (const std::exception& e) {
     stats_.error = e.what();
     running_ = false;
+    failed_ = true;
     pending_steps_ = 0;
     dirty_ = true;
     return;
@@ -169,6 +222,12 @@ void SolverRunner::publish() {
   }
   history_.append({stats_.generation, frame->time_s, stats_.inlet_velocity_m_per_s, frame->diagnostics});
   auto p = std::make_shared<Published>();
+  if (opt_.lock) {
+    if (last_frame_ && opt_.lock->meeting(last_frame_->time_s) != opt_.lock->meeting(frame->time_s))
+      previous_meeting_ = last_frame_;
+    last_frame_ = frame;
+    p->previous_meeting = previous_meeting_;
+  }
   p->frame = std::move(frame);
   p->stats = stats_;
   slot_.publish(std::move(p));

@@ -15,6 +15,7 @@
 #include "runner/command_queue.h"
 #include "runner/diagnostics_log.h"
 #include "runner/latest_value.h"
+#include "runner/lock_step.h"
 #include "runner/stepper.h"
 
 namespace bedlab::runner {
@@ -35,6 +36,9 @@ struct RunnerStats {
 struct Published {
   std::shared_ptr<const Frame> frame;
   RunnerStats stats;
+  // Locked runners (RunnerOptions::lock): the frame published at the meeting point before this
+  // one's (null at the first), so a runner one meeting point ahead can be shown beside the other.
+  std::shared_ptr<const Frame> previous_meeting;
 };
 
 struct RunnerOptions {
@@ -48,6 +52,10 @@ struct RunnerOptions {
   // > 0: raise the solver thread's nice value by this much (Linux), so a GUI sharing the cores
   // keeps drawing at its rate and the solver takes the time left over.
   int nice_increment = 0;
+  // Not null: step in lock with the other runners sharing it (runner/lock_step.h). While
+  // running, frames are then published at the meeting points (not every publish_interval_s),
+  // Pause stops the run at its next meeting point, and Step(n) runs on to the next one.
+  std::shared_ptr<LockStep> lock;
 };
 
 class SolverRunner {
@@ -86,6 +94,7 @@ class SolverRunner {
   void do_step();
   void publish();
   void throttle();
+  void report_lock(bool stopping = false);
 
   StepperFactory factory_;
   RunnerOptions opt_;
@@ -96,8 +105,13 @@ class SolverRunner {
   std::atomic<long long> steps_now_{0};
   // Solver-thread state.
   bool running_ = false, stop_ = false, dirty_ = true;
+  bool pause_at_meeting_ = false;  // locked: Pause takes effect at the next meeting point
+  bool must_cross_ = false;        // locked Step: cross one meeting point before pausing
+  bool failed_ = false;            // stopped on an error in a step (holds no locked runner)
+  int lock_id_ = -1;
   int pending_steps_ = 0;
   RunnerStats stats_;
+  std::shared_ptr<const Frame> last_frame_, previous_meeting_;  // locked runners
   using Clock = std::chrono::steady_clock;
   Clock::time_point last_publish_{}, speed_wall_{}, throttle_wall_{};
   double speed_sim_ = 0, throttle_sim_ = 0;

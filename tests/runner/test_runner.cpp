@@ -204,3 +204,99 @@ TEST(Runner, EveryStepperCallHappensOnOneThread) {
   EXPECT_EQ(built_on_caller.load(), 0);
   EXPECT_EQ(bad.load(), 0);
 }
+
+// Two runners sharing a LockStep (bedlab --compare-live): a fast and a slow fake of equal dt.
+namespace {
+struct LockedPair {
+  static constexpr double dt = 1e-5, interval = 1e-3;  // meeting points every 100 steps
+  std::shared_ptr<runner::LockStep> lock = std::make_shared<runner::LockStep>(interval);
+  runner::RunnerOptions opt(bool start) const {
+    runner::RunnerOptions o;
+    o.lock = lock;
+    o.start_running = start;
+    return o;
+  }
+};
+template <class Pred>
+bool wait_until(Pred done, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(1ms);
+  }
+  return true;
+}
+bool paused_both(const SolverRunner& a, const SolverRunner& b) {
+  return !a.latest()->stats.running && !b.latest()->stats.running;
+}
+}  // namespace
+
+TEST(LockStep, RunnersStayWithinOneMeetingIntervalAndPauseAtTheSamePoint) {
+  LockedPair p;
+  SolverRunner fast(fake(16, p.dt, 0us), p.opt(false)), slow(fake(16, p.dt, 50us), p.opt(false));
+  fast.resume();
+  slow.resume();
+  // Sampled while both run: the lead is below one interval plus one step, in either direction
+  // (fast read before and after slow, so a sample never overstates the lead).
+  double worst = 0;
+  int off_meeting = 0;
+  const auto until = std::chrono::steady_clock::now() + 300ms;
+  while (std::chrono::steady_clock::now() < until) {
+    const long long a1 = fast.steps_now(), b = slow.steps_now(), a2 = fast.steps_now();
+    worst = std::max(worst, double(std::max(a1 - b, b - a2)) * p.dt);
+    // while running, a locked runner publishes at the meeting points only
+    const auto f = fast.latest();
+    if (f->stats.running && f->frame->step % 100 != 0) ++off_meeting;
+    // and keeps the frame of the meeting point before
+    if (f->previous_meeting && f->previous_meeting->step != f->frame->step - 100) ++off_meeting;
+    std::this_thread::sleep_for(100us);
+  }
+  EXPECT_LE(worst, p.interval + p.dt + 1e-12);
+  EXPECT_EQ(off_meeting, 0);
+  EXPECT_GT(slow.steps_now(), 300);  // the slow one advanced (>= 3 meeting points)
+  fast.pause();
+  slow.pause();
+  ASSERT_TRUE(wait_until([&] { return paused_both(fast, slow); }, 10s));
+  // Pause takes effect at the next meeting point: both stop there, at the same time.
+  const auto a = fast.latest()->frame, b = slow.latest()->frame;
+  EXPECT_EQ(a->step, b->step);
+  EXPECT_EQ(a->step % 100, 0);
+  EXPECT_DOUBLE_EQ(a->time_s, b->time_s);
+}
+
+TEST(LockStep, RunnersPausedOneAfterTheOtherStopAtTheSameMeetingPoint) {
+  LockedPair p;
+  SolverRunner fast(fake(4, p.dt, 0us), p.opt(false)), slow(fake(4, p.dt, 50us), p.opt(false));
+  fast.resume();
+  slow.resume();
+  ASSERT_TRUE(wait_until([&] { return slow.steps_now() > 250; }, 10s));
+  fast.pause();
+  std::this_thread::sleep_for(30ms);  // the slow one would cross several meeting points meanwhile
+  slow.pause();
+  ASSERT_TRUE(wait_until([&] { return paused_both(fast, slow); }, 10s));
+  EXPECT_EQ(fast.latest()->frame->step, slow.latest()->frame->step);
+  EXPECT_EQ(fast.latest()->frame->step % 100, 0);
+}
+
+TEST(LockStep, StepGoesOnToTheNextMeetingPoint) {
+  LockedPair p;
+  SolverRunner a(fake(4, p.dt, 0us), p.opt(false)), b(fake(4, 3 * p.dt, 20us), p.opt(false));
+  a.step();  // a locked Step: on to the next meeting point, where b (paused) would hold it
+  b.step();
+  ASSERT_TRUE(wait_until([&] { return paused_both(a, b) && a.latest()->stats.steps > 0 && b.latest()->stats.steps > 0; }, 10s));
+  // First meeting point: 1 ms; at dt = 3e-5 the first step at or past it is step 34 (1.02 ms).
+  EXPECT_EQ(a.latest()->stats.steps, 100);
+  EXPECT_EQ(b.latest()->stats.steps, 34);
+  EXPECT_LE(std::abs(a.latest()->stats.time_s - b.latest()->stats.time_s), 3 * p.dt);
+}
+
+TEST(LockStep, AStoppedRunnerHoldsNoOne) {
+  LockedPair p;
+  SolverRunner a(fake(4, p.dt, 0us), p.opt(false)), b(fake(4, p.dt, 20us, nullptr, 50), p.opt(false));
+  a.resume();
+  b.resume();
+  // b stops on its NumericalError at step 49; a carries on past it
+  ASSERT_TRUE(wait_until([&] { return !b.latest()->stats.error.empty(); }, 10s));
+  EXPECT_EQ(b.latest()->stats.steps, 49);
+  ASSERT_TRUE(wait_until([&] { return a.steps_now() > 1000; }, 10s));
+}
