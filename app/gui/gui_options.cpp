@@ -16,6 +16,15 @@ double number(const QString& s, const char* flag, double lo, double hi) {
                                std::to_string(hi) + "]");
   return v;
 }
+// A scene file path, or a name in resources/scenes (with or without .json); throws naming `flag`.
+QString resolve_scene(const QString& given, const char* flag) {
+  QString scene = given;
+  if (!QFileInfo::exists(scene))
+    scene = QDir::cleanPath(QString(BEDLAB_SCENES_DIR) + "/" + scene + (scene.endsWith(".json") ? "" : ".json"));
+  if (!QFileInfo::exists(scene))
+    throw InputError(flag, "no scene file \"" + given.toStdString() + "\" (nor " + scene.toStdString() + ")");
+  return QFileInfo(scene).absoluteFilePath();
+}
 }  // namespace
 
 QStringList scene_files() {
@@ -44,20 +53,31 @@ GuiOptions parse_gui_options(const QStringList& args) {
   p.addOption({"size", "Window size WxH (default 1280x800; 1600x1000 with --compare).", "WxH"});
   p.addOption({"compare", "Show two saved runs side by side, one clock: bedlab --compare RUN_A RUN_B "
                           "(run directories or their snapshots.h5)."});
+  p.addOption({"compare-live", "Run two scenes live side by side, one U slider and one clock: bedlab --compare-live "
+                               "SCENE_A SCENE_B (files or names in resources/scenes; --set/--particles apply to both)."});
   p.addOption({"export-movie", "With --open or --compare: render every snapshot into FILE.mp4 (ffmpeg) and quit.", "FILE"});
-  p.addPositionalArgument("runs", "With --compare: the two runs RUN_A RUN_B.", "[RUN_A RUN_B]");
+  p.addPositionalArgument("runs", "With --compare: the two runs RUN_A RUN_B; with --compare-live: the two scenes.",
+                          "[RUN_A RUN_B | SCENE_A SCENE_B]");
   p.process(args);
 
   GuiOptions o;
-  QString scene = p.isSet("scene") ? p.value("scene") : kDefaultScene;
-  if (!QFileInfo::exists(scene)) scene = QString(BEDLAB_SCENES_DIR) + "/" + scene + (scene.endsWith(".json") ? "" : ".json");
-  if (!QFileInfo::exists(scene)) throw InputError("--scene", "no scene file " + scene.toStdString());
-  o.scene = QFileInfo(scene).absoluteFilePath();
+  o.scene = resolve_scene(p.isSet("scene") ? p.value("scene") : kDefaultScene, "--scene");
   for (const QString& s : p.values("set")) o.overrides.push_back(s.toStdString());
   if (p.isSet("particles"))
     o.overrides.push_back("particles.count=" + std::to_string(long(number(p.value("particles"), "--particles", 1, 1e7))));
   o.replay = p.value("open");
-  if (p.isSet("compare")) {
+  if (p.isSet("compare") && p.isSet("compare-live"))
+    throw InputError("--compare-live", "cannot be combined with --compare");
+  if (p.isSet("compare-live")) {
+    const QStringList given = p.positionalArguments();
+    if (given.size() != 2)
+      throw InputError("--compare-live", "expects two scenes SCENE_A SCENE_B (files or names in resources/scenes), got " +
+                                             std::to_string(given.size()));
+    if (!o.replay.isEmpty()) throw InputError("--compare-live", "cannot be combined with --open");
+    o.compare_live = {resolve_scene(given[0], "--compare-live SCENE_A"), resolve_scene(given[1], "--compare-live SCENE_B")};
+    o.width = 1600;
+    o.height = 1000;
+  } else if (p.isSet("compare")) {
     o.compare = p.positionalArguments();
     if (o.compare.size() != 2)
       throw InputError("--compare", "expects two runs RUN_A RUN_B (run directories or snapshots.h5), got " +
@@ -66,12 +86,13 @@ GuiOptions parse_gui_options(const QStringList& args) {
     o.width = 1600;
     o.height = 1000;
   } else if (!p.positionalArguments().isEmpty()) {
-    throw InputError(p.positionalArguments().front().toStdString(), "unexpected argument (runs are given with --compare)");
+    throw InputError(p.positionalArguments().front().toStdString(),
+                     "unexpected argument (runs are given with --compare, scenes with --compare-live)");
   }
   o.export_movie = p.value("export-movie");
   if (!o.export_movie.isEmpty() && o.replay.isEmpty() && o.compare.isEmpty())
     throw InputError("--export-movie", "needs a saved run: --open RUN or --compare RUN_A RUN_B");
-  o.default_scene = !p.isSet("scene") && o.replay.isEmpty() && o.compare.isEmpty();
+  o.default_scene = !p.isSet("scene") && o.replay.isEmpty() && o.compare.isEmpty() && o.compare_live.isEmpty();
   o.play = p.isSet("play");
   if (p.isSet("u")) o.u = number(p.value("u"), "--u", 0, 20);
   o.screenshot = p.value("screenshot");

@@ -17,6 +17,7 @@ struct GuiOptions {
   bool default_scene = false;       // neither --scene nor --open was given
   QString replay;                   // --open FILE.h5
   QStringList compare;              // --compare RUN_A RUN_B (HDF5 files or run directories)
+  QStringList compare_live;         // --compare-live SCENE_A SCENE_B (scene files, resolved like --scene)
   bool play = false;
   std::optional<double> u;
   QString screenshot;

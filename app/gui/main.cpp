@@ -1,5 +1,6 @@
 // bedlab: the GUI. Live runs of resources/scenes/*.json with the solver in its own thread,
-// replay of saved HDF5 runs, two runs side by side (--compare), movie export, scripted captures (--screenshot/--quit-after), --measure-fps and
+// replay of saved HDF5 runs, two runs side by side (--compare), two scenes live side by side
+// (--compare-live), movie export, scripted captures (--screenshot/--quit-after), --measure-fps and
 // --self-test. See docs/rendering-on-debian.md.
 #include <QApplication>
 #include <QCoreApplication>
@@ -55,10 +56,13 @@ int main(int argc, char** argv) {
   }
   gui::MainWindow w;
   w.resize(o.width, o.height);
-  w.set_scene_list(gui::scene_files(), o.scene);
+  w.set_scene_list(gui::scene_files(), o.compare_live.isEmpty() ? o.scene : QString());
   try {
     if (!o.compare.isEmpty()) {
       w.open_compare(o.compare[0], o.compare[1]);
+    } else if (!o.compare_live.isEmpty()) {
+      w.open_compare_live(o.compare_live[0], o.compare_live[1], o.overrides);
+      if (o.u) w.set_inlet_velocity(*o.u);
     } else if (!o.replay.isEmpty()) {
       w.open_replay(o.replay);
     } else {

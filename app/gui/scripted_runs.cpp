@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "qt/control_panel.h"
+#include "qt/live_compare.h"
 #include "qt/main_window.h"
 #include "views/image_stats.h"
 
@@ -51,10 +52,21 @@ void schedule_screenshot_and_quit(MainWindow& w, const QString& file, double aft
       if (w.save_screenshot(file)) {
         std::printf("screenshot: %s", file.toUtf8().constData());
         // What is on screen: simulated time and the bubble metric of the shown frame.
-        if (auto f = w.shown_frame()) {
-          std::printf(" (t = %.4f s", f->time_s);
+        auto print = [](const Frame& f) {
+          std::printf("t = %.4f s, U = %.3f m/s", f.time_s, f.inlet_velocity_m_per_s);
           for (const char* k : {"bubble_present", "bubble_area_fraction"})
-            if (auto it = f->diagnostics.find(k); it != f->diagnostics.end()) std::printf(", %s = %.3g", k, it->second);
+            if (auto it = f.diagnostics.find(k); it != f.diagnostics.end()) std::printf(", %s = %.3g", k, it->second);
+        };
+        if (auto* l = w.live_compare()) {
+          for (int i = 0; i < 2; ++i) {
+            std::printf(i == 0 ? " (%s: " : "; %s: ", LiveCompare::kSideName[i]);
+            print(*l->shown(i).frame);
+            std::printf(", sim speed %.3g sim s per wall s", l->runner(i).latest()->stats.sim_speed);
+          }
+          std::printf(")");
+        } else if (auto f = w.shown_frame()) {
+          std::printf(" (");
+          print(*f);
           std::printf(")");
         }
         std::printf("\n");

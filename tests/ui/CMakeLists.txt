@@ -86,5 +86,16 @@ if(TARGET bedlab_qt AND XVFB_RUN)
              --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_compare.png --quit-after 3)
     set_tests_properties(gui.compare_two_runs PROPERTIES FIXTURES_REQUIRED replay_run LABELS "ui;gui" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "screenshot: ")
+    # Two scenes live side by side: the shipped free-slip / no-slip pair, playing, captured.
+    add_test(NAME gui.compare_live_pair COMMAND ${xvfb} $<TARGET_FILE:bedlab> --compare-live teach-bubbles
+             teach-bubbles-no-slip --particles 300 --play --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_compare_live.png
+             --quit-after 4)
+    set_tests_properties(gui.compare_live_pair PROPERTIES LABELS "ui;gui" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "screenshot: .*left: t = .*right: t = ")
+    # A scene that does not exist: exit 2, the message names the argument and the file.
+    add_test(NAME gui.compare_live_missing_scene COMMAND ${xvfb} $<TARGET_FILE:bedlab> --compare-live
+             no-such-scene teach-bubbles)
+    set_tests_properties(gui.compare_live_missing_scene PROPERTIES LABELS "ui;gui" TIMEOUT 120
+                         PASS_REGULAR_EXPRESSION "--compare-live SCENE_A: no scene file \"no-such-scene\"")
   endif()
 endif()

@@ -1,7 +1,8 @@
 // The GUI for real (run under xvfb-run by CTest): the main window on the demo scene with the
 // real solver thread, driven with Qt Test like a user: press Play, move the U slider with the
 // keyboard, drag the 3-D view, switch colour-by, press Space. Checks the running solver's U,
-// that steps advance, that the picture is not blank and that the camera moved.
+// that steps advance, that the picture is not blank and that the camera moved. The compare
+// modes: two saved runs under one scrubber, and two scenes live under one slider and one clock.
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -18,7 +19,9 @@
 #include <vtkRendererCollection.h>
 
 #include "qt/control_panel.h"
+#include "common/errors.h"
 #include "qt/gl_surface_format.h"
+#include "qt/live_compare.h"
 #include "qt/main_window.h"
 #include "qt/vtk_view_widget.h"
 #include "io/hdf5_snapshots.h"
@@ -26,7 +29,10 @@
 #include "views/compare_scene.h"
 #include "views/image_stats.h"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 using namespace bedlab;
@@ -173,6 +179,147 @@ TEST(Gui, CompareShowsTwoBedsUnderOneClockAndOneScrubber) {
   w.grab();
   EXPECT_FALSE(const_cast<views::CompareScene*>(cs)->bed(0).time_text_shown());
   fs::remove_all(dir);
+}
+
+TEST(Gui, CompareLiveRunsTwoScenesUnderOneSliderAndOneClock) {
+  // The shipped pair (free-slip against no-slip gas walls), 300 particles each, live on two
+  // solver threads: one U slider, one clock, Play/Pause on both, both beds drawn.
+  const QString dir = QString(BEDLAB_UI_SCENES);
+  gui::MainWindow w;
+  w.open_compare_live(dir + "/teach-bubbles.json", dir + "/teach-bubbles-no-slip.json", {"particles.count=300"});
+  gui::LiveCompare* live = w.live_compare();
+  ASSERT_NE(live, nullptr);
+  ASSERT_TRUE(w.comparing());
+  EXPECT_EQ(w.runner(), nullptr);  // no single-bed runner in this mode
+  w.resize(1400, 900);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  const double dt = live->runner(0).latest()->stats.dt_s;  // the scenes' DEM step, 1.8e-5 s
+  ASSERT_NEAR(dt, 1.8e-5, 1e-7);
+  ASSERT_DOUBLE_EQ(live->runner(1).latest()->stats.dt_s, dt);
+
+  // One slider: both scenes start at 0.5 m/s; PageUp x2 on the 0..1 m/s slider gives 0.6 m/s,
+  // and both runners run with that value.
+  EXPECT_DOUBLE_EQ(w.panel()->u(), 0.5);
+  QTest::mouseClick(w.panel()->play_button(), Qt::LeftButton);
+  QSlider* slider = w.panel()->u_slider();
+  slider->setFocus();
+  QTest::keyClick(slider, Qt::Key_PageUp);
+  QTest::keyClick(slider, Qt::Key_PageUp);
+  const double wanted = w.panel()->u();
+  ASSERT_NEAR(wanted, 0.6, 1e-12);
+  auto both = [&](auto pred) { return pred(*live->runner(0).latest()) && pred(*live->runner(1).latest()); };
+  ASSERT_TRUE(QTest::qWaitFor([&] {
+    return both([&](const runner::Published& p) {
+      return p.stats.inlet_velocity_m_per_s == wanted && p.frame->inlet_velocity_m_per_s == wanted &&
+             p.frame->time_s > 4 * gui::LiveCompare::kMeetEvery_s;
+    });
+  }, 120000));
+  // Both advanced; one clock: the solver threads are within one meeting interval (the frame
+  // interval, 0.5 ms) plus one DEM step of each other, and every pair of frames drawn while
+  // they run is at one time (equal step counts: the scenes have the same DEM step).
+  int drawn = 0, unequal = 0;
+  const auto conn = QObject::connect(&w, &gui::MainWindow::frame_drawn, [&] {
+    ++drawn;
+    if (live->shown(0).frame->step != live->shown(1).frame->step) ++unequal;
+  });
+  const long long steps_before = live->runner(0).steps_now();
+  ASSERT_TRUE(QTest::qWaitFor([&] {
+    return drawn >= 10 && live->runner(0).steps_now() > steps_before + 200 && live->shown(0).frame->time_s > 0 &&
+           live->shown(1).frame->time_s > 0;
+  }, 120000));
+  QObject::disconnect(conn);
+  EXPECT_EQ(unequal, 0) << "of " << drawn << " frames drawn";
+  const double t_runner0 = double(live->runner(0).steps_now()) * dt, t_runner1 = double(live->runner(1).steps_now()) * dt;
+  EXPECT_LE(std::abs(t_runner0 - t_runner1), gui::LiveCompare::kMeetEvery_s + dt + 1e-12);
+  EXPECT_LE(std::abs(live->shown(0).frame->time_s - live->shown(1).frame->time_s), gui::LiveCompare::kMeetEvery_s + dt + 1e-12);
+
+  // Both beds drawn: each half of the view is a picture, with 300 particles each.
+  const views::CompareScene* cs = w.compare_scene();
+  ASSERT_NE(cs, nullptr);
+  const QImage gl = w.view_widget()->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+  const QImage left = gl.copy(0, 0, gl.width() / 2, gl.height()), right = gl.copy(gl.width() / 2, 0, gl.width() / 2, gl.height());
+  EXPECT_TRUE(views::looks_rendered(stats_of(left)));
+  EXPECT_TRUE(views::looks_rendered(stats_of(right)));
+  EXPECT_EQ(const_cast<views::CompareScene*>(cs)->bed(0).particles_drawn(), 300u);
+  EXPECT_EQ(const_cast<views::CompareScene*>(cs)->bed(1).particles_drawn(), 300u);
+  EXPECT_EQ(cs->title(0), "CFD-DEM   U = 0.600 m/s   (teach-bubbles)");
+  EXPECT_EQ(cs->title(1), "CFD-DEM   U = 0.600 m/s   (teach-bubbles-no-slip)");
+  // The metric tracks under each bed follow the run.
+  const auto sides = live->sides();
+  for (const auto& side : sides) {
+    EXPECT_GE(side.bubbles.x.size(), 2u);
+    EXPECT_GE(side.convection.x.size(), 2u);
+  }
+  w.grab().save("gui_compare_live.png");
+
+  // Pause acts on both, and both stop at the same meeting point: equal step counts, the time a
+  // multiple of 0.5 ms (to within the one DEM step that crosses it), one time on the clock.
+  QTest::mouseClick(w.panel()->play_button(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return both([](const runner::Published& p) { return !p.stats.running; }); }, 60000));
+  ASSERT_TRUE(QTest::qWaitFor([&] {
+    return live->shown(0).frame->step == live->runner(0).latest()->frame->step &&
+           live->shown(1).frame->step == live->runner(1).latest()->frame->step;
+  }, 10000)) << "shown steps " << live->shown(0).frame->step << ", " << live->shown(1).frame->step << "; runners at "
+             << live->runner(0).latest()->frame->step << ", " << live->runner(1).latest()->frame->step;
+  const auto a = live->runner(0).latest()->frame, b = live->runner(1).latest()->frame;
+  EXPECT_EQ(a->step, b->step);
+  const double k = std::floor(a->time_s / gui::LiveCompare::kMeetEvery_s + 1e-9);
+  EXPECT_GE(k, 4);
+  EXPECT_GE(a->time_s + 1e-12, k * gui::LiveCompare::kMeetEvery_s);
+  EXPECT_LT(a->time_s, k * gui::LiveCompare::kMeetEvery_s + dt);
+  char clock[64];
+  std::snprintf(clock, sizeof clock, "t = %.4f s (both beds)", a->time_s);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return cs->clock_text() == clock; }, 10000)) << cs->clock_text() << " against " << clock;
+
+  // A U both scenes refuse (above the 20 m/s live bound): named field and range, for each bed;
+  // the runs keep their U.
+  w.set_inlet_velocity(25.0);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return live->refusal().find("right bed") != std::string::npos; }, 10000));
+  const std::string why = live->refusal();
+  EXPECT_NE(why.find("left bed (teach-bubbles) refused U = 25.000 m/s"), std::string::npos) << why;
+  EXPECT_NE(why.find("inlet_velocity_m_per_s"), std::string::npos) << why;
+  EXPECT_NE(why.find("[0, 20]"), std::string::npos) << why;
+  EXPECT_TRUE(both([&](const runner::Published& p) { return p.stats.inlet_velocity_m_per_s == wanted; }));
+  w.set_inlet_velocity(wanted);  // an accepted value clears it
+  ASSERT_TRUE(QTest::qWaitFor([&] { return live->refusal().empty(); }, 10000));
+
+  // Step acts on both: each goes on to the next meeting point (0.5 ms on), and they stop there.
+  const long long before = a->step;
+  QTest::mouseClick(w.panel()->findChild<QPushButton*>("stepButton"), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] {
+    return both([&](const runner::Published& p) { return !p.stats.running && p.frame->step > before; });
+  }, 60000));
+  EXPECT_EQ(live->runner(0).latest()->frame->step, live->runner(1).latest()->frame->step);
+  EXPECT_NEAR(live->runner(0).latest()->frame->time_s - a->time_s, gui::LiveCompare::kMeetEvery_s, dt);
+
+  // Reset acts on both: back to t = 0, the slider's U kept.
+  QTest::mouseClick(w.panel()->findChild<QPushButton*>("resetButton"), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] {
+    return both([&](const runner::Published& p) {
+      return p.stats.generation == 1 && p.frame->time_s == 0 && p.stats.inlet_velocity_m_per_s == wanted;
+    });
+  }, 60000));
+}
+
+TEST(Gui, CompareLiveNamesAMissingOrBadSceneFile) {
+  const QString dir = QString(BEDLAB_UI_SCENES);
+  const std::string missing = (std::filesystem::temp_directory_path() / "no-such-scene.json").string();
+  const std::string bad = (std::filesystem::temp_directory_path() / ("bedlab_bad_scene_" + std::to_string(::getpid()) + ".json")).string();
+  { std::ofstream(bad) << "{\"version\": 1, \"particles\": {\"count\": -5}}"; }
+  gui::MainWindow w;
+  for (const std::string& f : {missing, bad}) {
+    try {
+      w.open_compare_live(dir + "/teach-bubbles.json", QString::fromStdString(f), {"particles.count=100"});
+      ADD_FAILURE() << "no error for " << f;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "SCENE_B");
+      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(w.live_compare(), nullptr);
+    EXPECT_FALSE(w.comparing());
+  }
+  std::filesystem::remove(bad);
 }
 
 int main(int argc, char** argv) {

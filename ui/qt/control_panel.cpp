@@ -45,6 +45,8 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
   play_->setCheckable(true);
   step_ = button("Step", "One solver step (paused)", live_box_);
   reset_ = button("Reset", "Restart the scene (R)", live_box_);
+  reset_->setObjectName("resetButton");
+  step_->setObjectName("stepButton");
   buttons->addWidget(play_);
   buttons->addWidget(step_);
   buttons->addWidget(reset_);
@@ -152,7 +154,14 @@ void ControlPanel::set_scenes(const QStringList& paths, const QString& current) 
   scenes_->clear();
   for (const QString& p : paths) scenes_->addItem(QFileInfo(p).completeBaseName(), p);
   const int i = scenes_->findData(current);
-  if (i >= 0) scenes_->setCurrentIndex(i);
+  scenes_->setCurrentIndex(i);  // -1 (none shown) when `current` is not one of them
+}
+
+void ControlPanel::set_live_beds(int beds) {
+  const bool two = beds == 2;
+  step_->setToolTip(two ? "Both beds on to their next meeting point (0.5 ms of simulated time)" : "One solver step (paused)");
+  reset_->setToolTip(two ? "Restart both scenes, keeping U (R)" : "Restart the scene (R)");
+  play_->setToolTip(two ? "Play / pause both beds (Space)" : "Play / pause (Space)");
 }
 
 void ControlPanel::set_u_range(double max_m_per_s) { u_max_ = max_m_per_s > 0 ? max_m_per_s : 1.0; }

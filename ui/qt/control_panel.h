@@ -22,6 +22,8 @@ class ControlPanel : public QWidget {
   explicit ControlPanel(QWidget* parent = nullptr);
 
   void set_scenes(const QStringList& paths, const QString& current);
+  // Tooltips of Play / Step / Reset for one live bed or two (bedlab --compare-live).
+  void set_live_beds(int beds);
   void set_u_range(double max_m_per_s);
   void set_u(double u_m_per_s);  // moves the slider without emitting u_changed
   double u() const;

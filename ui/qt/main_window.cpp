@@ -22,6 +22,7 @@
 
 #include "common/errors.h"
 #include "qt/control_panel.h"
+#include "qt/live_compare.h"
 #include "qt/replay_source.h"
 #include "qt/vtk_view_widget.h"
 #include "runner/simulation_stepper.h"
@@ -39,10 +40,7 @@ struct MainWindow::Compare {
   }
   std::array<views::RunTrack, 2> run;
   std::vector<double> times;
-  views::CompareScene scene;
   double t = 0;
-  bool attached = false;
-  views::Layout layout = views::Layout::SideBySide;
   views::ColourBy ranged_colour{};
   views::SliceField ranged_field{};
   std::optional<views::ColourRange> particle_range, slice_range;
@@ -79,19 +77,29 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       scene_.apply_camera(camera_request_);
       camera_pending_ = false;
     }
-    if (compare_ && scene_dirty_) {
-      auto& c = *compare_;
-      if (!c.attached) {
+    if ((compare_ || live_compare_) && scene_dirty_) {
+      if (!compare_attached_) {
         scene_.detach();
-        c.scene.attach(view_->render_window(), c.layout);
-        c.attached = true;
+        compare_view_.attach(view_->render_window(), compare_layout_);
+        compare_attached_ = true;
       }
       views::ViewOptions o = opts_;
-      o.layout = c.layout;
-      o.particle_range = c.particle_range;
-      o.slice_range = c.slice_range;
-      const Frame fa = c.run[0].frame_at(c.t);  // a copy: each track caches one frame
-      c.scene.update(c.t, fa, c.run[1].frame_at(c.t), {c.run[0].side_at(c.t), c.run[1].side_at(c.t)}, o);
+      o.layout = compare_layout_;
+      if (compare_) {
+        auto& c = *compare_;
+        o.particle_range = c.particle_range;
+        o.slice_range = c.slice_range;
+        const Frame fa = c.run[0].frame_at(c.t);  // a copy: each track caches one frame
+        compare_view_.update(c.t, fa, c.run[1].frame_at(c.t), {c.run[0].side_at(c.t), c.run[1].side_at(c.t)}, o);
+      } else {
+        const LiveCompare& l = *live_compare_;
+        const Frame &fa = *l.shown(0).frame, &fb = *l.shown(1).frame;
+        views::RangeAccumulator acc;  // one colour map over the two beds on screen
+        acc.add(fa, o);
+        acc.add(fb, o);
+        acc.apply_to(o);
+        compare_view_.update(l.clock_s(), fa, fb, l.sides(), o, l.clock_text());
+      }
       scene_dirty_ = false;
     } else if (scene_dirty_ && shown_) {
       scene_.update(*shown_, opts_);
@@ -129,15 +137,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(panel_, &ControlPanel::scene_chosen, this, [this](const QString& p) { load_scene(p); });
   connect(panel_, &ControlPanel::open_file_requested, this, &MainWindow::choose_replay_file);
   connect(panel_, &ControlPanel::play_toggled, this, &MainWindow::set_playing);
-  connect(panel_, &ControlPanel::step_clicked, this, [this] { if (runner_) runner_->step(1); });
-  connect(panel_, &ControlPanel::reset_clicked, this, [this] {
-    if (runner_) {
-      runner_->reset();
-      runner_->set_inlet_velocity(panel_->u());  // the slider keeps its U across a reset
-    }
+  connect(panel_, &ControlPanel::step_clicked, this, [this] {
+    if (runner_) runner_->step(1);
+    else if (live_compare_) live_compare_->step();
   });
+  connect(panel_, &ControlPanel::reset_clicked, this, &MainWindow::reset_live);
   connect(panel_, &ControlPanel::u_changed, this, [this](double u) {
     if (runner_) metrics_.u_posted(runner_->set_inlet_velocity(u));
+    else if (live_compare_) live_compare_->set_inlet_velocity(u);
   });
   connect(panel_, &ControlPanel::view_options_changed, this, &MainWindow::view_options_changed);
   connect(panel_, &ControlPanel::camera_clicked, this, [this](views::CameraPreset p) {
@@ -154,19 +161,30 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* space = new QShortcut(QKeySequence(Qt::Key_Space), this);
   connect(space, &QShortcut::activated, this, [this] { set_playing(!panel_->play_button()->isChecked()); });
   auto* reset = new QShortcut(QKeySequence(Qt::Key_R), this);
-  connect(reset, &QShortcut::activated, this, [this] { if (runner_) runner_->reset(); });
+  connect(reset, &QShortcut::activated, this, &MainWindow::reset_live);
   resize(1280, 800);
 }
 
 MainWindow::~MainWindow() { stop_live(); }
 
+void MainWindow::reset_live() {
+  if (runner_) {
+    runner_->reset();
+    runner_->set_inlet_velocity(panel_->u());  // the slider keeps its U across a reset
+  } else if (live_compare_) {
+    live_compare_->reset(panel_->u());
+  }
+}
+
 void MainWindow::stop_live() {
-  if (compare_) {  // back to the single-bed scene
-    compare_->scene.detach();
-    compare_.reset();
+  if (compare_attached_) {  // back to the single-bed scene
+    compare_view_.detach();
+    compare_attached_ = false;
     scene_.attach(view_->render_window(), views::Layout::SideBySide);
     chart_view_->show();
   }
+  compare_.reset();
+  live_compare_.reset();  // joins both solver threads
   runner_.reset();  // joins the solver thread
   shown_snap_.reset();
   pending_snap_.reset();
@@ -189,6 +207,7 @@ void MainWindow::start_live(runner::StepperFactory factory, const QString& title
   title_ = title;
   setWindowTitle("bedlab — " + title);
   panel_->set_replay(false, 0);
+  panel_->set_live_beds(1);
   panel_->set_u_range(u_max);
   panel_->set_u(runner_->latest()->stats.inlet_velocity_m_per_s);
   panel_->set_playing(false);
@@ -231,7 +250,48 @@ void MainWindow::load_scene(const QString& path, const std::vector<std::string>&
   }
 }
 
-const views::CompareScene* MainWindow::compare_scene() const { return compare_ ? &compare_->scene : nullptr; }
+const views::CompareScene* MainWindow::compare_scene() const { return comparing() ? &compare_view_ : nullptr; }
+
+void MainWindow::open_compare_live(const QString& scene_a, const QString& scene_b,
+                                   const std::vector<std::string>& overrides) {
+  std::array<std::string, 2> name;
+  std::vector<Scene> scenes;
+  const QString path[2] = {scene_a, scene_b};
+  for (int i = 0; i < 2; ++i) {
+    const std::string p = path[i].toStdString(), field = i == 0 ? "SCENE_A" : "SCENE_B";
+    try {
+      scenes.push_back(load_scene_file(p, overrides));
+    } catch (const std::exception& e) {
+      const std::string why = e.what();
+      throw InputError(field, why.find(p) != std::string::npos ? why : "\"" + p + "\": " + why);
+    }
+    const Scene& s = scenes.back();
+    name[std::size_t(i)] = s.name.empty() ? QFileInfo(path[i]).completeBaseName().toStdString() : s.name;
+  }
+  auto live = std::make_unique<LiveCompare>(std::move(scenes[0]), std::move(scenes[1]), name);  // throws
+  stop_live();
+  replay_.reset();
+  replay_timer_->stop();
+  live_compare_ = std::move(live);
+  const bool slices = live_compare_->shown(0).frame->slice && live_compare_->shown(1).frame->slice;
+  compare_layout_ = slices ? views::Layout::SideBySide : views::Layout::Particles;
+  opts_.camera = views::CameraPreset::Front;
+  camera_request_ = opts_.camera;
+  title_ = QString::fromStdString(name[0] + " | " + name[1]);
+  setWindowTitle("bedlab — compare live " + title_);
+  chart_view_->hide();  // the comparison draws its own charts under each bed
+  panel_->set_replay(false, 0);
+  panel_->set_live_beds(2);
+  panel_->set_u_range(live_compare_->u_max_m_per_s());
+  panel_->set_u(live_compare_->shown(0).stats.inlet_velocity_m_per_s);
+  panel_->set_playing(false);
+  live_scene_.reset();
+  preset_.clear();
+  panel_->set_presets_enabled(false);
+  shown_ = nullptr;
+  scene_dirty_ = true;
+  view_->update();
+}
 
 void MainWindow::open_compare(const QString& run_a, const QString& run_b) {
   auto c = std::make_unique<Compare>(run_a, run_b);  // throws InputError naming the run
@@ -240,7 +300,7 @@ void MainWindow::open_compare(const QString& run_a, const QString& run_b) {
   compare_ = std::move(c);
   const Frame& a = compare_->run[0].frame(0);
   const bool slices = bool(a.slice) && bool(compare_->run[1].frame(0).slice);
-  compare_->layout = slices ? views::Layout::SideBySide : views::Layout::Particles;
+  compare_layout_ = slices ? views::Layout::SideBySide : views::Layout::Particles;
   opts_.camera = views::CameraPreset::Front;
   camera_request_ = opts_.camera;
   title_ = QString::fromStdString(compare_->run[0].scene_name() + " | " + compare_->run[1].scene_name());
@@ -352,6 +412,8 @@ void MainWindow::set_playing(bool play) {
   if (runner_) {
     if (play) runner_->resume();
     else runner_->pause();
+  } else if (live_compare_) {
+    live_compare_->play(play);
   } else if (replay_ || compare_) {
     if (play) replay_timer_->start(100);
     else replay_timer_->stop();
@@ -361,6 +423,7 @@ void MainWindow::set_playing(bool play) {
 void MainWindow::set_inlet_velocity(double u) {
   panel_->set_u(u);
   if (runner_) metrics_.u_posted(runner_->set_inlet_velocity(u));
+  else if (live_compare_) live_compare_->set_inlet_velocity(u);
 }
 
 void MainWindow::show_frame(std::shared_ptr<const Frame> f) {
@@ -376,6 +439,10 @@ void MainWindow::show_frame(std::shared_ptr<const Frame> f) {
 }
 
 void MainWindow::poll_runner() {
+  if (live_compare_ && live_compare_->poll()) {
+    scene_dirty_ = true;
+    view_->update();
+  }
   if (!runner_) return;
   const std::uint64_t s = runner_->serial();
   if (s == seen_serial_) return;
@@ -386,7 +453,9 @@ void MainWindow::poll_runner() {
 
 void MainWindow::view_options_changed() {
   double extent = 0;
-  const Frame* f = compare_ ? &compare_->run[0].frame_at(compare_->t) : shown_.get();
+  const Frame* f = compare_         ? &compare_->run[0].frame_at(compare_->t)
+                   : live_compare_ ? live_compare_->shown(0).frame.get()
+                                   : shown_.get();
   if (f) {
     const int axis = f->slice ? f->slice->normal_axis : 2;
     extent = f->box[axis];
@@ -420,14 +489,7 @@ void MainWindow::refresh_chart() {
     dp_series_.x.push_back(s.time_s);
     dp_series_.y.push_back(dp ? it->second : 1e3 * it->second);
   }
-  if (dp_series_.x.size() > 4000) {  // keep the chart cheap: every other point of the old half
-    views::Series thin{dp_series_.name, {}, {}, dp_series_.rgb, false};
-    for (std::size_t i = 0; i < dp_series_.x.size(); i += (i < dp_series_.x.size() / 2 ? 2 : 1)) {
-      thin.x.push_back(dp_series_.x[i]);
-      thin.y.push_back(dp_series_.y[i]);
-    }
-    dp_series_ = std::move(thin);
-  }
+  views::thin_series(dp_series_);  // keep the chart cheap
   if (chart_is_dp_) chart_.set({dp_series_}, {"Pressure drop", "t (s)", "dP (Pa)"});
   else chart_.set({dp_series_}, {"Bed height", "t (s)", "bed height (mm)"});
   chart_view_->update();
@@ -454,9 +516,26 @@ void MainWindow::refresh_status() {
                             .arg(live_scene_ && live_scene_->gas.model != GasModel::None
                                      ? "\ngas quality: " + (preset_.isEmpty() ? QString("scene's own") : preset_)
                                      : QString()));
+  } else if (live_compare_) {
+    auto& l = *live_compare_;
+    QString beds;
+    for (int i = 0; i < 2; ++i) {
+      const auto st = l.runner(i).latest()->stats;
+      beds += QString("%1: t = %2 s, step %3 ms, sim speed %4 sim s / wall s%5 | ")
+                  .arg(LiveCompare::kSideName[i])
+                  .arg(st.time_s, 0, 'f', 4)
+                  .arg(st.step_cost_ms, 0, 'f', 2)
+                  .arg(st.sim_speed, 0, 'g', 3)
+                  .arg(st.error.empty() ? QString() : " (" + QString::fromStdString(st.error) + ")");
+    }
+    text = beds + QString("view %1 fps").arg(metrics_.fps(), 0, 'f', 1);
+    if (!l.refusal().empty()) text = QString::fromStdString(l.refusal()) + " | " + text;
+    QString readout = QString::fromStdString(l.clock_text() + "\n" + compare_view_.title(0) + "\n" + compare_view_.title(1));
+    if (!l.refusal().empty()) readout += "\n" + QString::fromStdString(l.refusal());
+    panel_->set_readout(readout);
   } else if (compare_) {
     text = QString("compare %1 | t = %2 s | view %3 fps").arg(title_).arg(compare_->t, 0, 'f', 4).arg(metrics_.fps(), 0, 'f', 1);
-    panel_->set_readout(QString::fromStdString(compare_->scene.title(0) + "\n" + compare_->scene.title(1)));
+    panel_->set_readout(QString::fromStdString(compare_view_.title(0) + "\n" + compare_view_.title(1)));
   } else if (replay_ && shown_) {
     text = QString("replay %1 | t = %2 s | view %3 fps").arg(title_).arg(shown_->time_s, 0, 'f', 4).arg(metrics_.fps(), 0, 'f', 1);
     panel_->set_readout(QString::fromStdString(replay_->note()));

@@ -1,7 +1,9 @@
 // bedlab's main window: the 3-D particle view and the gas-slice view side by side (one VTK
 // widget, two viewports), the live pressure-drop chart below, the control panel at the right,
 // per-step cost and speeds in the status bar. Live mode drives a SolverRunner (the solver in its
-// own thread); replay mode shows a saved HDF5 run with a time scrubber.
+// own thread); replay mode shows a saved HDF5 run with a time scrubber; the two compare modes
+// draw two beds side by side (views::CompareScene): two saved runs under one scrubber, or two
+// scenes live on two locked solver threads under one U slider (qt/live_compare.h).
 #pragma once
 #include <QMainWindow>
 #include <memory>
@@ -20,6 +22,7 @@ class QTimer;
 namespace bedlab::gui {
 
 class ControlPanel;
+class LiveCompare;
 class ReplaySource;
 class VtkViewWidget;
 
@@ -38,8 +41,12 @@ class MainWindow : public QMainWindow {
   // Two saved runs side by side (run directories or snapshots.h5), one clock and one
   // scrubber over both (views/compare_scene.h). Throws InputError naming the run.
   void open_compare(const QString& run_a, const QString& run_b);
-  bool comparing() const { return bool(compare_); }
+  // Two scene files run live side by side (each with `overrides`), one U slider, one clock,
+  // play/pause/step/reset on both (qt/live_compare.h). Throws InputError naming the scene file.
+  void open_compare_live(const QString& scene_a, const QString& scene_b, const std::vector<std::string>& overrides = {});
+  bool comparing() const { return compare_ || live_compare_; }
   const views::CompareScene* compare_scene() const;
+  LiveCompare* live_compare() { return live_compare_.get(); }
   // Replay / compare: renders every snapshot in the view and encodes `path` (MP4, ffmpeg).
   // Returns the number of frames written; throws on an encoder error.
   std::size_t export_movie(const QString& path, double fps = 20);
@@ -83,6 +90,7 @@ class MainWindow : public QMainWindow {
   void refresh_compare_ranges();
   void choose_replay_file();
   void stop_live();
+  void reset_live();  // Reset button / R: the live scene(s) afresh, keeping the slider's U
 
   VtkViewWidget* view_ = nullptr;
   VtkViewWidget* chart_view_ = nullptr;
@@ -98,6 +106,11 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<ReplaySource> replay_;
   struct Compare;
   std::unique_ptr<Compare> compare_;
+  std::unique_ptr<LiveCompare> live_compare_;
+  // What both compare modes draw into view_ (instead of scene_).
+  views::CompareScene compare_view_;
+  views::Layout compare_layout_ = views::Layout::SideBySide;
+  bool compare_attached_ = false;
   std::shared_ptr<const Frame> shown_;
   std::shared_ptr<const runner::Published> shown_snap_, pending_snap_;
   bool continuous_ = false;

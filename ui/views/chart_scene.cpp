@@ -53,7 +53,7 @@ void ChartScene::set(const std::vector<Series>& series, const ChartLabels& label
   chart_->GetAxis(vtkAxis::LEFT)->SetTitle(labels.y);
   for (const Series& s : series) {
     const std::size_t n = std::min(s.x.size(), s.y.size());
-    if (n < 1) continue;
+    if (n < (s.points ? 1u : 2u)) continue;  // VTK cannot draw a line through one point
     vtkNew<vtkTable> table;
     vtkNew<vtkDoubleArray> x, y;
     x->SetName("x");
@@ -93,6 +93,17 @@ void ChartScene::set(const std::vector<Series>& series, const ChartLabels& label
     axis->SetRange(lo[k] - pad, hi[k] + pad);
   }
   chart_->Update();
+}
+
+void thin_series(Series& s, std::size_t max_points) {
+  if (s.x.size() <= max_points) return;
+  Series thin{s.name, {}, {}, s.rgb, s.points};
+  const std::size_t n = std::min(s.x.size(), s.y.size());
+  for (std::size_t i = 0; i < n; i += (i < n / 2 ? 2 : 1)) {
+    thin.x.push_back(s.x[i]);
+    thin.y.push_back(s.y[i]);
+  }
+  s = std::move(thin);
 }
 
 }  // namespace bedlab::views

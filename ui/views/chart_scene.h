@@ -31,7 +31,8 @@ class ChartScene {
   ChartScene();
   ~ChartScene();
   vtkRenderer* renderer() { return renderer_; }
-  // Replace all plots. Series with fewer than 1 point are skipped; axes rescale to the data.
+  // Replace all plots. Series with no point (a line: fewer than 2) are skipped; axes rescale to
+  // the data.
   void set(const std::vector<Series>& series, const ChartLabels& labels);
   int plot_count() const;
 
@@ -40,6 +41,10 @@ class ChartScene {
   vtkNew<vtkContextActor> actor_;
   vtkNew<vtkChartXY> chart_;
 };
+
+// Keeps a growing live series cheap to draw: past `max_points`, every other point of its older
+// half is dropped (the recent half keeps its resolution).
+void thin_series(Series& s, std::size_t max_points = 4000);
 
 // A palette of distinct series colours (matplotlib tab10).
 std::array<unsigned char, 3> series_colour(int i);

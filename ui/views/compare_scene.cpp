@@ -43,6 +43,19 @@ std::string compare_title(const Frame& f, const std::string& name) {
   return name.empty() ? std::string(buf) : std::string(buf) + "   (" + name + ")";
 }
 
+void add_metrics(CompareSide& side, double t_s, const std::map<std::string, double>& diagnostics) {
+  auto c = diagnostics.find("convection_index_m_per_s");
+  if (c != diagnostics.end() && std::isfinite(c->second)) {
+    side.convection.x.push_back(t_s);
+    side.convection.y.push_back(1e3 * c->second);
+  }
+  auto b = diagnostics.find("bubble_area_fraction");
+  if (b != diagnostics.end() && std::isfinite(b->second)) {
+    side.bubbles.x.push_back(t_s);
+    side.bubbles.y.push_back(100 * b->second);
+  }
+}
+
 CompareScene::CompareScene() {
   header_->SetBackground(0.97, 0.97, 0.96);
   header_->SetBackgroundAlpha(1.0);
@@ -94,13 +107,13 @@ void CompareScene::attach(vtkRenderWindow* win, Layout layout) {
 }
 
 void CompareScene::update(double t_s, const Frame& a, const Frame& b, const std::array<CompareSide, 2>& sides,
-                          const ViewOptions& o) {
+                          const ViewOptions& o, const std::string& clock) {
   int h = 800;
   if (win_ && win_->GetSize()[1] > 0) h = win_->GetSize()[1];
   const double ts = text_scale_for(int(h * (kBedsTop - kChartsTop)));
   char buf[96];
   std::snprintf(buf, sizeof buf, "t = %.3f s", t_s);
-  clock_ = buf;
+  clock_ = clock.empty() ? std::string(buf) : clock;
   clock_actor_->SetInput(clock_.c_str());
   clock_actor_->GetTextProperty()->SetFontSize(int(std::lround(17 * ts)));
   const Frame* f[2] = {&a, &b};

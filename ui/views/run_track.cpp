@@ -17,16 +17,7 @@ RunTrack::RunTrack(const std::string& path, const std::string& field) : file_(ru
   if (scene.is_object() && scene.contains("name") && scene["name"].is_string()) name_ = scene["name"].get<std::string>();
   for (std::size_t i = 0; i < reader_->count(); ++i) {
     const Frame& f = frame(i);
-    auto c = f.diagnostics.find("convection_index_m_per_s");
-    if (c != f.diagnostics.end() && std::isfinite(c->second)) {
-      convection_.x.push_back(f.time_s);
-      convection_.y.push_back(1e3 * c->second);
-    }
-    auto b = f.diagnostics.find("bubble_area_fraction");
-    if (b != f.diagnostics.end() && std::isfinite(b->second)) {
-      bubbles_.x.push_back(f.time_s);
-      bubbles_.y.push_back(100 * b->second);
-    }
+    add_metrics(metrics_, f.time_s, f.diagnostics);
   }
 }
 
@@ -43,10 +34,8 @@ const Frame& RunTrack::frame(std::size_t i) const {
 const Frame& RunTrack::frame_at(double t_s) const { return frame(reader_->index_at_time(t_s)); }
 
 CompareSide RunTrack::side_at(double t_s) const {
-  CompareSide s;
+  CompareSide s = metrics_;
   s.title = compare_title(frame_at(t_s), name_);
-  s.convection = convection_;
-  s.bubbles = bubbles_;
   return s;
 }
 

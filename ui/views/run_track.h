@@ -34,7 +34,7 @@ class RunTrack {
   std::string file_, name_;
   std::unique_ptr<SnapshotReader> reader_;
   std::vector<double> times_;
-  Series convection_, bubbles_;
+  CompareSide metrics_;  // the convection index and bubble metric of every snapshot
   mutable std::size_t cached_ = std::size_t(-1);
   mutable Frame frame_;
 };
