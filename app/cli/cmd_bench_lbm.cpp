@@ -25,7 +25,7 @@ const char* kLbmHelp =
     "default 6), fluid only or --coupled: the Table 1 bed (6144 spheres), re-mapped every step, plus\n"
     "the partially-saturated pass, each coupled step interleaved with a fluid-only step on the same\n"
     "lattice (coupled_over_fluid: their median ratio; --coupled-only: no fluid steps). --moving: every\n"
-    "particle moves (random velocity of rms V per component, default 0.1 m/s, and angular velocity\n"
+    "particle moves (random velocity of rms V per component, default 0.03 m/s, and angular velocity\n"
     "V / radius) and is re-mapped as a run does (once some centre has moved --remap-distance C cells,\n"
     "gas.lbm.remap_distance_cells; 0 = after any move); its defaults are paper-lbm-dem-bubbling's\n"
     "options (N 8, float, TRT Lambda 0.01, sampled fractions, noble_torczynski, C = 0.1);\n"
@@ -63,7 +63,7 @@ int cmd_bench_lbm(const ArgList& argv) {
   const long long threads = a.integer("--threads", 0, 0, 1024);
   const long long steps = a.integer("--steps", 20, 1, 100000);
   const long long cube = a.integer("--cube", 0, 0, 512);
-  const double speed = a.number("--speed", 0.1, 0, 10);
+  const double speed = a.number("--speed", 0.03, 0, 10);
   const long long depth = a.integer("--sampling-depth", 4, 2, 16);
   const double magic = a.number("--trt-magic", moving ? 0.01 : 3.0 / 16, 1e-4, 1);
   if (a.value("--remap-distance") && !moving) throw InputError("--remap-distance", "needs --coupled --moving");

@@ -24,7 +24,7 @@ struct LbmBenchOptions {
   // rms) and angular velocity, its centre advances each LBM step, and the map is re-made each step
   // the way GasSolver does (SolidMapper::map_if_moved, map.remap_distance cells).
   bool moving = false;
-  double speed_m_per_s = 0.1;
+  double speed_m_per_s = 0.03;  // the fluidised half Table 1 bed (README)
   bool full_map = false;       // moving: a fresh SolidMapper::map every step (reference for the hash)
   bool coupled_only = false;   // coupled: no fluid-only steps in between (the step sequence of older builds)
   bool triad = true;           // measure the in-process triad (bandwidth fraction)

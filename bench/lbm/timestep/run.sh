@@ -3,7 +3,8 @@
 # settle.json) fluidised for 0.35 s at several max_lattice_velocity values, split and unsplit
 # pressure; then stats.sh compares their statistics over 0.15-0.35 s against the first variant.
 # usage: bench/lbm/timestep/run.sh OUT_DIR [CLI] [THREADS] [VARIANT...]
-#   VARIANT: name:pressure_split:max_lattice_velocity:remap_distance_cells
+#   VARIANT: name:pressure_split:max_lattice_velocity:remap_distance_cells[:outlet_height_m]
+#   (outlet_height_m: bed.json's 12.6 mm when left out; 0 = the box top)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 out=${1:?usage: run.sh OUT_DIR [CLI] [THREADS] [VARIANT...]}
@@ -18,8 +19,9 @@ if [ ! -f "$out/settle/snapshots.h5" ]; then
   "$cli" run "$here/settle.json" --out "$out/settle" --threads "$threads" > "$out/settle.log" 2>&1
 fi
 for v in "${variants[@]}"; do
-  IFS=: read -r name split ulat remap <<< "$v"
+  IFS=: read -r name split ulat remap outlet <<< "$v"
   [ -f "$out/$name/summary.json" ] && continue
+  extra=(); [ -n "${outlet:-}" ] && extra=(--set gas.lbm.outlet_height_m="$outlet")
   # Another instance runs it (its lock is held): leave it.
   exec 9> "$out/$name.lock"
   flock -n 9 || { echo "$name: run by another instance" >&2; exec 9>&-; continue; }
@@ -29,7 +31,7 @@ for v in "${variants[@]}"; do
     "$cli" run "$here/bed.json" --out "$out/$name" --threads "$threads" \
       --set packing.file="$out/settle/snapshots.h5" --set gas.lbm.pressure_split="$split" \
       --set gas.lbm.max_lattice_velocity="$ulat" --set gas.lbm.remap_distance_cells="$remap" \
-      --set output.checkpoint_every_s=0.05 > "$out/$name.log" 2>&1
+      --set output.checkpoint_every_s=0.05 "${extra[@]}" > "$out/$name.log" 2>&1
   fi
   exec 9>&-
 done

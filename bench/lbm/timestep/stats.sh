@@ -4,16 +4,16 @@
 # drop, the bed height, the RMS of the pressure-drop fluctuation, the particles' RMS speed
 # sqrt(2 KE / M) (M: bed.json's count of spheres of the nominal 0.9 mm, 1000 kg/m3) and the convection index.
 # Each row also gives its difference from the first variant in units of the combined error.
-# usage: stats.sh OUT_DIR VARIANT... (name:... as in run.sh); writes OUT_DIR/timestep.csv
+# usage: stats.sh OUT_DIR VARIANT... (name:... as in run.sh); writes OUT_DIR/timestep.csv (or $CSV)
 set -euo pipefail
 out=$1; shift
 T0=${T0:-0.15} T1=${T1:-0.35}
 count=$(grep -o '"count": *[0-9]*' "$(dirname "$0")/bed.json" | grep -o '[0-9]*$')
-csv="$out/timestep.csv"
+csv="$out/${CSV:-timestep.csv}"
 echo "variant,max_lattice_velocity,pressure_split,remap_distance_cells,lbm_steps,wall_s,quantity,mean,se,diff_over_error" > "$csv"
 ref=""
 for v in "$@"; do
-  IFS=: read -r name split ulat remap <<< "$v"
+  IFS=: read -r name split ulat remap _ <<< "$v"
   ts="$out/$name/timeseries.csv"
   [ -f "$ts" ] || { echo "$name: no timeseries.csv" >&2; continue; }
   # Run wall time: the largest wall_s of summary.json (the others are per effect); LBM steps: DEM
