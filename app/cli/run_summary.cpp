@@ -2,7 +2,26 @@
 
 #include <omp.h>
 
+#include <vector>
+
+#include "metrics/first_void.h"
+
 namespace bedlab::cli {
+
+namespace {
+// first_void_time_s: the first-void rule (core/metrics/first_void.h) over the recorded samples
+// that carry the bubble metric; null when the rule never fires; absent without the metric.
+void add_first_void(Json& j, const RunRecorder& rec) {
+  std::vector<VoidSample> v;
+  for (const auto& s : rec.samples()) {
+    auto p = s.values.find("bubble_present"), a = s.values.find("bubble_area_fraction");
+    if (p != s.values.end() && a != s.values.end()) v.push_back({s.time_s, p->second, a->second});
+  }
+  if (v.empty()) return;
+  const FirstVoid f = first_void(v);
+  j["first_void_time_s"] = f.first_void_time_s ? Json(*f.first_void_time_s) : Json(nullptr);
+}
+}  // namespace
 
 Json run_summary(const Simulation& sim, const RunRecorder& rec, double wall_s, const std::string& failure) {
   Json j;
@@ -38,6 +57,7 @@ Json run_summary(const Simulation& sim, const RunRecorder& rec, double wall_s, c
     for (const char* k : {"bed_height_m", "bed_void_fraction"})
       if (rec.samples().back().values.count(k)) j[k] = rec.samples().back().values.at(k);
   }
+  add_first_void(j, rec);
   return j;
 }
 

@@ -1,4 +1,5 @@
-// summary.json of a run: resolved scene, effects built (and why), times, cost per effect, figures.
+// summary.json of a run: resolved scene, effects built (and why), times, cost per effect, figures
+// (the recorder's time averages, final values, the first void).
 #pragma once
 #include <string>
 

@@ -47,7 +47,8 @@ GuiOptions parse_gui_options(const QStringList& args) {
   p.addOption({"u", "Initial inlet velocity (m/s), as if the slider were moved.", "U"});
   p.addOption({"screenshot", "Save the window as PNG (at --quit-after, else after 2 s) and quit.", "FILE"});
   p.addOption({"quit-after", "Quit after this many wall seconds.", "SECONDS"});
-  p.addOption({"measure-fps", "Play for SECONDS, print view fps and slider-to-frame latency, quit.", "SECONDS"});
+  p.addOption({"measure-fps", "Play for SECONDS, print view fps, slider-to-frame latency and the wall time from Play to the first void "
+                         "(core/metrics/first_void.h), quit.", "SECONDS"});
   p.addOption({"measure-paused", "With --measure-fps: keep the solver paused (drawing cost alone)."});
   p.addOption({"self-test", "Play, move the U slider, check the solver's U and the picture, quit (exit 0 = pass)."});
   p.addOption({"size", "Window size WxH (default 1280x800; 1600x1000 with --compare).", "WxH"});

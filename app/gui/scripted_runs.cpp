@@ -11,7 +11,9 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
+#include "metrics/first_void.h"
 #include "qt/control_panel.h"
 #include "qt/live_compare.h"
 #include "qt/main_window.h"
@@ -28,6 +30,34 @@ double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5))];
 }
+
+// The first-void rule (core/metrics/first_void.h) fed with each new frame the window draws,
+// timed from Play: the wall time at which the first void is on screen, and that frame.
+struct FirstVoidWatch {
+  FirstVoidDetector rule;
+  QElapsedTimer since_play;
+  std::shared_ptr<const Frame> last;  // the frame fed last (each frame is fed once)
+  std::optional<double> wall_s, sim_s, u_m_per_s;
+
+  void drawn(const std::shared_ptr<const Frame>& f) {
+    if (!f || f == last || wall_s) return;
+    last = f;
+    const auto p = f->diagnostics.find("bubble_present"), a = f->diagnostics.find("bubble_area_fraction");
+    if (p == f->diagnostics.end() || a == f->diagnostics.end()) return;
+    if (rule.add({f->time_s, p->second, a->second})) {
+      wall_s = since_play.nsecsElapsed() * 1e-9;
+      sim_s = f->time_s;
+      u_m_per_s = f->inlet_velocity_m_per_s;
+    }
+  }
+  // "first void W s wall after Play (t = T s simulated, U = U m/s)" or "no void within W s wall after Play".
+  void print() const {
+    if (wall_s)
+      std::printf("first void %.2f s wall after Play (t = %.4f s simulated, U = %.3f m/s)", *wall_s, *sim_s, *u_m_per_s);
+    else
+      std::printf("no void within %.1f s wall after Play", since_play.nsecsElapsed() * 1e-9);
+  }
+};
 }  // namespace
 
 void schedule_movie_export_and_quit(MainWindow& w, const QString& file) {
@@ -79,10 +109,13 @@ void schedule_screenshot_and_quit(MainWindow& w, const QString& file, double aft
 
 void schedule_measurement(MainWindow& w, double seconds, bool solver_paused) {
   w.set_continuous_redraw(true);
+  auto watch = std::make_shared<FirstVoidWatch>();
+  QObject::connect(&w, &MainWindow::frame_drawn, &w, [&w, watch] { watch->drawn(w.shown_frame()); });
+  watch->since_play.start();
   w.set_playing(!solver_paused);
   auto state = std::make_shared<std::pair<long long, QElapsedTimer>>();
   const double warmup_s = 2.0;
-  QTimer::singleShot(int(warmup_s * 1000), &w, [&w, state, seconds] {
+  QTimer::singleShot(int(warmup_s * 1000), &w, [&w, state, seconds, watch] {
     state->first = w.metrics().frames();
     state->second.start();
     auto* mover = new QTimer(&w);
@@ -92,7 +125,7 @@ void schedule_measurement(MainWindow& w, double seconds, bool solver_paused) {
       w.set_inlet_velocity(*flip ? 0.6 : 0.3);
     });
     mover->start(500);
-    QTimer::singleShot(int(seconds * 1000), &w, [&w, state, mover] {
+    QTimer::singleShot(int(seconds * 1000), &w, [&w, state, mover, watch] {
       mover->stop();
       const double el = state->second.nsecsElapsed() * 1e-9;
       const long long frames = w.metrics().frames() - state->first;
@@ -101,11 +134,13 @@ void schedule_measurement(MainWindow& w, double seconds, bool solver_paused) {
       std::printf(
           "measure (solver %s): window %dx%d, %zu particles, view %.1f frames/s over %.1f s (draw %.1f ms/frame); "
           "slider-to-frame latency median %.0f ms, p90 %.0f ms, max %.0f ms (n = %zu); "
-          "solver %.2f ms/step, %lld steps, sim speed %.3g sim s per wall s\n",
+          "solver %.2f ms/step, %lld steps, sim speed %.3g sim s per wall s; ",
           snap && snap->stats.running ? "running" : "paused", w.width(), w.height(), w.shown_frame() ? w.shown_frame()->count() : 0, frames / el, el,
           w.metrics().mean_render_ms(), percentile(lat, 0.5), percentile(lat, 0.9),
           lat.empty() ? 0.0 : *std::max_element(lat.begin(), lat.end()), lat.size(),
           snap ? snap->stats.step_cost_ms : 0.0, snap ? snap->stats.steps : 0LL, snap ? snap->stats.sim_speed : 0.0);
+      watch->print();
+      std::printf("\n");
       std::fflush(stdout);
       QApplication::exit(0);
     });

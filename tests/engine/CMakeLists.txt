@@ -4,3 +4,11 @@ target_link_libraries(test_engine PRIVATE bedlab_core GTest::gtest_main)
 target_compile_definitions(test_engine PRIVATE BEDLAB_CLI="$<TARGET_FILE:bedlab-cli>")
 add_dependencies(test_engine bedlab-cli)
 gtest_discover_tests(test_engine PROPERTIES LABELS "engine" TIMEOUT 600)
+
+# The first-void rule on a real bedlab-cli run of the teaching preset (summary.json against the
+# run's own timeseries.csv).
+add_executable(test_first_void_run test_first_void_run.cpp)
+target_link_libraries(test_first_void_run PRIVATE bedlab_core GTest::gtest_main)
+target_compile_definitions(test_first_void_run PRIVATE BEDLAB_CLI="$<TARGET_FILE:bedlab-cli>")
+add_dependencies(test_first_void_run bedlab-cli)
+gtest_discover_tests(test_first_void_run PROPERTIES LABELS "engine" TIMEOUT 1800)

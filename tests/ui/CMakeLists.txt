@@ -92,6 +92,13 @@ if(TARGET bedlab_qt AND XVFB_RUN)
              --quit-after 4)
     set_tests_properties(gui.compare_live_pair PROPERTIES LABELS "ui;gui" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "screenshot: .*left: t = .*right: t = ")
+    # --measure-fps on the teaching preset: the one line ends with the wall time from Play to the
+    # first void (core/metrics/first_void.h) and that frame's simulated time and U, or, when the
+    # rule has not fired (a slow machine), the "no void" text; either form parses.
+    add_test(NAME gui.measure_first_void COMMAND ${xvfb} $<TARGET_FILE:bedlab> --scene teach-bubbles --measure-fps 3)
+    set_tests_properties(gui.measure_first_void PROPERTIES LABELS "ui;gui" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION
+                         "measure \\(solver running\\): [^\n]* sim s per wall s; (first void [0-9]+\\.[0-9][0-9] s wall after Play \\(t = [0-9]+\\.[0-9][0-9][0-9][0-9] s simulated, U = [0-9]+\\.[0-9][0-9][0-9] m/s\\)|no void within [0-9]+\\.[0-9] s wall after Play)\n")
     # A scene that does not exist: exit 2, the message names the argument and the file.
     add_test(NAME gui.compare_live_missing_scene COMMAND ${xvfb} $<TARGET_FILE:bedlab> --compare-live
              no-such-scene teach-bubbles)
