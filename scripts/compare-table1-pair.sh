@@ -7,12 +7,14 @@
 #
 # Default: the Table 1 bed at U = 0.3 m/s for 1.25 s (out/table1-pair). Duration on the 2-core machine
 # (docs/performance.md):
-#   settle (paper-table1-settle)         a few minutes
-#   CFD-DEM (paper-cfd-dem-bubbling)     about 13 min on one thread (774 s wall at dt = 0.05 t_c)
-#   LBM-DEM (paper-lbm-dem-bubbling)     about 5 h on two threads (~207 000 LBM steps, 0.36 CPU-s each)
+#   settle (paper-table1-settle)         78 s on two threads
+#   CFD-DEM (paper-cfd-dem-bubbling)     230 s on two threads (dt = 0.05 t_c)
+#   LBM-DEM (paper-lbm-dem-bubbling)     about 3 h on two otherwise idle cores (200 000 LBM steps of
+#                                        3.96 M nodes, 1.2e-4 simulated s per wall s)
 # --half: the half Table 1 bed (table1-half-*: half the width and height, the full 6 d thickness) at
 # U = 0.4 m/s (out/table1-half-pair): settle 25 s, CFD-DEM about 3 min, LBM-DEM 1.4 h (5 005 s) on two threads.
-# The LBM-DEM run checkpoints every 0.01 s; `bedlab-cli resume OUT/lbm-dem` continues it.
+# The LBM-DEM run checkpoints every 0.05 s (604 MB, ≈ 6 s each); `bedlab-cli resume OUT/lbm-dem` continues it (run this
+# script again: it resumes from the checkpoint).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CLI=./build/app/cli/bedlab-cli

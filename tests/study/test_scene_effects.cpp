@@ -32,6 +32,7 @@ const std::map<std::string, List>& expected() {
       {"paper-cfd-dem-bubbling", plus(kDem, {"gas:cfd", "drag:beetstra"})},
       {"paper-cfd-dem-sweep", plus(kDem, {"gas:cfd", "drag:beetstra"})},
       {"teach-bubbles", plus(kDem, {"gas:cfd", "drag:beetstra"})},
+      {"teach-bubbles-no-slip", plus(kDem, {"gas:cfd", "drag:beetstra"})},
       {"demo-bubbling", plus(kDem, {"gas:cfd", "drag:beetstra"})},  // the default demo: a CFD-DEM bubbling bed
       {"paper-lbm-dem-bubbling", plus(kDem, {"gas:lbm"})},
       {"table1-half-settle", kDem},                              // the half Table 1 bed, no gas
