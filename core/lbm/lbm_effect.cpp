@@ -33,8 +33,8 @@ UnitInputs unit_inputs(const Scene& sc, const LbmParams& p, double dem_dt) {
   return in;
 }
 
-// Columns (y inlet and outlet) carry the mean pressure gradient by the pressure split unless the
-// scene says gas.lbm.pressure_split = "none".
+// Whether a column (y inlet and outlet) without gas.lbm.pressure_split gets the split: not yet
+// (the time-step study on a moving bed is not complete; docs/known-limits.md).
 constexpr bool kSplitColumnsByDefault = false;
 
 class LbmEffect final : public Effect {

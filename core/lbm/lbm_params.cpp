@@ -64,7 +64,7 @@ LbmParams parse_lbm_params(const Json& lbm, double inlet_max_m_per_s) {
   p.body_force_Pa_per_m = f.vec3("body_force_Pa_per_m", -1e6, 1e6, Vec3{0, 0, 0});
   if (f.has("pressure_split")) {
     f.doc("feedback: the mean lattice density is moved into a reference pressure (pressure_split.h); none: off",
-          "feedback for a column (gas inlet and outlet in y), none otherwise");
+          "none (feedback needs a column: gas inlet and outlet in y)");
     p.pressure_split = f.choice("pressure_split", {"none", "feedback"}, "none") == "feedback";
   }
   f.doc("height where the gas lattice ends (its Zou-He outlet), m (0: the box top)");

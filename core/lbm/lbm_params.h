@@ -21,8 +21,8 @@
 //   field_max_cells        [1000, 1e8], default 2e6  GasField3D is downsampled below this
 //   body_force_Pa_per_m    [x, y, z], each in [-1e6, 1e6], default 0: a uniform driving pressure
 //                          gradient (force per gas volume) on every node, e.g. the periodic drag array
-//   pressure_split         "feedback" | "none"; default "feedback" for a column (y inlet and outlet),
-//                          "none" otherwise (pressure_split.h); "feedback" without a column is refused
+//   pressure_split         "none" (default) | "feedback" (pressure_split.h); "feedback" without a
+//                          column (y inlet and outlet) is refused
 //   outlet_height_m        [0, 100], default 0 = the box top: the gas lattice ends (Zou-He outlet) at
 //                          this height; a particle reaching it stops the run (exit 3) naming this field
 //   inlet_gap_cells        [0, 16], default 2 for a column: gas layers below the particle floor y = 0, the
