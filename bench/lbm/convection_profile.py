@@ -4,7 +4,9 @@ velocity of the particles and of the gas against the position z across the bed's
 
 Per snapshot in [T0, T1] (a run's snapshots.h5, every output.snapshot_every_s):
   - particles whose centre is below the bed height (the snapshot's bed_height_m diagnostic) are
-    binned by z into NBINS slabs of equal width across the thickness L_z; the mean v_y per slab;
+    binned by z into NBINS slabs of equal width across the thickness L_z; the mean v_y per slab,
+    less the mean v_y of all those particles (the whole bed rising or falling with a void is the
+    same in every slab and would only widen the error bars);
   - the gas v_y of the snapshot's gas field (gas/gas_velocity_y_m_per_s, the solids included as
     the PSM mixes them) averaged over x and over the layers below the bed height, per z layer;
   - the same particle mean on an x-z grid (16 columns x NBINS slabs), for the map panel.
@@ -12,7 +14,7 @@ Each profile: the mean over snapshots and its standard error (snapshots 0.05 s a
 scenes, treated as independent). The centre-minus-walls contrast uses the same thirds as
 convection_index_m_per_s (core/metrics/convection.h): centre third minus outer two thirds.
 
-usage: convection_profile.py RUN_DIR [--t0 S] [--t1 S] [--bins N] [--out PNG]
+usage: convection_profile.py RUN_DIR [--t0 S] [--t1 S] [--bins N] [--out PNG] [--title TEXT]
 Writes PNG (default RUN_DIR/convection_profile.png) and the profile as CSV beside it.
 """
 import argparse
@@ -49,7 +51,7 @@ def load(run_dir, t0, t1, nbins, ncols=16):
             inside = pos[:, 1] < h
             zb = np.clip((pos[inside, 2] / lz * nbins).astype(int), 0, nbins - 1)
             xb = np.clip((pos[inside, 0] / lx * ncols).astype(int), 0, ncols - 1)
-            vy = vel[inside, 1]
+            vy = vel[inside, 1] - vel[inside, 1].mean()  # less the bed's mean: the bed rising or falling as a whole
             cnt = np.bincount(zb, minlength=nbins)
             s = np.bincount(zb, weights=vy, minlength=nbins)
             per_p.append(np.where(cnt > 0, s / np.maximum(cnt, 1), np.nan))
@@ -90,7 +92,7 @@ def main():
     ap.add_argument("run_dir")
     ap.add_argument("--t0", type=float, default=0.25, help="window start, s (default 0.25)")
     ap.add_argument("--t1", type=float, default=1.25, help="window end, s (default 1.25)")
-    ap.add_argument("--bins", type=int, default=9, help="slabs across the thickness, 3-60 (default 9)")
+    ap.add_argument("--bins", type=int, default=6, help="slabs across the thickness, a multiple of 3 in 3-60 (default 6: one particle diameter each in the 6 d Table 1 bed)")
     ap.add_argument("--out", default=None, help="PNG (default RUN_DIR/convection_profile.png)")
     ap.add_argument("--title", default=None)
     a = ap.parse_args()
@@ -115,7 +117,7 @@ def main():
     ax[0].axhline(0, color="k", lw=0.6)
     ax[0].axvspan(1 / 3, 2 / 3, color="0.9", label=f"centre third: centre − walls = {cm*1e3:.2f} ± {ce*1e3:.2f} mm/s")
     ax[0].set_xlabel("z / L_z across the thickness (0, 1: front and rear walls)")
-    ax[0].set_ylabel("time-mean particle v_y (mm/s)")
+    ax[0].set_ylabel("time-mean particle v_y − bed mean (mm/s)")
     ax[0].set_title("particles")
     ax[0].legend(fontsize=8, loc="lower center")
     rows = [["z_over_Lz", "particle_vy_mean_m_per_s", "particle_vy_stderr_m_per_s"]]
@@ -142,7 +144,7 @@ def main():
                       extent=[0, d["lx"] * 1e3, 0, d["lz"] * 1e3])
     ax[2].set_xlabel("x across the width (mm)")
     ax[2].set_ylabel("z across the thickness (mm)")
-    ax[2].set_title("time-mean particle v_y seen from above (bed height mean)")
+    ax[2].set_title("time-mean particle v_y − bed mean, seen from above")
     fig.colorbar(im, ax=ax[2], label="mm/s (red: rising)")
     fig.suptitle(a.title or f"{os.path.basename(os.path.normpath(a.run_dir))}: {d['times'][0]:.2f}–{d['times'][-1]:.2f} s, "
                  f"bed height {d['heights'].mean()*1e3:.1f} mm")
