@@ -40,7 +40,7 @@ def load(run_dir, t0, t1, nbins, ncols=16):
             if "complete" in g.attrs and not int(g.attrs["complete"]):
                 continue
             t = float(g.attrs["time_s"])
-            if t < t0 - 1e-9 or t > t1 + 1e-9:
+            if t < t0 - 1e-5 or t > t1 + 1e-5:  # snapshot times land within a DEM step of the nominal ones
                 continue
             box = np.asarray(g.attrs["box"], dtype=float).reshape(-1)  # L_x, L_y, L_z (origin 0)
             lx, lz = box[0], box[2]

@@ -71,14 +71,14 @@ def main():
     colours = ["tab:blue", "tab:red"]
     for (name, cols, summ), c in zip(runs, colours):
         t = cols["time_s"]
-        ax[0, 0].plot(t, cols["pressure_drop_Pa"], color=c, lw=1, label=f"{name}: gas ΔP")
+        ax[0, 0].plot(t, cols["pressure_drop_Pa"], color=c, lw=1, label=f"{name}: ΔP")
         if "weight_per_area_Pa" in summ:
             ax[0, 0].axhline(summ["weight_per_area_Pa"], color=c, ls="--", lw=0.8, label=f"{name}: (W − B)/A")
         ax[0, 1].plot(t, [h * 1e3 for h in cols["bed_height_m"]], color=c, lw=1, label=name)
         ax[1, 0].plot(t, [x * 1e3 for x in cols["convection_index_m_per_s"]], color=c, lw=1, label=name)
         ax[1, 1].plot(t, [x * 100 for x in cols["bubble_area_fraction"]], color=c, lw=1, label=name)
     ax[0, 0].set_ylabel("pressure drop (Pa)")
-    ax[0, 0].set_title("gas pressure drop across the bed")
+    ax[0, 0].set_title("pressure drop (pressure_drop_Pa: CFD-DEM gas ΔP, LBM-DEM F/A)", fontsize=10)
     ax[0, 1].set_ylabel("bed height (mm)")
     ax[0, 1].set_title("bed height")
     ax[1, 0].set_ylabel("centre − wall particle v_y (mm/s)")
