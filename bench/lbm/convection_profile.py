@@ -32,6 +32,8 @@ os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
 
 def load(run_dir, t0, t1, nbins, ncols=16):
     path = os.path.join(run_dir, "snapshots.h5")
+    if not os.path.exists(path):
+        sys.exit(f"convection_profile.py: {path} does not exist (RUN_DIR must be a run directory with snapshots.h5)")
     per_p, per_g, maps, times, heights = [], [], [], [], []
     lx = lz = None
     with h5py.File(path, "r") as f:
