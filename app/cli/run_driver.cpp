@@ -125,7 +125,7 @@ int drive(Simulation& sim, const DriveOptions& o) {
   double next_png = o.resumed ? next_after(t0, o.png_every_s > 0 ? o.png_every_s : 1, eps) : 0;
   double next_ckpt = next_after(t0, t_ckpt, eps);
 
-  Progress progress(t_end, scene.output.progress_every_s, o.quiet);
+  Progress progress(t0, t_end, scene.output.progress_every_s, o.quiet);
   std::string failure;
   auto emit = [&](bool last) {
     double t = sim.time_s();
