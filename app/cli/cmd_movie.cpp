@@ -32,10 +32,10 @@ int cmd_movie(const ArgList& argv) {
   if (a.has("--help")) { std::fputs(kHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1) throw InputError("movie", std::string("expects one RUN_DIR or FILE.h5\n") + kHelp);
 #ifdef BEDLAB_HAVE_HEADLESS
-  const std::string file = views::run_snapshots_file(a.positional()[0]);
+  const std::string file = run_snapshots_file(a.positional()[0]);
   const double fps = a.number("--fps", 20, 0.1, 240);
   const std::string out =
-      a.value("--out").value_or((std::filesystem::path(views::run_directory(file)) / "movie.mp4").string());
+      a.value("--out").value_or((std::filesystem::path(run_directory(file)) / "movie.mp4").string());
   const PngOptions size = parse_png_size(a.value("--png-size"));
   const bool quiet = a.has("--quiet");
   SnapshotReader reader(file);

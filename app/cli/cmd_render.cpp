@@ -48,7 +48,7 @@ int render_compare(const Args& a) {
     for (std::size_t i = 0; i < r->count(); ++i) ranges.add(r->frame(i), o);
   ranges.apply_to(o);
   PngOptions size = a.value("--png-size") ? parse_png_size(a.value("--png-size")) : PngOptions{1600, 1000};
-  const std::string out = a.value("--out").value_or(views::run_directory(ra.file()) + "/compare_t" + std::to_string(t) + ".png");
+  const std::string out = a.value("--out").value_or(run_directory(ra.file()) + "/compare_t" + std::to_string(t) + ".png");
   headless::CompareRenderer r(size.width, size.height);
   r.render_png(t, fa, fb, {ra.side_at(t), rb.side_at(t)}, o, out);
   std::printf("rendered %s | %s at t = %.6g s to %s\n", r.scene().title(0).c_str(), r.scene().title(1).c_str(), t,
@@ -68,7 +68,7 @@ int cmd_render(const ArgList& argv) {
 #endif
   if (a.positional().size() != 1) throw InputError("render", std::string("expects one FILE.h5 or run directory\n") + kHelp);
 #ifdef BEDLAB_HAVE_HEADLESS
-  SnapshotReader reader(views::run_snapshots_file(a.positional()[0], "render"));
+  SnapshotReader reader(run_snapshots_file(a.positional()[0], "render"));
 #else
   SnapshotReader reader(a.positional()[0]);
 #endif

@@ -13,5 +13,6 @@ int cmd_bench(const ArgList& args);
 int cmd_render(const ArgList& args);
 int cmd_movie(const ArgList& args);  // movie RUN_DIR (app/cli/cmd_movie.cpp)
 int cmd_study(const ArgList& args);  // study accuracy (app/cli/cmd_study.cpp)
+int cmd_export(const ArgList& args);  // export RUN --out FILE.h5 (app/cli/cmd_export.cpp)
 
 }  // namespace bedlab::cli

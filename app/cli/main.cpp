@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
     if (cmd == "bench") return cli::cmd_bench(rest);
     if (cmd == "render") return cli::cmd_render(rest);
     if (cmd == "movie") return cli::cmd_movie(rest);
+    if (cmd == "export") return cli::cmd_export(rest);
     if (cmd == "study") return cli::cmd_study(rest);
     std::fprintf(stderr, "bedlab-cli: unknown command \"%s\"\n%s", cmd.c_str(), kUsage);
     return kExitBadInput;

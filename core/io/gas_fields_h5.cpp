@@ -20,7 +20,7 @@ std::string dims_text(const std::vector<hsize_t>& d) {
 }
 }  // namespace
 
-void write_gas_field(hid_t snapshot_group, const GasField3D& f) {
+void write_gas_field(hid_t snapshot_group, const GasField3D& f, Storage storage) {
   const std::size_t cells = static_cast<std::size_t>(f.nx) * f.ny * f.nz;
   if (f.nx < 0 || f.ny < 0 || f.nz < 0) fail("gas field has negative dimensions");
   Handle g(check(H5Gcreate2(snapshot_group, "gas", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create group 'gas'"));
@@ -34,14 +34,14 @@ void write_gas_field(hid_t snapshot_group, const GasField3D& f) {
     if (values.size() != cells)
       fail("gas field '" + name + "' has " + std::to_string(values.size()) + " values for " +
            std::to_string(cells) + " cells");
-    write_dataset(g, name, dims, values.data());
+    write_dataset(g, name, dims, values.data(), storage);
     Handle ds(check(H5Dopen2(g, name.c_str(), H5P_DEFAULT), "open dataset '" + name + "'"));
     write_attr(ds, "origin", vec(f.origin));
     write_attr(ds, "spacing", vec(f.spacing));
   }
 }
 
-void write_gas_slice(hid_t snapshot_group, const GasSlice& s) {
+void write_gas_slice(hid_t snapshot_group, const GasSlice& s, Storage storage) {
   const std::size_t cells = static_cast<std::size_t>(s.nu) * s.nv;
   if (s.nu < 0 || s.nv < 0) fail("gas slice has negative dimensions");
   Handle g(check(H5Gcreate2(snapshot_group, "gas_slice", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
@@ -60,7 +60,7 @@ void write_gas_slice(hid_t snapshot_group, const GasSlice& s) {
     if (values.size() != cells)
       fail("gas slice '" + name + "' has " + std::to_string(values.size()) + " values for " +
            std::to_string(cells) + " cells");
-    write_dataset(g, name, {hsize_t(s.nv), hsize_t(s.nu)}, values.data());
+    write_dataset(g, name, {hsize_t(s.nv), hsize_t(s.nu)}, values.data(), storage);
   }
 }
 

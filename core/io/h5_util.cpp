@@ -1,6 +1,8 @@
 #include "io/h5_util.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 namespace bedlab::h5 {
 
@@ -23,12 +25,17 @@ hsize_t element_count(const std::vector<hsize_t>& dims) {
 }
 
 void write_typed(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, hid_t mem_type,
-                 hid_t file_type, const void* data) {
+                 hid_t file_type, const void* data, bool deflate = false) {
   Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace " + name));
   Handle dcpl(check(H5Pcreate(H5P_DATASET_CREATE), "dataset properties"));
   std::vector<hsize_t> chunk(dims);
   for (hsize_t& c : chunk) c = std::max<hsize_t>(c, 1);
   check(H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data()), "chunk " + name);
+  if (deflate) {
+    if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0) fail("this HDF5 library has no deflate filter (" + name + ")");
+    check(H5Pset_shuffle(dcpl), "shuffle filter " + name);
+    check(H5Pset_deflate(dcpl, 6), "deflate filter " + name);
+  }
   check(H5Pset_fletcher32(dcpl), "checksum filter " + name);
   Handle ds(check(H5Dcreate2(loc, name.c_str(), file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
                   "create dataset '" + name + "'"));
@@ -200,14 +207,43 @@ std::vector<double> read_attr_doubles(hid_t obj, const std::string& name) {
   return v;
 }
 
-void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const double* data) {
+float round_mantissa(float x) {
+  std::uint32_t b;
+  std::memcpy(&b, &x, sizeof b);
+  if ((b & 0x7f800000u) == 0x7f800000u) return x;  // NaN, Inf
+  constexpr int drop = 24 - kCompactMantissaBits;   // float32 holds 24 significant bits
+  b += 1u << (drop - 1);                            // half an ulp of the kept bits: round to nearest
+  b &= ~((1u << drop) - 1u);
+  std::memcpy(&x, &b, sizeof b);
+  return x;
+}
+
+namespace {
+template <class T>
+void write_compact_reals(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const T* data) {
+  std::vector<float> v(element_count(dims));
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = round_mantissa(static_cast<float>(data[i]));
+  write_typed(loc, name, dims, H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, v.data(), true);
+}
+}  // namespace
+
+void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const double* data,
+                   Storage storage) {
+  if (storage == Storage::compact) return write_compact_reals(loc, name, dims, data);
   write_typed(loc, name, dims, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, data);
 }
-void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const float* data) {
+void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const float* data,
+                   Storage storage) {
+  if (storage == Storage::compact) return write_compact_reals(loc, name, dims, data);
   write_typed(loc, name, dims, H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, data);
 }
-void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const std::int64_t* data) {
-  write_typed(loc, name, dims, H5T_NATIVE_INT64, H5T_STD_I64LE, data);
+void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const std::int64_t* data,
+                   Storage storage) {
+  const bool compact = storage == Storage::compact;
+  if (compact)
+    for (hsize_t i = 0, n = element_count(dims); i < n; ++i)
+      if (data[i] < INT32_MIN || data[i] > INT32_MAX) fail("dataset '" + name + "': a value does not fit int32");
+  write_typed(loc, name, dims, H5T_NATIVE_INT64, compact ? H5T_STD_I32LE : H5T_STD_I64LE, data, compact);
 }
 
 std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name) {
@@ -218,6 +254,12 @@ std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name) {
   std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
   H5Sget_simple_extent_dims(space, dims.data(), nullptr);
   return dims;
+}
+
+int dataset_type_bytes(hid_t loc, const std::string& name) {
+  Handle ds(check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset '" + name + "'"));
+  Handle type(check(H5Dget_type(ds), "type of '" + name + "'"));
+  return static_cast<int>(H5Tget_size(type));
 }
 
 std::vector<double> read_doubles(hid_t loc, const std::string& name, std::vector<hsize_t>* dims) {

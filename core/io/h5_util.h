@@ -69,12 +69,26 @@ std::int64_t read_attr_int(hid_t obj, const std::string& name);
 std::string read_attr_string(hid_t obj, const std::string& name);
 std::vector<double> read_attr_doubles(hid_t obj, const std::string& name);
 
+// How a dataset is stored. exact: the values' own type (float64, float32, int64). compact: for
+// recordings that are shipped: integers as int32 (which must fit), real numbers as float32
+// rounded to kCompactMantissaBits significant bits (relative error <= 2^-kCompactMantissaBits,
+// "bit rounding", so that the zeroed low bits deflate), all shuffled and deflated. Both are read
+// back through the same functions (HDF5 converts on read).
+enum class Storage { exact, compact };
+inline constexpr int kCompactMantissaBits = 12;
+// x rounded to nearest with kCompactMantissaBits significant bits (NaN and Inf unchanged).
+float round_mantissa(float x);
+
 // Datasets are chunked (one chunk) with the Fletcher-32 filter, so a torn or zero-filled
 // (truncated) chunk fails to read instead of returning garbage.
-void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const double* data);
-void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const float* data);
-void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const std::int64_t* data);
+void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const double* data,
+                   Storage storage = Storage::exact);
+void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const float* data,
+                   Storage storage = Storage::exact);
+void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const std::int64_t* data,
+                   Storage storage = Storage::exact);
 std::vector<hsize_t> dataset_dims(hid_t loc, const std::string& name);
+int dataset_type_bytes(hid_t loc, const std::string& name);  // bytes per stored element
 std::vector<double> read_doubles(hid_t loc, const std::string& name, std::vector<hsize_t>* dims = nullptr);
 std::vector<float> read_floats(hid_t loc, const std::string& name, std::vector<hsize_t>* dims = nullptr);
 std::vector<std::int64_t> read_ints(hid_t loc, const std::string& name, std::vector<hsize_t>* dims = nullptr);

@@ -87,6 +87,8 @@ XdmfSnapshot index_entry(hid_t g, const std::string& group) {
   std::vector<hsize_t> d = h5::dataset_dims(g, "diameter");
   if (d.size() != 1) h5::fail("dataset 'diameter' is not 1-D");
   e.particles = d[0];
+  e.real_bytes = h5::dataset_type_bytes(g, "diameter");  // 4 in a compact recording
+  e.int_bytes = h5::dataset_type_bytes(g, "id");
   if (h5::has_link(g, "gas")) {
     Handle gas(h5::check(H5Gopen2(g, "gas", H5P_DEFAULT), "open group 'gas'"));
     e.has_field = true;

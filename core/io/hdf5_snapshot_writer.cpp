@@ -60,6 +60,8 @@ SnapshotWriter::SnapshotWriter(std::string path, const Json& scene_json, const J
 
 SnapshotWriter::SnapshotWriter(std::string path, const Json& scene_json, const Json& run_metadata, Options options)
     : path_(std::move(path)), options_(options) {
+  if (options_.append && options_.compact)
+    throw std::invalid_argument("SnapshotWriter: a compact recording is written whole, not appended to");
   if (options_.append) {
     if (SnapshotReader damaged(path_); damaged.salvaged()) rebuild_from(damaged);
     SnapshotReader existing(path_);  // validates format and version, indexes complete snapshots
@@ -200,20 +202,22 @@ void SnapshotWriter::append(const Frame& meta, const Arrays& a, const char* prec
       h5::write_attr(g, "method", meta.method);
       h5::write_attr(g, "box", std::vector<double>{meta.box.x, meta.box.y, meta.box.z});
       h5::write_attr(g, "diagnostics", diagnostics_json(meta.diagnostics));
-      h5::write_attr(g, "precision", std::string(precision));
+      const h5::Storage storage = options_.compact ? h5::Storage::compact : h5::Storage::exact;
+      h5::write_attr(g, "precision", std::string(options_.compact ? "float32 (compact recording)" : precision));
       const hsize_t n = a.diameter.size();
-      h5::write_dataset(g, "position", {n, 3}, a.pos.data());
-      h5::write_dataset(g, "velocity", {n, 3}, a.vel.data());
-      h5::write_dataset(g, "angular_velocity", {n, 3}, a.omega.data());
-      h5::write_dataset(g, "diameter", {n}, a.diameter.data());
-      h5::write_dataset(g, "id", {n}, a.id.data());
+      h5::write_dataset(g, "position", {n, 3}, a.pos.data(), storage);
+      h5::write_dataset(g, "velocity", {n, 3}, a.vel.data(), storage);
+      h5::write_dataset(g, "angular_velocity", {n, 3}, a.omega.data(), storage);
+      h5::write_dataset(g, "diameter", {n}, a.diameter.data(), storage);
+      h5::write_dataset(g, "id", {n}, a.id.data(), storage);
+      if (options_.compact) entry.real_bytes = entry.int_bytes = 4;
       if (meta.field) {
-        h5::write_gas_field(g, *meta.field);
+        h5::write_gas_field(g, *meta.field, storage);
         entry.has_field = true;
         entry.field = {meta.field->nx, meta.field->ny, meta.field->nz, meta.field->origin, meta.field->spacing, {}};
         for (const auto& kv : meta.field->values) entry.field.names.push_back(kv.first);
       }
-      if (meta.slice) h5::write_gas_slice(g, *meta.slice);
+      if (meta.slice) h5::write_gas_slice(g, *meta.slice, storage);
       // Last: the reader only offers snapshots that carry this flag.
       h5::write_attr(g, "complete", std::int64_t{1});
       g.reset();

@@ -57,6 +57,9 @@ class SnapshotWriter {
     // A damaged file (truncated or torn by a kill) is first rebuilt from its readable snapshots.
     double drop_after_time_s = std::numeric_limits<double>::infinity();
     bool xdmf = true;  // regenerate FILE.xmf after every write
+    // Store every array as float32 / int32, shuffled and deflated (h5::Storage::compact): a
+    // recording to ship, not a run's own output (whose particle state is float64 for restarts).
+    bool compact = false;
   };
 
   // Throws InputError naming the path (cannot create, or append to a non-bedlab file).

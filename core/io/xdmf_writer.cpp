@@ -45,13 +45,13 @@ void particle_grid(std::ostringstream& x, const std::string& h5, const XdmfSnaps
     << "        <Time Value=\"" << num(s.time_s) << "\"/>\n"
     << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>\n"
     << "        <Geometry GeometryType=\"XYZ\">\n";
-  data_item(x, n3, "Float", 8, h5, s.group + "/position");
+  data_item(x, n3, "Float", s.real_bytes, h5, s.group + "/position");
   x << "        </Geometry>\n";
   struct A { const char* name; const char* kind; const std::string* dims; const char* type; int prec; };
-  const A attrs[] = {{"velocity", "Vector", &n3, "Float", 8},
-                     {"angular_velocity", "Vector", &n3, "Float", 8},
-                     {"diameter", "Scalar", &n, "Float", 8},
-                     {"id", "Scalar", &n, "Int", 8}};
+  const A attrs[] = {{"velocity", "Vector", &n3, "Float", s.real_bytes},
+                     {"angular_velocity", "Vector", &n3, "Float", s.real_bytes},
+                     {"diameter", "Scalar", &n, "Float", s.real_bytes},
+                     {"id", "Scalar", &n, "Int", s.int_bytes}};
   for (const A& a : attrs) {
     x << "        <Attribute Name=\"" << a.name << "\" AttributeType=\"" << a.kind << "\" Center=\"Node\">\n";
     data_item(x, *a.dims, a.type, a.prec, h5, s.group + "/" + a.name);

@@ -22,6 +22,7 @@ struct XdmfSnapshot {
   std::string group;           // e.g. "/snapshots/000003"
   double time_s = 0;
   std::size_t particles = 0;
+  int real_bytes = 8, int_bytes = 8;  // particle arrays: 8 (exact storage) or 4 and 4 (compact)
   bool has_field = false;
   XdmfGasField field;
 };

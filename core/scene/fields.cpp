@@ -208,6 +208,24 @@ std::vector<double> Fields::numbers(const std::string& key, double lo, double hi
   return out;
 }
 
+std::vector<std::string> Fields::strings(const std::string& key, std::size_t min_count, std::size_t max_count) {
+  const std::string count = std::to_string(min_count) + (max_count > min_count ? "-" + std::to_string(max_count) : "");
+  declare(key, "array of strings", count + " non-empty strings", "[]");
+  const Json* j = find(key, false);
+  if (!j) return {};
+  if (!j->is_array()) fail(key, std::string("must be an array of strings, got ") + type_name(*j));
+  if (j->size() < min_count || j->size() > max_count)
+    fail(key, "must hold " + count + " strings, got " + std::to_string(j->size()));
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < j->size(); ++i) {
+    const Json& e = (*j)[i];
+    if (!e.is_string() || e.get<std::string>().empty())
+      fail(key, "entry " + std::to_string(i) + " must be a non-empty string, got " + type_name(e));
+    out.push_back(e.get<std::string>());
+  }
+  return out;
+}
+
 Fields Fields::object(const std::string& key, bool required) {
   declare(key, "object", "", required ? "required" : "{}");
   const Json* j = find(key, required);

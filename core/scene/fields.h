@@ -68,6 +68,8 @@ class Fields {
   // [x, y, z] with each component in [lo, hi].
   Vec3 vec3(const std::string& key, double lo, double hi, std::optional<Vec3> def = std::nullopt);
   std::vector<double> numbers(const std::string& key, double lo, double hi, std::size_t min_count = 1);
+  // An array of min_count..max_count non-empty strings; absent: empty.
+  std::vector<std::string> strings(const std::string& key, std::size_t min_count, std::size_t max_count);
   // A nested object (returns an empty object if absent and optional).
   Fields object(const std::string& key, bool required = false);
   const Json* raw(const std::string& key);  // marks the key as read; null if absent

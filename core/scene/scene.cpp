@@ -275,6 +275,21 @@ Scene parse_scene(const Json& j) {
                                    format_number(s.run.duration_s));
   out.finish();
 
+  root.doc("what the GUI shows for this scene");
+  Fields gui = root.object("gui");
+  gui.doc("compact recordings (bedlab-cli export, relative to the scene file) the GUI replays instead of running "
+          "the scene live: one to replay, two side by side; for scenes too slow to show their effect live. "
+          "bedlab-cli run ignores it; --set gui.recording=[] runs the scene live in the GUI");
+  s.gui.recording = gui.strings("recording", 0, 2);
+  for (std::string& r : s.gui.recording) {
+    std::filesystem::path p(r);
+    if (p.is_relative() && !scene_dir.empty()) p = std::filesystem::path(scene_dir) / p;
+    r = p.string();
+  }
+  gui.doc("one line the GUI shows over the recording (what it is, and how fast the scene runs live)");
+  s.gui.recording_note = gui.text("recording_note", std::string());
+  gui.finish();
+
   root.finish();
   check_fit(s);
   return s;

@@ -107,6 +107,14 @@ struct Outputs {
   double average_from_s = 0;    // time averages (pressure drop) start here
 };
 
+// What the GUI does with the scene instead of running it live (bedlab-cli ignores it).
+struct GuiSettings {
+  // 1 compact recording (bedlab-cli export) to replay, or 2 to compare side by side; paths
+  // resolved against the scene file's folder. Empty: the GUI runs the scene live.
+  std::vector<std::string> recording;
+  std::string recording_note;  // one line shown over the replay
+};
+
 struct Scene {
   int version = kSceneVersion;
   std::string name;
@@ -120,6 +128,7 @@ struct Scene {
   Gas gas;
   RunSettings run;
   Outputs output;
+  GuiSettings gui;
   Json source;  // the resolved JSON (after --set overrides), echoed into summary.json
 };
 

@@ -7,6 +7,7 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSlider>
@@ -25,6 +26,7 @@
 #include "qt/main_window.h"
 #include "qt/vtk_view_widget.h"
 #include "io/hdf5_snapshots.h"
+#include "io/recording.h"
 #include "synthetic_frame.h"
 #include "views/compare_scene.h"
 #include "views/image_stats.h"
@@ -320,6 +322,61 @@ TEST(Gui, CompareLiveNamesAMissingOrBadSceneFile) {
     EXPECT_FALSE(w.comparing());
   }
   std::filesystem::remove(bad);
+}
+
+TEST(Gui, SceneWithARecordingOpensItInsteadOfRunningLive) {
+  // gui.recording: one compact recording is replayed, two are compared; the note is shown; a
+  // missing recording falls back to the live scene with a hint naming the file.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("bedlab_gui_recording_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "runs");
+  for (const char* name : {"a", "b"}) {
+    const std::string run = (dir / "runs" / (std::string(name) + ".h5")).string();
+    {
+      SnapshotWriter w(run, Json{{"name", name}}, Json::object());
+      for (int k = 0; k < 4; ++k) w.write(synth::synthetic_frame(500, 0.05 * k, 0.4));
+    }
+    write_recording(run, (dir / (std::string(name) + "-rec.h5")).string(), RecordingOptions{});
+  }
+  std::ifstream in(std::string(BEDLAB_UI_SCENES) + "/teach-bubbles.json");
+  Json scene = Json::parse(in);
+  auto write_scene = [&](const std::string& file, const Json& recording) {
+    Json j = scene;
+    j["gui"] = {{"recording", recording}, {"recording_note", "Recorded: the test pair; live it runs at 1e-4 sim s per wall s."}};
+    std::ofstream((dir / file).string()) << j.dump(2);
+    return QString::fromStdString((dir / file).string());
+  };
+  gui::MainWindow w;
+  w.resize(1280, 800);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+
+  w.load_scene(write_scene("one.json", Json::array({"a-rec.h5"})), {"particles.count=100"});
+  EXPECT_EQ(w.runner(), nullptr) << "a scene with a recording must not start a live run";
+  EXPECT_FALSE(w.comparing());
+  EXPECT_EQ(w.panel()->scrubber()->maximum() + 1, 4);
+  EXPECT_EQ(w.recording_note().toStdString(), "Recorded: the test pair; live it runs at 1e-4 sim s per wall s.");
+  QLabel* status = w.findChild<QLabel*>("status");
+  ASSERT_NE(status, nullptr);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return status->text().contains("Recorded: the test pair"); }, 10000))
+      << status->text().toStdString();
+
+  w.load_scene(write_scene("two.json", Json::array({"a-rec.h5", "b-rec.h5"})), {"particles.count=100"});
+  EXPECT_EQ(w.runner(), nullptr);
+  ASSERT_TRUE(w.comparing());
+  ASSERT_NE(w.compare_scene(), nullptr);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return status->text().contains("Recorded: the test pair"); }, 10000));
+
+  // --set gui.recording=[] (an override) runs the scene live.
+  w.load_scene(write_scene("live.json", Json::array({"a-rec.h5"})), {"particles.count=100", "gui.recording=[]"});
+  EXPECT_NE(w.runner(), nullptr);
+  EXPECT_TRUE(w.recording_note().isEmpty());
+
+  w.load_scene(write_scene("missing.json", Json::array({"no-such-rec.h5"})), {"particles.count=100"});
+  EXPECT_NE(w.runner(), nullptr) << "a missing recording falls back to the live scene";
+  EXPECT_FALSE(w.comparing());
+  w.set_playing(false);
+  fs::remove_all(dir);
 }
 
 int main(int argc, char** argv) {

@@ -63,6 +63,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   outer->setStretchFactor(0, 1);
   setCentralWidget(outer);
   status_ = new QLabel(this);
+  status_->setObjectName("status");
   statusBar()->addWidget(status_, 1);
 
   // Front view: the beds are thin slabs, and voids spanning the thickness show best face on.
@@ -198,6 +199,7 @@ void MainWindow::start_live(runner::StepperFactory factory, const QString& title
   stop_live();
   replay_.reset();
   replay_timer_->stop();
+  recording_note_.clear();
   runner::RunnerOptions o;
   o.publish_interval_s = 1.0 / 120;
   // Leave a core for drawing (llvmpipe renders on the CPU): the solver gets the others.
@@ -237,6 +239,7 @@ std::uint64_t MainWindow::apply_quality_preset(const QString& name) {
 void MainWindow::load_scene(const QString& path, const std::vector<std::string>& overrides) {
   try {
     Scene s = load_scene_file(path.toStdString(), overrides);
+    if (open_recording(s)) return;
     // Slider range: twice the largest scheduled U, at least 1 m/s, at most the live-U bound.
     const double u_max = std::max(1.0, 2.0 * s.gas.inlet.max_velocity_m_per_s());
     const QString name = QString::fromStdString(s.name.empty() ? QFileInfo(path).baseName().toStdString() : s.name);
@@ -248,6 +251,23 @@ void MainWindow::load_scene(const QString& path, const std::vector<std::string>&
   } catch (const std::exception& e) {
     QMessageBox::warning(this, "bedlab", QString("Cannot load %1:\n%2").arg(path, e.what()));
   }
+}
+
+bool MainWindow::open_recording(const Scene& s) {
+  const auto& rec = s.gui.recording;
+  if (rec.empty()) return false;
+  for (const std::string& f : rec)
+    if (!QFileInfo::exists(QString::fromStdString(f))) {
+      set_hint(QString("Recording %1 is missing: running the scene live.").arg(QString::fromStdString(f)));
+      return false;
+    }
+  if (rec.size() == 1) open_replay(QString::fromStdString(rec[0]));
+  else open_compare(QString::fromStdString(rec[0]), QString::fromStdString(rec[1]));
+  recording_note_ = QString::fromStdString(s.gui.recording_note);
+  if (rec.size() == 1) set_hint(recording_note_);
+  live_scene_.reset();
+  panel_->set_presets_enabled(false);
+  return true;
 }
 
 const views::CompareScene* MainWindow::compare_scene() const { return comparing() ? &compare_view_ : nullptr; }
@@ -296,6 +316,7 @@ void MainWindow::open_compare_live(const QString& scene_a, const QString& scene_
 void MainWindow::open_compare(const QString& run_a, const QString& run_b) {
   auto c = std::make_unique<Compare>(run_a, run_b);  // throws InputError naming the run
   stop_live();
+  recording_note_.clear();
   replay_.reset();
   compare_ = std::move(c);
   const Frame& a = compare_->run[0].frame(0);
@@ -376,8 +397,9 @@ void MainWindow::export_movie_dialog() {
 
 void MainWindow::open_replay(const QString& h5_path) {
   auto src = std::make_unique<ReplaySource>(
-      views::run_snapshots_file(h5_path.toStdString(), "--open"));  // throws InputError
+      run_snapshots_file(h5_path.toStdString(), "--open"));  // throws InputError
   stop_live();
+  recording_note_.clear();
   replay_ = std::move(src);
   title_ = QFileInfo(h5_path).fileName();
   setWindowTitle("bedlab — replay " + title_);
@@ -534,10 +556,10 @@ void MainWindow::refresh_status() {
     if (!l.refusal().empty()) readout += "\n" + QString::fromStdString(l.refusal());
     panel_->set_readout(readout);
   } else if (compare_) {
-    text = QString("compare %1 | t = %2 s | view %3 fps").arg(title_).arg(compare_->t, 0, 'f', 4).arg(metrics_.fps(), 0, 'f', 1);
+    text = (recording_note_.isEmpty() ? QString() : recording_note_ + " | ") + QString("compare %1 | t = %2 s | view %3 fps").arg(title_).arg(compare_->t, 0, 'f', 4).arg(metrics_.fps(), 0, 'f', 1);
     panel_->set_readout(QString::fromStdString(compare_view_.title(0) + "\n" + compare_view_.title(1)));
   } else if (replay_ && shown_) {
-    text = QString("replay %1 | t = %2 s | view %3 fps").arg(title_).arg(shown_->time_s, 0, 'f', 4).arg(metrics_.fps(), 0, 'f', 1);
+    text = (recording_note_.isEmpty() ? QString() : recording_note_ + " | ") + QString("replay %1 | t = %2 s | view %3 fps").arg(title_).arg(shown_->time_s, 0, 'f', 4).arg(metrics_.fps(), 0, 'f', 1);
     panel_->set_readout(QString::fromStdString(replay_->note()));
   }
   status_->setText(text);

@@ -38,6 +38,11 @@ class MainWindow : public QMainWindow {
   // Loads a scene file (resources/scenes/*.json) and starts it live, paused.
   void load_scene(const QString& path, const std::vector<std::string>& overrides = {});
   void open_replay(const QString& h5_path);
+  // A scene whose gui.recording names recordings: replays the one, or compares the two, shows
+  // gui.recording_note and returns true. False (the scene is to run live) when it names none or
+  // one is missing (then a hint says so).
+  bool open_recording(const Scene& scene);
+  const QString& recording_note() const { return recording_note_; }
   // Two saved runs side by side (run directories or snapshots.h5), one clock and one
   // scrubber over both (views/compare_scene.h). Throws InputError naming the run.
   void open_compare(const QString& run_a, const QString& run_b);
@@ -103,6 +108,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<runner::SolverRunner> runner_;
   std::unique_ptr<Scene> live_scene_;  // the scene load_scene started (null for a test stepper)
   QString preset_;                     // last quality preset applied ("" = the scene's own)
+  QString recording_note_;             // gui.recording_note of the recording on show
   std::unique_ptr<ReplaySource> replay_;
   struct Compare;
   std::unique_ptr<Compare> compare_;

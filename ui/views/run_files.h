@@ -1,21 +1,15 @@
-// Saved runs as the views open them: a run directory (bedlab-cli run --out DIR) or its
-// snapshots file, and one colour range over all of a run's snapshots (so a movie or a
-// comparison keeps one colour bar instead of rescaling every frame). No VTK.
+// One colour range over all of a saved run's snapshots, so a movie or a comparison keeps one
+// colour bar instead of rescaling every frame (the run's paths: io/run_paths.h). No VTK.
 #pragma once
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "io/run_paths.h"  // run_snapshots_file, run_directory
 #include "model/frame.h"
 #include "views/view_options.h"
 
 namespace bedlab::views {
-
-// DIR -> DIR/snapshots.h5; FILE.h5 -> itself. Throws InputError(field) naming the path
-// when neither exists.
-std::string run_snapshots_file(const std::string& path, const std::string& field = "RUN");
-// The directory a run's outputs go to (the folder holding its snapshots file).
-std::string run_directory(const std::string& snapshots_file);
 
 // Collects the colour ranges of several frames: each frame's range is its 1st..99th percentile
 // (|value| up to the 99th for signed quantities, symmetric about 0), and the run's range is the
