@@ -89,6 +89,7 @@ XdmfSnapshot index_entry(hid_t g, const std::string& group) {
   e.particles = d[0];
   e.real_bytes = h5::dataset_type_bytes(g, "diameter");  // 4 in a compact recording
   e.int_bytes = h5::dataset_type_bytes(g, "id");
+  e.has_spin = h5::has_link(g, "angular_velocity");
   if (h5::has_link(g, "gas")) {
     Handle gas(h5::check(H5Gopen2(g, "gas", H5P_DEFAULT), "open group 'gas'"));
     e.has_field = true;
@@ -140,8 +141,12 @@ static void read_snapshot(hid_t g, Frame& meta, std::vector<double>& pos, std::v
   expect_shape(dims, {n, 3}, "position");
   vel = h5::read_doubles(g, "velocity", &dims);
   expect_shape(dims, {n, 3}, "velocity");
-  omega = h5::read_doubles(g, "angular_velocity", &dims);
-  expect_shape(dims, {n, 3}, "angular_velocity");
+  if (h5::has_link(g, "angular_velocity")) {
+    omega = h5::read_doubles(g, "angular_velocity", &dims);
+    expect_shape(dims, {n, 3}, "angular_velocity");
+  } else {
+    omega.assign(3 * n, 0.0);  // a compact recording stores no spins
+  }
   id = h5::read_ints(g, "id", &dims);
   expect_shape(dims, {n}, "id");
   meta.field = h5::read_gas_field(g);

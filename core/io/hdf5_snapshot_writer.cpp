@@ -207,10 +207,13 @@ void SnapshotWriter::append(const Frame& meta, const Arrays& a, const char* prec
       const hsize_t n = a.diameter.size();
       h5::write_dataset(g, "position", {n, 3}, a.pos.data(), storage);
       h5::write_dataset(g, "velocity", {n, 3}, a.vel.data(), storage);
-      h5::write_dataset(g, "angular_velocity", {n, 3}, a.omega.data(), storage);
+      if (!options_.compact) h5::write_dataset(g, "angular_velocity", {n, 3}, a.omega.data(), storage);
       h5::write_dataset(g, "diameter", {n}, a.diameter.data(), storage);
       h5::write_dataset(g, "id", {n}, a.id.data(), storage);
-      if (options_.compact) entry.real_bytes = entry.int_bytes = 4;
+      if (options_.compact) {
+        entry.real_bytes = entry.int_bytes = 4;
+        entry.has_spin = false;
+      }
       if (meta.field) {
         h5::write_gas_field(g, *meta.field, storage);
         entry.has_field = true;

@@ -12,6 +12,9 @@
 //       gas/<name>          nz x ny x nx float32, attrs origin, spacing (m); group attrs the same
 //                           plus nx, ny, nz (cell (i,j,k) as in GasField3D)
 //       gas_slice/<name>    nv x nu float32; group attrs = the GasSlice geometry
+// A compact recording (Options::compact, io/recording.h) has the same layout with float32 /
+// int32 arrays, bit-rounded and deflated, precision "float32 (compact recording)", and no
+// angular_velocity (read back as zeros).
 // Every dataset carries a Fletcher-32 checksum; metadata is checksummed by HDF5.
 //
 // Crash safety: each write() opens the file, appends one snapshot and closes it, so a run
@@ -57,8 +60,9 @@ class SnapshotWriter {
     // A damaged file (truncated or torn by a kill) is first rebuilt from its readable snapshots.
     double drop_after_time_s = std::numeric_limits<double>::infinity();
     bool xdmf = true;  // regenerate FILE.xmf after every write
-    // Store every array as float32 / int32, shuffled and deflated (h5::Storage::compact): a
-    // recording to ship, not a run's own output (whose particle state is float64 for restarts).
+    // Store every array as float32 / int32, shuffled and deflated (h5::Storage::compact), and no
+    // angular velocities (the views do not draw them; a reader gets zeros): a recording to ship,
+    // not a run's own output (whose particle state is float64 for restarts).
     bool compact = false;
   };
 

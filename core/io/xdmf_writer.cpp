@@ -53,6 +53,7 @@ void particle_grid(std::ostringstream& x, const std::string& h5, const XdmfSnaps
                      {"diameter", "Scalar", &n, "Float", s.real_bytes},
                      {"id", "Scalar", &n, "Int", s.int_bytes}};
   for (const A& a : attrs) {
+    if (!s.has_spin && std::string(a.name) == "angular_velocity") continue;
     x << "        <Attribute Name=\"" << a.name << "\" AttributeType=\"" << a.kind << "\" Center=\"Node\">\n";
     data_item(x, *a.dims, a.type, a.prec, h5, s.group + "/" + a.name);
     x << "        </Attribute>\n";

@@ -23,6 +23,7 @@ struct XdmfSnapshot {
   double time_s = 0;
   std::size_t particles = 0;
   int real_bytes = 8, int_bytes = 8;  // particle arrays: 8 (exact storage) or 4 and 4 (compact)
+  bool has_spin = true;               // angular_velocity stored (not in a compact recording)
   bool has_field = false;
   XdmfGasField field;
 };

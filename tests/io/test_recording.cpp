@@ -1,7 +1,7 @@
 // Compact recordings (io/recording.h, bedlab-cli export): what a replay needs, stored small and
 // read back through the ordinary SnapshotReader.
 //  - every real number within the stated bit-rounding bound, 2^-12 relative, of the source;
-//    ids exact; the 3-D field dropped unless asked for; the time selection (--every, --from, --to);
+//    ids exact; no spins (zeros); the 3-D field dropped unless asked for; the time selection (--every, --from, --to);
 //  - the coarsened slice is the block mean of the source slice (an exact sum of the cells);
 //  - the XDMF sidecar declares 4-byte numbers for the float32 arrays;
 //  - bad options name the option, and a failed export leaves an existing recording untouched.
@@ -87,7 +87,7 @@ TEST(Recording, ValuesWithinTheRoundingBoundIdsExactFieldDropped) {
     for (std::size_t i = 0; i < fa.pos.size(); ++i) {
       EXPECT_LE(std::abs(fb.pos[i] - fa.pos[i]), bound * std::abs(fa.pos[i])) << i;
       EXPECT_LE(std::abs(fb.vel[i] - fa.vel[i]), bound * std::abs(fa.vel[i])) << i;
-      EXPECT_LE(std::abs(fb.omega[i] - fa.omega[i]), bound * std::abs(fa.omega[i])) << i;
+      EXPECT_EQ(fb.omega[i], 0.0f) << "a recording stores no spins";
     }
     EXPECT_EQ(fa.id, fb.id);
     EXPECT_EQ(fb.field, nullptr);
@@ -101,6 +101,7 @@ TEST(Recording, ValuesWithinTheRoundingBoundIdsExactFieldDropped) {
   const std::string xmf = test::slurp(d.file("rec.xmf"));
   EXPECT_NE(xmf.find("Precision=\"4\" Format=\"HDF\">rec.h5:/snapshots/000000/position"), std::string::npos) << xmf;
   EXPECT_EQ(xmf.find("Precision=\"8\" Format=\"HDF\">rec.h5:/snapshots/000000/position"), std::string::npos);
+  EXPECT_EQ(xmf.find("angular_velocity"), std::string::npos) << "the sidecar names a dataset the file does not hold";
   // --keep-field keeps the 3-D field.
   o.keep_field = true;
   write_recording(src, d.file("rec-field.h5"), o);

@@ -54,7 +54,7 @@ void switch_preset(gui::MainWindow& w, const QString& name, double N) {
 
 TEST(GuiPresets, SwitchingPresetRestartsTheGasOnTheCurrentPacking) {
   gui::MainWindow w;
-  w.load_scene(QString(BEDLAB_SCENES_DIR) + "/teach-convection.json", {"particles.count=150"});
+  w.load_scene(QString(BEDLAB_SCENES_DIR) + "/teach-convection.json", {"particles.count=150", "gui.recording=[]"});
   ASSERT_NE(w.runner(), nullptr);
   w.resize(1280, 800);
   w.show();

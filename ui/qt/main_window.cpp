@@ -1,5 +1,7 @@
 #include "qt/main_window.h"
 
+#include <cstdio>
+
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -249,6 +251,7 @@ void MainWindow::load_scene(const QString& path, const std::vector<std::string>&
     live_scene_ = std::move(keep);
     panel_->set_presets_enabled(gas);
   } catch (const std::exception& e) {
+    std::fprintf(stderr, "bedlab: cannot load %s: %s\n", path.toUtf8().constData(), e.what());
     QMessageBox::warning(this, "bedlab", QString("Cannot load %1:\n%2").arg(path, e.what()));
   }
 }
