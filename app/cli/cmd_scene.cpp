@@ -35,6 +35,7 @@ int cmd_scene(const ArgList& argv) {
   Scene scene = load_scene_file(a.positional()[1], a.values("--set"));
   if (verb == "check") {
     Simulation sim(scene);  // builds effects: their own parameter checks run too
+    for (const std::string& w : sim.warnings()) std::fprintf(stderr, "warning: %s\n", w.c_str());
     std::printf("%s: ok (%lld particles, dt = %.3g s, %zu effects built)\n", a.positional()[1].c_str(),
                 scene.particles.count, sim.dt_s(), sim.effects().size());
     return kExitOk;

@@ -70,6 +70,7 @@ double next_after(double t, double every, double eps) { return (std::floor((t + 
 int drive(Simulation& sim, const DriveOptions& o) {
   const Scene& scene = sim.scene();
   const double t_end = scene.run.duration_s, dt = sim.dt_s(), eps = 0.5 * dt;
+  for (const std::string& w : sim.warnings()) std::fprintf(stderr, "bedlab-cli: warning: %s\n", w.c_str());
   fs::create_directories(o.out);
   RunRecorder rec(scene);
   std::unique_ptr<CsvWriter> csv;

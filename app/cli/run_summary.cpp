@@ -31,6 +31,7 @@ Json run_summary(const Simulation& sim, const RunRecorder& rec, double wall_s, c
   Json effects = Json::array();
   for (const auto& p : sim.plan()) effects.push_back({{"name", p.name}, {"built", p.built}, {"why", p.why}});
   j["effects"] = effects;
+  j["warnings"] = sim.warnings();
   long long steps = sim.step_count();
   Json cost = Json::object();
   double accounted = 0;

@@ -16,6 +16,16 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
+std::vector<std::string> CfdGasEffect::warnings() const {
+  std::vector<std::string> w;
+  if (params_.particle_void_fraction == "centred_box" && grid_.n[0] < kMinCellsAcrossWithCentredBox)
+    w.push_back("gas.cfd.particle_void_fraction: the bed is " + std::to_string(grid_.n[0]) +
+                " gas cells wide; with \"centred_box\" beds this narrow (5 cells: the half Table 1 bed, the "
+                "KeepsMoving test bed) froze into motionless slabs at 1.1-1.3 U_mf, while the Table 1 width (10 "
+                "cells) bubbles; \"paired_box\" keeps them moving (docs/known-limits.md)");
+  return w;
+}
+
 Grid make_grid(const Scene& scene, const CfdParams& params) {
   Grid g;
   const double d = scene.particles.diameter_m;

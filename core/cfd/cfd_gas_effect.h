@@ -57,6 +57,10 @@ class CfdGasEffect : public Effect {
   //   coupled_particles, inlet_superficial_m_per_s.
   void save_state(EffectState& st) override;
   void load_state(const EffectState& st) override;
+  // A bed fewer than kMinCellsAcrossWithCentredBox cells wide with the centred-box drag void
+  // fraction: such beds froze into motionless slabs near U_mf (docs/known-limits.md).
+  std::vector<std::string> warnings() const override;
+  static constexpr int kMinCellsAcrossWithCentredBox = 10;
 
   const GasState& state() const { return state_; }
   const CfdParams& params() const { return params_; }

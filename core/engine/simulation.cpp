@@ -13,6 +13,13 @@
 
 namespace bedlab {
 
+std::vector<std::string> Simulation::warnings() const {
+  std::vector<std::string> out;
+  for (const auto& e : effects_)
+    for (std::string& w : e->warnings()) out.push_back(std::move(w));
+  return out;
+}
+
 namespace {
 // Checkpoint keys of the engine's own state: the effects' last diagnostics.
 constexpr const char* kDiagnosticsPrefix = "engine/diagnostics/";

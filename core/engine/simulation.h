@@ -42,6 +42,8 @@ class Simulation {
   Particles& particles() { return particles_; }
   const Particles& particles() const { return particles_; }
   const EffectPlanList& plan() const { return plan_; }
+  // Every built effect's warnings() (Effect::warnings): settings known to misbehave.
+  std::vector<std::string> warnings() const;
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
   const std::map<std::string, double>& diagnostics() const;
   // Restore state from a saved snapshot (forces are re-evaluated before the next step).

@@ -61,6 +61,9 @@ class Effect {
   virtual void save_state(EffectState&) {}
   // Called after setup() on a resumed run, with what save_state wrote.
   virtual void load_state(const EffectState&) {}
+  // Settings this effect runs with but that are known to misbehave in a measured case: one line
+  // each, naming the field, what was seen and what to change (docs/known-limits.md). Not errors.
+  virtual std::vector<std::string> warnings() const { return {}; }
   // Accumulated wall time spent in this effect (filled by the engine).
   double wall_seconds = 0;
 };

@@ -82,3 +82,24 @@ TEST(KeepsMoving, NarrowBedJustAboveUmfKeepsMovingWithPairedBox) {
 
 }  // namespace
 }  // namespace bedlab::cfd
+
+namespace bedlab::cfd {
+// The guard for the case above: a bed fewer than 10 cells wide with the centred-box void fraction
+// gets a warning naming the field (the one measured to freeze is 5 cells wide); the Table 1
+// width (10 cells) and paired_box get none.
+TEST(KeepsMoving, NarrowCentredBoxBedIsWarnedAbout) {
+  auto warnings = [](double width_m, const char* peps) {
+    Json j = test::cfd_dem_bed(width_m, 600, {0, 0.2}, {0, 0.42});
+    j["gas"]["cfd"]["particle_void_fraction"] = peps;
+    j["domain"]["size_m"] = {width_m, 0.0288, 0.0054};
+    j["packing"]["fill_height_m"] = 0.028;
+    return Simulation(parse_scene(j)).warnings();
+  };
+  const auto narrow = warnings(0.0144, "centred_box");  // 16 d / 3 d -> 5 cells
+  ASSERT_EQ(narrow.size(), 1u);
+  EXPECT_EQ(narrow[0].rfind("gas.cfd.particle_void_fraction:", 0), 0u) << narrow[0];
+  EXPECT_NE(narrow[0].find("5 gas cells wide"), std::string::npos) << narrow[0];
+  EXPECT_TRUE(warnings(0.0144, "paired_box").empty());
+  EXPECT_TRUE(warnings(0.0288, "centred_box").empty());  // Table 1 width: 10 cells
+}
+}  // namespace bedlab::cfd
