@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
     else if (sw("--coupled-only")) o.coupled_only = true;
     else if (sw("--no-triad")) o.triad = false;
     else if (sw("--plain-stores")) o.plain_stores = true;
+    else if (sw("--aa")) o.aa = true;
     else {
       std::fprintf(stderr, "unknown argument %s\n", argv[a]);
       return 2;

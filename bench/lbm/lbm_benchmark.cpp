@@ -27,11 +27,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <ctime>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "aa_lattice.h"
 #include "lbm/lattice.h"
 #include "lbm/psm.h"
 #include "lbm/solid_map.h"
@@ -176,9 +178,26 @@ std::string run(const LbmBenchOptions& o, int threads) {
     t_fluid.push_back(since(t0));
     c_fluid.push_back(cpu_now() - c0);
   };
+  // The AA pattern on the same periodic box, from the same state, one AA step after each two-lattice
+  // step (odd and even AA steps alternate, so their mean is the AA rate).
+  std::unique_ptr<AaLattice<T>> aa;
+  std::vector<double> t_aa;
+  if (o.aa && o.cube > 0) {
+    aa = std::make_unique<AaLattice<T>>(s.nx, s.ny, s.nz, lat.rates(), s.collision);
+    std::vector<double> g;
+    lat.export_state(g);
+    aa->import_post_collision(g);
+  }
+  auto aa_step = [&](bool record) {
+    if (!aa) return;
+    const auto t0 = Clock::now();
+    aa->step();
+    if (record) t_aa.push_back(since(t0));
+  };
   auto one = [&](bool record) {
     if (!coupled) {
       fluid_step(record);
+      aa_step(record);
       return;
     }
     if (interleave) fluid_step(record);
@@ -187,7 +206,7 @@ std::string run(const LbmBenchOptions& o, int threads) {
   };
   TriadResult tri0;
   if (o.triad) tri0 = measure_triad();
-  for (int k = 0; k < 3; ++k) one(false);  // warm-up
+  for (int k = 0; k < (aa ? 4 : 3); ++k) one(false);  // warm-up (an even count keeps the AA lattice comparable)
   const std::clock_t c0 = std::clock();
   auto t0 = Clock::now();
   for (int k = 0; k < o.steps; ++k) one(true);
@@ -266,6 +285,22 @@ std::string run(const LbmBenchOptions& o, int threads) {
       cpu / o.steps, cells * o.steps * (interleave ? 2 : 1) / (cpu / threads) / 1e6,
       o.plain_stores ? "plain" : "non-temporal");
   add("\"bytes_per_node_update\": %.0f, \"fluid_GB_per_s\": %.2f, ", bytes, fluid_GBs);
+  if (aa) {
+    // AA: 19 loads + 19 stores per node update into lines just loaded (no write-allocate), one copy.
+    const double aa_s = mean(t_aa), aa_bytes = double(sizeof(T)) * Q * 2, aa_GBs = aa_s > 0 ? aa_bytes * cells / aa_s / 1e9 : 0;
+    std::vector<double> two_lattice, aa_state;
+    if (o.steps % 2 == 0) {  // compare the states (even AA step count)
+      lat.export_state(two_lattice);
+      aa->export_post_collision(aa_state);
+    }
+    double worst = 0;
+    for (std::size_t k = 0; k < two_lattice.size(); ++k) worst = std::max(worst, std::abs(two_lattice[k] - aa_state[k]));
+    add("\"aa_mlups\": %.2f, \"aa_seconds_per_step\": %.5f, \"aa_over_two_lattice\": %.3f, \"aa_GB_per_s\": %.2f, ",
+        aa_s > 0 ? cells / aa_s / 1e6 : 0.0, aa_s, fluid_s > 0 ? aa_s / mean(t_fluid) : 0.0, aa_GBs);
+    if (o.triad) add("\"aa_fraction_of_triad\": %.3f, ", tri_wa > 0 ? aa_GBs / tri_wa : 0.0);  // DRAM traffic: the write-allocate-counted triad
+    add("\"aa_memory_GB\": %.3f, \"two_lattice_memory_GB\": %.3f, \"aa_max_population_difference\": %.3g, ",
+        double(sizeof(T)) * Q * cells / 1e9, 2 * double(sizeof(T)) * Q * cells / 1e9, worst);
+  }
   if (o.triad)
     add("\"triad_GB_per_s\": %.2f, \"triad_wa_GB_per_s\": %.2f, \"triad_nt_GB_per_s\": %.2f, "
         "\"fluid_fraction_of_triad\": %.3f, ",

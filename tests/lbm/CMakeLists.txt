@@ -13,3 +13,9 @@ add_executable(test_psm_convergence test_psm_convergence.cpp ${PROJECT_SOURCE_DI
 target_link_libraries(test_psm_convergence PRIVATE bedlab_lbm bedlab_core GTest::gtest_main)
 target_include_directories(test_psm_convergence PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
 gtest_discover_tests(test_psm_convergence PROPERTIES LABELS "lbm" DISCOVERY_TIMEOUT 60)
+# The AA streaming pattern tried in `bench lbm --aa` equals the solver's two-lattice sweep to round-off.
+if(TARGET bedlab_bench_lbm)
+  add_executable(test_aa_pattern test_aa_pattern.cpp)
+  target_link_libraries(test_aa_pattern PRIVATE bedlab_bench_lbm bedlab_lbm GTest::gtest_main)
+  gtest_discover_tests(test_aa_pattern PROPERTIES LABELS "lbm")
+endif()
