@@ -40,7 +40,8 @@ constexpr bool kSplitColumnsByDefault = false;
 class LbmEffect final : public Effect {
  public:
   LbmEffect(const Scene& sc, LbmParams p)
-      : p_(p), mach_dt_(mach_limited_dt_s(unit_inputs(sc, p, 1))), w_diameter_(sc.particles.diameter_m) {
+      : p_(p), mach_dt_(mach_limited_dt_s(unit_inputs(sc, p, 1))), w_diameter_(sc.particles.diameter_m),
+        moving_(sc.effects.dem) {
     // The lattice's dt is set for U_max = expected_max_velocity; a faster inlet breaks the Mach limit.
     const double u = sc.gas.inlet.max_velocity_m_per_s();
     if (u > p.expected_max_velocity_m_per_s)
@@ -51,6 +52,17 @@ class LbmEffect final : public Effect {
   }
   std::string name() const override { return "gas:lbm"; }
   double max_stable_dt_s() const override { return mach_dt_; }
+  // A moving bed on a lattice step above the one the time-step study justifies
+  // (kMovingBedLatticeVelocity; bench/lbm/timestep, docs/validation.md).
+  std::vector<std::string> warnings() const override {
+    if (!moving_ || u_.dx_m <= 0 || u_.lattice_velocity_max <= kMovingBedLatticeVelocity) return {};
+    return {"gas.lbm.max_lattice_velocity: the lattice velocity is " + format_number(u_.lattice_velocity_max) +
+            " (tau " + format_number(u_.tau) + ") on a moving bed; on the quarter Table 1 bed at 8 cells per diameter "
+            "0.048 (tau 0.5226) gave a calmer bed than 0.016 (bed height and particle rms speed 2.5-3.9 standard "
+            "errors lower) and 0.096 stopped on the gas speed guard, while 0.032 agreed within 2 standard errors "
+            "(max_lattice_velocity 0.036 there; docs/validation.md)"};
+  }
+  static constexpr double kMovingBedLatticeVelocity = 0.04;
   // Live slider: the lattice keeps its Mach limit only up to the velocity it was set up for.
   double max_inlet_velocity_m_per_s() const override { return p_.expected_max_velocity_m_per_s; }
 
@@ -420,6 +432,7 @@ class LbmEffect final : public Effect {
   double bsum_ = 0;            // sum of B over the solid nodes of map number summed_map_
   long long summed_map_ = -1;
   double peak_speed_lat_ = 0;  // largest gas lattice speed seen by check_gas_speed
+  bool moving_ = true;         // effects.dem: the particles move
   std::optional<double> drag_K_;
   Units u_;
   std::unique_ptr<GasSolver> solver_;

@@ -8,7 +8,9 @@
 #include <string>
 
 #include "common/errors.h"
+#include "engine/simulation.h"
 #include "fcc_bed.h"
+#include "scene/scene.h"
 
 using namespace bedlab;
 
@@ -75,4 +77,36 @@ TEST(LbmGasSpeedGuard, BgkColumnBelowItsTauLimitIsRefusedAndTrtStaysBounded) {
   EXPECT_GE(r.peak, r.u_inlet_lat / 0.427);
   EXPECT_TRUE(std::isfinite(r.pressure_drop));
   EXPECT_GT(r.pressure_drop, 0);
+}
+
+// The time-step study's guard (bench/lbm/timestep, docs/validation.md): a moving bed whose lattice
+// velocity exceeds 0.04 gets a warning naming gas.lbm.max_lattice_velocity; the step the study
+// justifies (0.036 -> lattice velocity 0.032 at the Table 1 DEM step) and a frozen bed do not.
+TEST(LbmGasSpeedGuard, MovingBedAboveTheStudiedStepIsWarnedAbout) {
+  auto warnings = [](double ulat, bool moving) {
+    Json j = {
+        {"version", 1},
+        {"domain", {{"size_m", {0.0036, 0.0072, 0.0027}}}},
+        {"walls",
+         {{"x_min", "wall"}, {"x_max", "wall"}, {"y_min", "open"}, {"y_max", "open"}, {"z_min", "wall"}, {"z_max", "wall"}}},
+        {"particles",
+         {{"count", 24},
+          {"diameter_m", 0.0009},
+          {"density_kg_per_m3", 1000},
+          {"material", {{"kn_N_per_m", 1000}, {"kt_N_per_m", 500}, {"restitution", 0.9}, {"friction", 0.1}}}}},
+        {"packing", {{"kind", "random_fill"}, {"seed", 5}, {"fill_height_m", 0.005}}},
+        {"effects", {{"dem", moving}}},
+        {"gas",
+         {{"model", "lbm"},
+          {"inlet", {{"kind", "constant"}, {"velocity_m_per_s", 0.3}}},
+          {"lbm", {{"cells_per_diameter", 8}, {"collision", "trt"}, {"expected_max_velocity_m_per_s", 0.9},
+                   {"max_lattice_velocity", ulat}}}}},
+        {"run", {{"duration_s", 0.01}, {"dt_fraction_of_collision_time", 0.05}}}};
+    return Simulation(parse_scene(j)).warnings();
+  };
+  const auto w = warnings(0.05, true);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].rfind("gas.lbm.max_lattice_velocity:", 0), 0u) << w[0];
+  EXPECT_TRUE(warnings(0.036, true).empty());
+  EXPECT_TRUE(warnings(0.05, false).empty()) << "a frozen bed";
 }
