@@ -15,6 +15,9 @@ cli=${CLI:-build/app/cli/bedlab-cli}
 py=${PYTHON:-/usr/bin/python3}
 here=$(cd "$(dirname "$0")" && pwd)
 export HDF5_USE_FILE_LOCKING=FALSE  # the LBM-DEM run may still be writing
+"$py" -c "import h5py, numpy, matplotlib" 2>/dev/null || {
+  echo "table1_figures.sh: $py lacks h5py / numpy / matplotlib:" \
+       "apt-get install --no-install-recommends python3-h5py python3-numpy python3-matplotlib" >&2; exit 2; }
 if [ -n "${4:-}" ]; then t=$4; else
   t=$("$py" -c "import h5py,sys; f=h5py.File(sys.argv[1],'r'); s=f['snapshots']; print(max(s[k].attrs['time_s'] for k in s if 'complete' in s[k].attrs))" "$lbm/snapshots.h5")
 fi
