@@ -179,6 +179,9 @@ TEST(Gui, CompareShowsTwoBedsUnderOneClockAndOneScrubber) {
   w.panel()->set_scrub_index(w.panel()->scrubber()->maximum());
   ASSERT_TRUE(QTest::qWaitFor([&] { return cs->clock_text() == "t = 0.450 s"; }, 10000));
   w.grab();
+  // The first run ends at 0.4 s: its title says the bed stays at that snapshot; the second's does not.
+  EXPECT_EQ(cs->title(0), "CFD-DEM   U = 0.300 m/s   (bubbles)   [ends at t = 0.400 s]");
+  EXPECT_EQ(cs->title(1), "LBM-DEM   U = 0.300 m/s   (convection)");
   EXPECT_FALSE(const_cast<views::CompareScene*>(cs)->bed(0).time_text_shown());
   fs::remove_all(dir);
 }

@@ -1,5 +1,7 @@
 #include "views/run_track.h"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 
@@ -36,6 +38,12 @@ const Frame& RunTrack::frame_at(double t_s) const { return frame(reader_->index_
 CompareSide RunTrack::side_at(double t_s) const {
   CompareSide s = metrics_;
   s.title = compare_title(frame_at(t_s), name_);
+  // Past the run's last snapshot the bed stays at it: say so, or it reads as the clock's time.
+  if (count() > 0 && t_s > end_time_s() + 1e-9) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "   [ends at t = %.3f s]", end_time_s());
+    s.title += buf;
+  }
   return s;
 }
 

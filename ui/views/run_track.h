@@ -25,7 +25,8 @@ class RunTrack {
   double end_time_s() const { return times_.empty() ? 0 : times_.back(); }
   const Frame& frame(std::size_t i) const;     // caches the last one read
   const Frame& frame_at(double t_s) const;      // the snapshot nearest t_s
-  // Title (model, U of the snapshot nearest t_s, scene name) and the series under the bed.
+  // Title (model, U of the snapshot nearest t_s, scene name; past the last snapshot also
+  // "[ends at t = ...]") and the series under the bed.
   CompareSide side_at(double t_s) const;
   const std::string& file() const { return file_; }
   const std::string& scene_name() const { return name_; }
