@@ -109,6 +109,10 @@ const BadCase kCases[] = {
     {"averaging after the end", "output.average_from_s=5", "", "output.average_from_s", "below run.duration_s"},
     {"damping model unknown", "particles.material.normal_damping=\"viscous\"", "",
      "particles.material.normal_damping", "\"exact\", \"textbook\""},
+    {"recording not a list", "gui.recording=\"a.h5\"", "", "gui.recording", "array of strings"},
+    {"three recordings", "gui.recording=[\"a.h5\",\"b.h5\",\"c.h5\"]", "", "gui.recording", "0-2 strings"},
+    {"empty recording name", "gui.recording=[\"\"]", "", "gui.recording", "non-empty string"},
+    {"unknown gui key", "gui.replay=\"a.h5\"", "", "gui.replay", ""},
 };
 
 INSTANTIATE_TEST_SUITE_P(Scenes, BadScene, ::testing::ValuesIn(kCases), [](const auto& info) {
