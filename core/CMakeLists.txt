@@ -17,6 +17,10 @@ target_include_directories(bedlab_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(bedlab_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
 
 bedlab_module(common)                         # Vec3, errors, shared correlations (headers)
+bedlab_module(parallel DEPS common LIBS ${BEDLAB_MPI_LIBS})  # the ranks of a run: MPI or one process
+if(BEDLAB_MPI)
+  target_compile_definitions(bedlab_parallel PRIVATE BEDLAB_HAVE_MPI=1)
+endif()
 bedlab_module(scene DEPS common)              # scene file, validation, inlet schedule
 bedlab_module(model DEPS common)              # the contract floor: Particles, Effect, World, Frame, registry
 bedlab_module(dem DEPS scene model)           # soft-sphere DEM and its effects
@@ -24,7 +28,7 @@ bedlab_module(dem DEPS scene model)           # soft-sphere DEM and its effects
 # trajectories are bitwise the same.
 target_compile_options(bedlab_dem PRIVATE -fno-math-errno)
 bedlab_module(cfd DEPS scene model LIBS Eigen3::Eigen)  # CFD-DEM gas model
-bedlab_module(lbm DEPS scene model)           # LBM-DEM gas model
+bedlab_module(lbm DEPS scene model parallel)           # LBM-DEM gas model
 bedlab_module(io DEPS scene model LIBS bedlab_hdf5)     # HDF5 / XDMF / summary writers and readers
 bedlab_module(metrics DEPS scene model)       # particle diagnostics: bed height, bubbles, convection
 bedlab_module(engine DEPS dem cfd lbm io metrics)  # Simulation, the step loop, the list of modules' effects

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "common/errors.h"
+#include "parallel/comm.h"
 
 namespace {
 const char* kUsage =
@@ -13,6 +14,7 @@ const char* kUsage =
     "commands:\n"
     "  run SCENE [--set path.to.key=value ...] [--out DIR] [--threads N] [--png-every DT]\n"
     "            run a scene headless; writes HDF5 snapshots, timeseries.csv, PNGs, summary.json\n"
+    "            (mpirun -np P bedlab-cli run ... decomposes the LBM gas over P ranks)\n"
     "  resume DIR             continue a run from DIR/checkpoint.h5\n"
     "  scene check SCENE      validate a scene file\n"
     "  scene explain SCENE    list the effects built for the scene, why, and their cost per step\n"
@@ -25,7 +27,28 @@ const char* kUsage =
     "Each command takes --help; --version prints the version.\n";
 }
 
+namespace {
+int dispatch(int argc, char** argv);
+// Ends MPI however main returns (a no-op without mpirun).
+struct MpiSession {
+  MpiSession(int* argc, char*** argv) { bedlab::parallel::init(argc, argv); }
+  ~MpiSession() { bedlab::parallel::finalize(); }
+};
+}  // namespace
+
 int main(int argc, char** argv) {
+  MpiSession mpi(&argc, &argv);
+  return dispatch(argc, argv);
+}
+
+namespace {
+// Under mpirun every rank meets the same errors (the scene, the particles and the reductions are
+// the same on all), so rank 0 alone reports them.
+void report(const char* fmt, const std::string& cmd, const char* what) {
+  if (bedlab::parallel::is_root()) std::fprintf(stderr, fmt, cmd.c_str(), what);
+}
+
+int dispatch(int argc, char** argv) {
   using namespace bedlab;
   if (argc >= 2 && (!std::strcmp(argv[1], "--version") || !std::strcmp(argv[1], "-v"))) {
     std::printf("bedlab-cli %s\n", BEDLAB_VERSION);
@@ -49,13 +72,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bedlab-cli: unknown command \"%s\"\n%s", cmd.c_str(), kUsage);
     return kExitBadInput;
   } catch (const InputError& e) {
-    std::fprintf(stderr, "bedlab-cli %s: error: %s\n", cmd.c_str(), e.what());
+    report("bedlab-cli %s: error: %s\n", cmd, e.what());
     return kExitBadInput;
   } catch (const NumericalError& e) {
-    std::fprintf(stderr, "bedlab-cli %s: numerical failure: %s\n", cmd.c_str(), e.what());
+    report("bedlab-cli %s: numerical failure: %s\n", cmd, e.what());
     return kExitNumerical;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bedlab-cli %s: error: %s\n", cmd.c_str(), e.what());
     return 1;
   }
 }
+}  // namespace

@@ -13,6 +13,7 @@
 #include "io/csv_writer.h"
 #include "io/hdf5_snapshots.h"
 #include "io/summary_json.h"
+#include "parallel/comm.h"
 #include "progress.h"
 #include "run_summary.h"
 
@@ -70,8 +71,12 @@ double next_after(double t, double every, double eps) { return (std::floor((t + 
 int drive(Simulation& sim, const DriveOptions& o) {
   const Scene& scene = sim.scene();
   const double t_end = scene.run.duration_s, dt = sim.dt_s(), eps = 0.5 * dt;
-  for (const std::string& w : sim.warnings()) std::fprintf(stderr, "bedlab-cli: warning: %s\n", w.c_str());
-  fs::create_directories(o.out);
+  // Under mpirun every rank steps the same run (the collective parts of a step and of a frame
+  // need them all); rank 0 alone writes.
+  const bool writer = parallel::is_root();
+  if (writer)
+    for (const std::string& w : sim.warnings()) std::fprintf(stderr, "bedlab-cli: warning: %s\n", w.c_str());
+  if (writer) fs::create_directories(o.out);
   RunRecorder rec(scene);
   std::unique_ptr<CsvWriter> csv;
   auto write_row = [&](const Sample& s) {
@@ -87,13 +92,14 @@ int drive(Simulation& sim, const DriveOptions& o) {
   // its figures only from its first step on, after the t = 0 row) would have no column: then the
   // file is rewritten with the new header and every sample so far (earlier rows get "nan" there).
   auto csv_row = [&](const Sample& s) {
+    if (!writer) return;
     const auto cols = rec.columns();
     if (csv && csv->columns() == cols) return write_row(s);
     csv.reset();
     csv = std::make_unique<CsvWriter>((o.out / "timeseries.csv").string(), cols);
     for (const auto& r : rec.samples()) write_row(r);
   };
-  if (o.resumed) {
+  if (o.resumed && writer) {
     const fs::path path = o.out / "timeseries.csv";
     KeptRows kept = read_rows_until(path, sim.time_s() + eps);
     for (auto& s : kept.samples) rec.add(std::move(s));
@@ -105,8 +111,9 @@ int drive(Simulation& sim, const DriveOptions& o) {
   if (!csv && !rec.samples().empty()) csv_row(rec.samples().back());  // writes them all
 
   Json meta = {{"dt_s", dt}, {"threads", omp_get_max_threads()}};
+  if (parallel::size() > 1) meta["mpi_ranks"] = parallel::size();
   std::unique_ptr<SnapshotWriter> h5;
-  if (scene.output.hdf5) {
+  if (scene.output.hdf5 && writer) {
     SnapshotWriter::Options opt;
     opt.append = o.resumed;
     opt.drop_after_time_s = sim.time_s() + eps;
@@ -114,7 +121,7 @@ int drive(Simulation& sim, const DriveOptions& o) {
     if (!h5->note().empty()) std::fprintf(stderr, "bedlab-cli: resume: %s\n", h5->note().c_str());
   }
   std::unique_ptr<PngOutput> pngs;
-  if (o.png_every_s > 0) pngs = std::make_unique<PngOutput>(o.out / "png", o.png);
+  if (o.png_every_s > 0 && writer) pngs = std::make_unique<PngOutput>(o.out / "png", o.png);
 
   const double t_sample = std::max(dt, t_end / 1000.0);
   const double t_snap = scene.output.snapshot_every_s > 0 ? scene.output.snapshot_every_s : t_end;
@@ -126,12 +133,13 @@ int drive(Simulation& sim, const DriveOptions& o) {
   double next_png = o.resumed ? next_after(t0, o.png_every_s > 0 ? o.png_every_s : 1, eps) : 0;
   double next_ckpt = next_after(t0, t_ckpt, eps);
 
-  Progress progress(t0, t_end, scene.output.progress_every_s, o.quiet);
+  Progress progress(t0, t_end, scene.output.progress_every_s, o.quiet || !writer);
   std::string failure;
   auto emit = [&](bool last) {
     double t = sim.time_s();
+    // (shot does not ask whether this rank writes PNGs: every rank must build the same frames)
     bool sample = t >= next_sample - eps || last, snap = t >= next_snap - eps || last,
-         shot = pngs && (t >= next_png - eps || last), ckpt = t >= next_ckpt - eps && !last;
+         shot = o.png_every_s > 0 && (t >= next_png - eps || last), ckpt = t >= next_ckpt - eps && !last;
     if (sample || snap || shot) {
       Frame f = sim.make_frame(snap || shot);  // the gas fields only where they are written
       if (sample) {
@@ -144,13 +152,13 @@ int drive(Simulation& sim, const DriveOptions& o) {
         next_snap = next_after(t, t_snap, eps);
       }
       if (shot) {
-        pngs->write(f, static_cast<long>(std::llround(t / o.png_every_s)));
+        if (pngs) pngs->write(f, static_cast<long>(std::llround(t / o.png_every_s)));
         next_png = next_after(t, o.png_every_s, eps);
       }
     }
     if (ckpt) {
       EffectState state = sim.save_state();
-      write_checkpoint(checkpoint_path(o.out).string(), sim.particles(), t, sim.step_count(), scene.source, state);
+      if (writer) write_checkpoint(checkpoint_path(o.out).string(), sim.particles(), t, sim.step_count(), scene.source, state);
       next_ckpt = next_after(t, t_ckpt, eps);
     }
   };
@@ -168,15 +176,16 @@ int drive(Simulation& sim, const DriveOptions& o) {
 
   // Written even after a numerical failure: nothing already computed is lost.
   if (pngs) pngs->write_charts(rec);
-  write_json_atomic((o.out / "summary.json").string(), run_summary(sim, rec, progress.wall_s(), failure));
+  if (writer) write_json_atomic((o.out / "summary.json").string(), run_summary(sim, rec, progress.wall_s(), failure));
   if (!failure.empty()) {
+    if (!writer) return kExitNumerical;
     std::fprintf(stderr,
                  "bedlab-cli: numerical failure: %s\n(outputs up to the last good step and the last checkpoint are kept in "
                  "%s)\n",
                  failure.c_str(), o.out.c_str());
     return kExitNumerical;
   }
-  std::printf("wrote %s\n", o.out.c_str());
+  if (writer) std::printf("wrote %s\n", o.out.c_str());
   return kExitOk;
 }
 

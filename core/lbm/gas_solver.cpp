@@ -1,8 +1,13 @@
 // GasSolver for float and double lattices.
 #include "lbm/gas_solver.h"
 
+#include <array>
 #include <optional>
 #include <stdexcept>
+
+#include "lbm/block_decomposition.h"
+#include "lbm/decomposed_gas_solver.h"
+#include "parallel/comm.h"
 
 namespace bedlab::lbm {
 namespace {
@@ -54,6 +59,31 @@ class GasSolverT final : public GasSolver {
   double max_speed(std::size_t* where) const override { return lat_.max_speed(where); }
   long long steps_done() const override { return lat_.steps_done(); }
   Moments<double> macroscopic(int x, int y, int z) const override { return lat_.macroscopic(x, y, z); }
+  void sample(const std::vector<NodeIndex>& at, std::vector<Moments<double>>& out) const override {
+    out.resize(at.size());
+    const long long n = (long long)at.size();
+#pragma omp parallel for schedule(static) if (n >= 4096)
+    for (long long k = 0; k < n; ++k) out[std::size_t(k)] = lat_.macroscopic(at[std::size_t(k)].x, at[std::size_t(k)].y, at[std::size_t(k)].z);
+  }
+  SolidSums solid_sums(Weighting w) const override {
+    SolidSums s;
+    s.nodes = double(nodes_.size());
+    for (const SolidNode& nd : nodes_.nodes)
+      for (int q = 0; q < nd.count; ++q) {
+        s.eps += nd.eps[q];
+        s.b += psm_weight(nd.eps[q], lat_.spec().tau, w);
+      }
+    return s;
+  }
+  void plane_solid_fraction(int kz, int y0, std::vector<float>& sf) const override {
+    const LatticeSpec& s = lat_.spec();
+    sf.assign(std::size_t(s.nx) * std::size_t(s.ny - y0), 0.f);
+    const std::size_t nxy = std::size_t(s.nx) * s.ny;  // node record: cell only (x fastest)
+    const std::size_t below = std::size_t(y0) * s.nx;
+    for (const SolidNode& nd : nodes_.nodes)
+      if (nd.cell / nxy == std::size_t(kz) && nd.cell % nxy >= below)
+        for (int q = 0; q < int(nd.count); ++q) sf[nd.cell % nxy - below] += nd.eps[q];
+  }
   const SolidNodes& solids() const override { return nodes_; }
   long long map_count() const override { return maps_; }
   const LatticeSpec& spec() const override { return lat_.spec(); }
@@ -89,13 +119,25 @@ class GasSolverT final : public GasSolver {
 
 }  // namespace
 
-std::unique_ptr<GasSolver> make_gas_solver(const LatticeSpec& spec, bool single_precision,
-                                           const SolidMapOptions& fraction, const PsmOptions& psm,
-                                           bool pressure_split) {
+std::unique_ptr<GasSolver> make_serial_gas_solver(const LatticeSpec& spec, bool single_precision,
+                                                  const SolidMapOptions& fraction, const PsmOptions& psm,
+                                                  bool pressure_split) {
   if (pressure_split && (spec.bc[2] != Bc::VelocityInlet || spec.bc[3] != Bc::PressureOutlet))
     throw std::invalid_argument("the pressure split needs a y inlet and a y outlet");
   if (single_precision) return std::make_unique<GasSolverT<float>>(spec, fraction, psm, pressure_split);
   return std::make_unique<GasSolverT<double>>(spec, fraction, psm, pressure_split);
+}
+
+std::unique_ptr<GasSolver> make_gas_solver(const LatticeSpec& spec, bool single_precision,
+                                           const SolidMapOptions& fraction, const PsmOptions& psm,
+                                           bool pressure_split) {
+  const std::array<int, 3> g = parallel::requested_grid();
+  if (parallel::size() == 1 || (g[0] == 1 && g[1] == 1 && g[2] == 1))
+    return make_serial_gas_solver(spec, single_precision, fraction, psm, pressure_split);
+  if (pressure_split && (spec.bc[2] != Bc::VelocityInlet || spec.bc[3] != Bc::PressureOutlet))
+    throw std::invalid_argument("the pressure split needs a y inlet and a y outlet");
+  const BlockDecomposition d = decompose({spec.nx, spec.ny, spec.nz}, parallel::size(), g, spec.bc[0] == Bc::Periodic);
+  return make_decomposed_gas_solver(spec, d, single_precision, fraction, psm, pressure_split);
 }
 
 }  // namespace bedlab::lbm

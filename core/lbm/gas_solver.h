@@ -13,6 +13,16 @@
 
 namespace bedlab::lbm {
 
+struct NodeIndex {  // a lattice node of the whole (global) lattice
+  int x = 0, y = 0, z = 0;
+};
+
+struct SolidSums {  // over all solid nodes: how many, the sum of eps and of B (psm_weight)
+  double nodes = 0, eps = 0, b = 0;
+};
+
+// On a decomposed run (decomposed_gas_solver.h) every method is collective over the ranks and
+// takes and returns global node indices; solids() is then this rank's part of the map.
 class GasSolver {
  public:
   virtual ~GasSolver() = default;
@@ -30,6 +40,12 @@ class GasSolver {
   virtual double max_speed(std::size_t* where = nullptr) const = 0;
   virtual long long steps_done() const = 0;
   virtual Moments<double> macroscopic(int x, int y, int z) const = 0;
+  // macroscopic() at every node of `at`, into out (resized).
+  virtual void sample(const std::vector<NodeIndex>& at, std::vector<Moments<double>>& out) const = 0;
+  virtual SolidSums solid_sums(Weighting w) const = 0;
+  // Sum of the solid fractions of each node (x, y) of the plane z = kz, layers y >= y0, into
+  // sf[(y - y0) * nx + x] (resized and zeroed first).
+  virtual void plane_solid_fraction(int kz, int y0, std::vector<float>& sf) const = 0;
   virtual const SolidNodes& solids() const = 0;
   // How many times the solid map has been built (solids() changes only when this does).
   virtual long long map_count() const = 0;
@@ -48,7 +64,12 @@ class GasSolver {
 };
 
 // pressure_split: carry the x-z-mean pressure gradient by a layer body force (needs the y inlet
-// and outlet of a column).
+// and outlet of a column). On more than one rank (parallel/comm.h) the lattice is decomposed
+// (decomposed_gas_solver.h) unless the requested rank grid is 1x1x1 (every rank then holds the
+// whole lattice); make_serial_gas_solver never decomposes.
+std::unique_ptr<GasSolver> make_serial_gas_solver(const LatticeSpec& spec, bool single_precision,
+                                                  const SolidMapOptions& fraction, const PsmOptions& psm,
+                                                  bool pressure_split = false);
 std::unique_ptr<GasSolver> make_gas_solver(const LatticeSpec& spec, bool single_precision,
                                            const SolidMapOptions& fraction, const PsmOptions& psm,
                                            bool pressure_split = false);

@@ -122,6 +122,7 @@ class Lattice {
   // Pull offsets (relative to cur_ + cell) of node (x, y, z)'s class; the interior class has no open face.
   const std::ptrdiff_t* pull_offsets(int x, int y, int z) const { return pull_class(x, y, z).off; }
   const T* post(int i) const { return cur_ + std::size_t(i) * stride_; }
+  T* post(int i) { return cur_ + std::size_t(i) * stride_; }  // for a halo exchange (decomposed_gas_solver.h)
   T* next(int i) { return nxt_ + std::size_t(i) * stride_; }
   long long steps_done() const { return steps_; }
   // Checkpoint: the post-collision populations g_i of every cell (i-major, Q * cells() values,

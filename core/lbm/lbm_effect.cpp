@@ -152,7 +152,7 @@ class LbmEffect final : public Effect {
     w.diagnostics["lbm_dem_steps_per_lbm_step"] = u_.dem_steps_per_lbm_step;
     w.diagnostics["lbm_peak_gas_lattice_velocity"] = peak_speed_lat_;
     w.diagnostics["lbm_peak_grid_reynolds"] = peak_speed_lat_ / u_.nu_lattice;
-    w.diagnostics["lbm_solid_nodes"] = double(solver_->solids().size());
+    w.diagnostics["lbm_solid_nodes"] = solid_nodes_;
     w.diagnostics["solid_fraction"] = solid_fraction_;
     if (drag_K_) w.diagnostics["drag_K"] = *drag_K_;
     if (drag_K_) w.diagnostics["superficial_velocity_m_per_s"] = superficial_m_per_s_;
@@ -231,22 +231,18 @@ class LbmEffect final : public Effect {
     auto& sp = slice->values["gas_speed_m_per_s"];
     auto& pr = slice->values["pressure_Pa"];
     auto& sf = slice->values["solid_fraction"];
-    uy.resize(m); sp.resize(m); pr.resize(m); sf.assign(m, 0.f);
-#pragma omp parallel for schedule(static)
+    uy.resize(m); sp.resize(m); pr.resize(m);
+    std::vector<NodeIndex> at(m);
     for (int v = 0; v < ny; ++v)
-      for (int x = 0; x < s.nx; ++x) {
-        const int y = v + gap_;
-        Moments<double> q = solver_->macroscopic(x, y, kz);
-        std::size_t c = std::size_t(v) * s.nx + x;
-        uy[c] = float(q.uy * vs);
-        sp[c] = float(std::sqrt(q.ux * q.ux + q.uy * q.uy + q.uz * q.uz) * vs);
-        pr[c] = float(u_.pressure_to_si(q.drho) + p_ref_si(y));
-      }
-    const std::size_t nxy = std::size_t(s.nx) * s.ny;  // node record: cell only (x fastest)
-    const std::size_t below = std::size_t(gap_) * s.nx;
-    for (const SolidNode& nd : solver_->solids().nodes)
-      if (nd.cell / nxy == std::size_t(kz) && nd.cell % nxy >= below)
-        for (int q = 0; q < int(nd.count); ++q) sf[nd.cell % nxy - below] += nd.eps[q];
+      for (int x = 0; x < s.nx; ++x) at[std::size_t(v) * s.nx + x] = {x, v + gap_, kz};
+    std::vector<Moments<double>> q;
+    solver_->sample(at, q);
+    for (std::size_t c = 0; c < m; ++c) {
+      uy[c] = float(q[c].uy * vs);
+      sp[c] = float(std::sqrt(q[c].ux * q[c].ux + q[c].uy * q[c].uy + q[c].uz * q[c].uz) * vs);
+      pr[c] = float(u_.pressure_to_si(q[c].drho) + p_ref_si(at[c].y));
+    }
+    solver_->plane_solid_fraction(kz, gap_, sf);
     fr.slice = slice;
 
     auto field = std::make_shared<GasField3D>();
@@ -261,18 +257,21 @@ class LbmEffect final : public Effect {
     auto& fz = field->values["gas_velocity_z_m_per_s"];
     auto& fp = field->values["pressure_Pa"];
     fx.resize(fm); fy.resize(fm); fz.resize(fm); fp.resize(fm);
-#pragma omp parallel for collapse(2) schedule(static)
+    std::vector<NodeIndex> fat(fm);
     for (int k = 0; k < field->nz; ++k)
       for (int j = 0; j < field->ny; ++j)
         for (int i = 0; i < field->nx; ++i) {
           // Cell (i, j, k) covers nodes [i st, i st + st); its value is the node nearest its centre.
-          int x = std::min(s.nx - 1, i * st + st / 2), y = gap_ + std::min(ny - 1, j * st + st / 2),
-              z = std::min(s.nz - 1, k * st + st / 2);
-          Moments<double> q = solver_->macroscopic(x, y, z);
-          std::size_t c = (std::size_t(k) * field->ny + j) * field->nx + i;
-          fx[c] = float(q.ux * vs); fy[c] = float(q.uy * vs); fz[c] = float(q.uz * vs);
-          fp[c] = float(u_.pressure_to_si(q.drho) + p_ref_si(y));
+          fat[(std::size_t(k) * field->ny + j) * field->nx + i] = {std::min(s.nx - 1, i * st + st / 2),
+                                                                   gap_ + std::min(ny - 1, j * st + st / 2),
+                                                                   std::min(s.nz - 1, k * st + st / 2)};
         }
+    std::vector<Moments<double>> fq;
+    solver_->sample(fat, fq);
+    for (std::size_t c = 0; c < fm; ++c) {
+      fx[c] = float(fq[c].ux * vs); fy[c] = float(fq[c].uy * vs); fz[c] = float(fq[c].uz * vs);
+      fp[c] = float(u_.pressure_to_si(fq[c].drho) + p_ref_si(fat[c].y));
+    }
     fr.field = field;
   }
 
@@ -398,19 +397,14 @@ class LbmEffect final : public Effect {
   // (mean of u over all nodes, particles at rest) along g.
   // The sums over the solid nodes are redone only when the map was rebuilt.
   void update_fraction_and_drag() {
-    const SolidNodes& nodes = solver_->solids();
     const LatticeSpec& s = solver_->spec();
     if (solver_->map_count() != summed_map_) {
       summed_map_ = solver_->map_count();
-      double eps = 0;
-      bsum_ = 0;
-      for (const SolidNode& nd : nodes.nodes)
-        for (int q = 0; q < nd.count; ++q) {
-          eps += nd.eps[q];
-          bsum_ += psm_weight(nd.eps[q], s.tau, p_.psm.weighting);
-        }
+      const SolidSums sums = solver_->solid_sums(p_.psm.weighting);
+      solid_nodes_ = sums.nodes;
+      bsum_ = sums.b;
       const double ncell = double(s.nx) * (s.ny - gap_) * s.nz;  // the box's nodes (y >= 0)
-      solid_fraction_ = eps / ncell;
+      solid_fraction_ = sums.eps / ncell;
     }
     const double bsum = bsum_;
     const double g = norm(s.body_force);
@@ -430,6 +424,7 @@ class LbmEffect final : public Effect {
   bool all_periodic_ = false;
   double solid_fraction_ = 0, superficial_m_per_s_ = 0, w_diameter_ = 0;
   double bsum_ = 0;            // sum of B over the solid nodes of map number summed_map_
+  double solid_nodes_ = 0;     // their count
   long long summed_map_ = -1;
   double peak_speed_lat_ = 0;  // largest gas lattice speed seen by check_gas_speed
   bool moving_ = true;         // effects.dem: the particles move

@@ -1,0 +1,17 @@
+# Decomposed runs under mpiexec (label "mpi"): the decomposed LBM against one rank, the CLI on 2 ranks.
+if(NOT BEDLAB_MPI)
+  return()
+endif()
+find_program(BEDLAB_MPIEXEC NAMES mpiexec mpirun)
+if(NOT BEDLAB_MPIEXEC)
+  message(WARNING "BEDLAB_MPI is on but no mpiexec was found: the mpi tests are not built (apt-get install openmpi-bin)")
+  return()
+endif()
+add_executable(test_mpi_lbm test_mpi_lbm.cpp)
+target_link_libraries(test_mpi_lbm PRIVATE bedlab_core GTest::gtest)
+# Open MPI refuses to run as root without these; --oversubscribe lets 2 (or 4) ranks share 2 cores.
+set(BEDLAB_MPI_RUN ${BEDLAB_MPIEXEC} --oversubscribe --allow-run-as-root -x OMP_NUM_THREADS=1)
+foreach(np 2 4)
+  add_test(NAME mpi.lbm_np${np} COMMAND ${BEDLAB_MPI_RUN} -n ${np} $<TARGET_FILE:test_mpi_lbm>)
+  set_tests_properties(mpi.lbm_np${np} PROPERTIES LABELS "mpi" ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" TIMEOUT 900)
+endforeach()
