@@ -3,6 +3,8 @@
 # --no-install-recommends matters: with recommends some packages remove libvtk9-dev.
 # ffmpeg encodes the movies (bedlab-cli movie, run --movie, the GUI's replay export); without
 # recommends it installs only the program and its codec libraries.
+# libopenmpi-dev + openmpi-bin: decomposed LBM-DEM runs (mpirun -np P bedlab-cli run ...) and the
+# "mpi" tests (libvtk9-dev pulls in the library already; the launcher is openmpi-bin).
 set -euo pipefail
 PKGS=(
   build-essential cmake pkg-config
@@ -10,6 +12,7 @@ PKGS=(
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool imagemagick fonts-dejavu-core hdf5-tools
   ffmpeg
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${PKGS[@]}"; do

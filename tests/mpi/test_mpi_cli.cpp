@@ -1,0 +1,158 @@
+// bedlab-cli under mpiexec, through the real binaries: a 2-rank LBM-DEM run against the same run on
+// one process (outputs within round-off, written once), resume on 2 ranks (bitwise), and a rank
+// grid that does not fit (a clear error before any work).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../engine/cli_runner.h"
+#include "io/hdf5_snapshots.h"
+#include "scene/scene.h"
+
+using namespace bedlab;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kMpi = std::string(BEDLAB_MPIEXEC) +
+                         " --oversubscribe --allow-run-as-root -x OMP_NUM_THREADS=1 -x OMPI_ALLOW_RUN_AS_ROOT=1 "
+                         "-x OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 -n ";
+const std::string kEnv = "OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ";
+
+test::CliResult mpi_cli(int np, const std::string& args) {
+  return test::run_cli(args, kEnv + kMpi + std::to_string(np) + " ");
+}
+test::CliResult cli(const std::string& args) { return test::run_cli(args, kEnv); }
+
+fs::path temp_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("bedlab-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// 24 frictional spheres in a 4 x 8 x 3 d column at 4 cells per diameter, the gas inlet at 0.3 m/s
+// with the pressure split: 0.02 s, a snapshot and a checkpoint every 0.01 s.
+std::string write_scene(const fs::path& dir) {
+  Json j = {
+      {"version", 1},
+      {"name", "mpi-cli-bed"},
+      {"domain", {{"size_m", {0.0036, 0.0072, 0.0027}}}},
+      {"walls",
+       {{"x_min", "wall"}, {"x_max", "wall"}, {"y_min", "wall"}, {"y_max", "wall"}, {"z_min", "wall"}, {"z_max", "wall"}}},
+      {"particles",
+       {{"count", 24},
+        {"diameter_m", 0.0009},
+        {"density_kg_per_m3", 1000},
+        {"material", {{"kn_N_per_m", 100}, {"kt_N_per_m", 50}, {"restitution", 0.9}, {"friction", 0.3}}}}},
+      {"packing", {{"kind", "random_fill"}, {"seed", 5}, {"fill_height_m", 0.005}, {"initial_speed_m_per_s", 0.02}}},
+      {"gas",
+       {{"model", "lbm"},
+        {"density_kg_per_m3", 1.14},
+        {"viscosity_Pa_s", 1.8e-5},
+        {"inlet", {{"kind", "constant"}, {"velocity_m_per_s", 0.3}}},
+        {"lbm",
+         {{"cells_per_diameter", 4},
+          {"collision", "trt"},
+          {"expected_max_velocity_m_per_s", 0.6},
+          {"pressure_split", "feedback"}}}}},
+      {"run", {{"duration_s", 0.02}, {"dt_fraction_of_collision_time", 0.05}, {"threads", 1}}},
+      {"output", {{"snapshot_every_s", 0.01}, {"checkpoint_every_s", 0.01}}}};
+  const fs::path p = dir / "scene.json";
+  std::ofstream(p) << j.dump(2);
+  return p.string();
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+std::size_t count_of(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t k = s.find(what); k != std::string::npos; k = s.find(what, k + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(MpiCli, TwoRanksRunAsOneWithinRoundOffAndResumeBitwise) {
+  const fs::path dir = temp_dir("mpi-cli");
+  const std::string scene = write_scene(dir);
+  auto r1 = cli("run " + scene + " --quiet --out " + (dir / "one").string());
+  ASSERT_EQ(r1.status, 0) << r1.output;
+  auto r2 = mpi_cli(2, "run " + scene + " --out " + (dir / "two").string());
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  EXPECT_EQ(count_of(r2.output, "wrote "), 1u) << "rank 0 alone reports:\n" << r2.output;
+  for (const char* f : {"snapshots.h5", "snapshots.xmf", "timeseries.csv", "summary.json", "checkpoint.h5"})
+    EXPECT_TRUE(fs::exists(dir / "two" / f)) << f;
+
+  // The same snapshots to round-off: the gas forces differ from the one-rank sums in their order
+  // only (tests/mpi/test_mpi_lbm.cpp), over 0.02 s of a bed where contacts amplify it.
+  SnapshotReader a((dir / "one" / "snapshots.h5").string()), b((dir / "two" / "snapshots.h5").string());
+  ASSERT_EQ(a.count(), 3u);
+  ASSERT_EQ(b.count(), a.count());
+  double worst = 0;
+  for (std::size_t i = 0; i < a.count(); ++i) {
+    EXPECT_EQ(a.times()[i], b.times()[i]);
+    const Particles pa = a.particles(i, 1000), pb = b.particles(i, 1000);
+    ASSERT_EQ(pa.size(), pb.size());
+    for (std::size_t k = 0; k < pa.size(); ++k)
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(pa.pos[k][c] - pb.pos[k][c]));
+  }
+  std::printf("2 ranks against 1: largest particle position difference %.3g m over 0.02 s\n", worst);
+  EXPECT_LT(worst, 1e-12);  // 1e-9 of a diameter
+  std::ifstream sa(dir / "one" / "summary.json"), sb(dir / "two" / "summary.json");
+  const Json ja = Json::parse(sa), jb = Json::parse(sb);
+  EXPECT_EQ(jb["status"], "ok");
+  for (const char* k : {"sim_time_s", "steps"}) EXPECT_EQ(ja[k], jb[k]) << k;
+
+  // Resume on 2 ranks from the checkpoint at 0.01 s: the same bits as the uninterrupted 2-rank run.
+  fs::copy(dir / "two", dir / "resumed", fs::copy_options::recursive);
+  fs::remove(dir / "resumed" / "summary.json");
+  auto r3 = mpi_cli(2, "resume " + (dir / "resumed").string() + " --quiet");
+  ASSERT_EQ(r3.status, 0) << r3.output;
+  SnapshotReader c((dir / "resumed" / "snapshots.h5").string());
+  ASSERT_EQ(c.count(), b.count());
+  int bad = 0;
+  for (std::size_t i = 0; i < b.count(); ++i) {
+    const Particles pb = b.particles(i, 1000), pc = c.particles(i, 1000);
+    for (std::size_t k = 0; k < pb.size(); ++k)
+      for (int d = 0; d < 3; ++d)
+        bad += !same_bits(pb.pos[k][d], pc.pos[k][d]) || !same_bits(pb.vel[k][d], pc.vel[k][d]);
+  }
+  EXPECT_EQ(bad, 0);
+  EXPECT_TRUE(slurp(dir / "two" / "timeseries.csv") == slurp(dir / "resumed" / "timeseries.csv"));
+  fs::remove_all(dir);
+}
+
+TEST(MpiCli, ARankGridThatDoesNotFitIsRefusedBeforeAnyWork) {
+  const fs::path dir = temp_dir("mpi-cli-bad");
+  const std::string scene = write_scene(dir);
+  // 3 ranks asked for, 2 started.
+  auto r = mpi_cli(2, "run " + scene + " --mpi-grid 3x1x1 --out " + (dir / "a").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--mpi-grid"), std::string::npos) << r.output;
+  EXPECT_EQ(count_of(r.output, "error:"), 1u) << r.output;
+  // Blocks thinner than the halo allows: the 16-node x axis over 8 ranks.
+  r = mpi_cli(8, "run " + scene + " --mpi-grid 8x1x1 --out " + (dir / "b").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("thinner than 3 nodes"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "b" / "timeseries.csv"));
+  // Without mpirun there is one rank.
+  r = cli("run " + scene + " --mpi-grid 2x1x1 --out " + (dir / "c").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("started without mpirun"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "c"));
+  fs::remove_all(dir);
+}
