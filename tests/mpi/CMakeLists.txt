@@ -22,3 +22,7 @@ target_compile_definitions(test_mpi_cli PRIVATE BEDLAB_CLI="$<TARGET_FILE:bedlab
 add_dependencies(test_mpi_cli bedlab-cli)
 add_test(NAME mpi.cli COMMAND test_mpi_cli)
 set_tests_properties(mpi.cli PROPERTIES LABELS "mpi" TIMEOUT 900)
+# Every shipped gas scene runs on 2 ranks (a few steps each).
+add_test(NAME mpi.shipped_scenes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_scenes.sh $<TARGET_FILE:bedlab-cli>
+                                         ${BEDLAB_MPIEXEC} ${PROJECT_SOURCE_DIR}/resources/scenes)
+set_tests_properties(mpi.shipped_scenes PROPERTIES LABELS "mpi" TIMEOUT 900)
