@@ -1,6 +1,8 @@
 // GasSolver on a block of a decomposed lattice (behaviour in decomposed_gas_solver.h).
 #include "lbm/decomposed_gas_solver.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -25,6 +27,7 @@ class DecomposedGasSolverT final : public GasSolver {
         if (component(i, a) == 1) plus_[a].push_back(i);
         if (component(i, a) == -1) minus_[a].push_back(i);
       }
+    plan_sweep();
   }
 
   void advance(const std::vector<ParticleState>& parts, const Vec3& u_in, std::vector<Vec3>& force,
@@ -32,11 +35,11 @@ class DecomposedGasSolverT final : public GasSolver {
     lat_.set_inlet_velocity(u_in);
     map(parts);
     lat_.stream_collide();
-    psm_collide(lat_, nodes_, pparts_, psm_, fl_, tl_);
+    psm_collide(lat_, nodes_, pparts_, psm_, fl_, tl_);  // the sweep posts the halo (plan_sweep)
     lat_.finish_step();
-    fold(parts.size(), force, torque);
-    if (split_ && split_->step()) transfer_split();
-    exchange_halo();
+    fold(parts.size(), force, torque);  // while the halo is in flight
+    complete_halo();
+    if (split_ && split_->step()) transfer_split();  // ghosts included, as on the whole lattice
   }
   void probe_forces(const std::vector<ParticleState>& parts, const Vec3& u_in, std::vector<Vec3>& force,
                     std::vector<Vec3>& torque) override {
@@ -192,6 +195,7 @@ class DecomposedGasSolverT final : public GasSolver {
   }
   const std::vector<ParticleState>& mapped_particles() const override { return last_; }
   const PressureSplit* pressure_split() const override { return split_ ? &*split_ : nullptr; }
+  CommStats comm_stats() const override { return stats_; }
   void import_split_state(const std::vector<double>& s) override {
     if (!split_) throw std::invalid_argument("the lattice has no pressure split");
     split_->import_state(s);
@@ -269,44 +273,123 @@ class DecomposedGasSolverT final : public GasSolver {
         }
       sums[std::size_t(y + org_[1])] = s;
     }
+    const double t0 = omp_get_wtime();
     parallel::allreduce_sum(sums.data(), sums.size());
+    stats_.reduce_s += omp_get_wtime() - t0;
     for (double& s : sums) s /= double(gspec_.nx) * gspec_.nz;
     split_->transfer(sums);
     lat_.shift_layer_density(local_layers(split_->shift()));
     lat_.set_reference_density(local_layers(split_->reference_density()));
   }
 
+  // The sweep's row plan (Lattice::set_sweep_plan): ghost rows are never swept (only their
+  // crossing populations are read, and those come from the neighbours). With one cut axis across
+  // the rows (y or z) the block's boundary layers go first, their outgoing populations are posted
+  // to the neighbours (post_halo) and the interior rows are swept while they travel; otherwise (a
+  // cut along x, whose boundary cells lie in every row, or several cut axes, whose edge ghosts need
+  // the axes one after the other) the exchange follows the sweep (exchange_halo).
+  void plan_sweep() {
+    int cut = 0, axis = -1;
+    for (int a = 0; a < 3; ++a)
+      if (dec_.dims[a] > 1) { ++cut; axis = a; }
+    const int y0 = ghost_lo_[1], y1 = y0 + own_[1], z0 = ghost_lo_[2], z1 = z0 + own_[2];
+    using Box = typename Lattice<T>::RowBox;
+    overlap_ = cut == 1 && axis > 0 && own_[axis] >= 3;
+    if (!overlap_) {
+      lat_.set_sweep_plan({Box{y0, y1, z0, z1}}, {}, [] {});
+      return;
+    }
+    const bool lo = grid_.neighbour[axis][0] >= 0, hi = grid_.neighbour[axis][1] >= 0;
+    const int a0 = axis == 1 ? y0 : z0, a1 = axis == 1 ? y1 : z1;
+    auto layers = [&](int b0, int b1) { return axis == 1 ? Box{b0, b1, z0, z1} : Box{y0, y1, b0, b1}; };
+    std::vector<Box> first, second;
+    if (lo) first.push_back(layers(a0, a0 + 1));
+    if (hi) first.push_back(layers(a1 - 1, a1));
+    second.push_back(layers(a0 + (lo ? 1 : 0), a1 - (hi ? 1 : 0)));
+    lat_.set_sweep_plan(first, second, [this] { post_halo(); });
+  }
+  // The cells of layer l of axis a (full extent of the other two axes) for populations `pops`, in
+  // the order both sides pack and unpack them: f(i, cell, k), k = 0, 1, ...
+  template <class F>
+  void walk_layer(int a, int l, const std::vector<int>& pops, F&& f) const {
+    const int n[3] = {lat_.nx(), lat_.ny(), lat_.nz()};
+    const int b = a == 0 ? 1 : 0, c = a == 2 ? 1 : 2;  // the other two axes
+    std::size_t k = 0;
+    int v[3];
+    v[a] = l;
+    for (int i : pops)
+      for (v[c] = 0; v[c] < n[c]; ++v[c])
+        for (v[b] = 0; v[b] < n[b]; ++v[b]) f(i, lat_.cell(v[0], v[1], v[2]), k++);
+  }
+  std::size_t layer_values(int a) const {
+    const int n[3] = {lat_.nx(), lat_.ny(), lat_.nz()};
+    return plus_[a].size() * std::size_t(n[a == 0 ? 1 : 0]) * std::size_t(n[a == 2 ? 1 : 2]);
+  }
+  // Overlapped halo, part 1 (inside the sweep, master thread): this step's outgoing boundary
+  // populations from the next copy, sent; the receives posted.
+  void post_halo() {
+    const double t0 = omp_get_wtime();
+    int a = 1;
+    while (dec_.dims[a] == 1) ++a;
+    const std::size_t count = layer_values(a);
+    for (int phase = 0; phase < 2; ++phase) {
+      const std::vector<int>& pops = phase == 0 ? plus_[a] : minus_[a];
+      const int send_layer = phase == 0 ? ghost_lo_[a] + own_[a] - 1 : ghost_lo_[a];
+      const int dest = grid_.neighbour[a][phase == 0 ? 1 : 0], src = grid_.neighbour[a][phase == 0 ? 0 : 1];
+      osend_[phase].resize(count);
+      orecv_[phase].resize(count);
+      if (src >= 0) ex_.receive(orecv_[phase].data(), count * sizeof(T), src, 10 * a + phase);
+      if (dest >= 0) {
+        walk_layer(a, send_layer, pops, [&](int i, std::size_t cell, std::size_t k) { osend_[phase][k] = lat_.next(i)[cell]; });
+        ex_.send(osend_[phase].data(), count * sizeof(T), dest, 10 * a + phase);
+        stats_.halo_bytes += double(count * sizeof(T));
+      }
+    }
+    stats_.halo_s += omp_get_wtime() - t0;
+  }
+  // Part 2 (after the swap): wait, and the received populations into the ghost layers.
+  void complete_halo() {
+    if (!overlap_) {
+      exchange_halo();
+      return;
+    }
+    const double t0 = omp_get_wtime();
+    ex_.wait();
+    int a = 1;
+    while (dec_.dims[a] == 1) ++a;
+    for (int phase = 0; phase < 2; ++phase) {
+      const int src = grid_.neighbour[a][phase == 0 ? 0 : 1];
+      if (src < 0) continue;
+      const int recv_layer = phase == 0 ? 0 : ghost_lo_[a] + own_[a];
+      walk_layer(a, recv_layer, phase == 0 ? plus_[a] : minus_[a],
+                 [&](int i, std::size_t cell, std::size_t k) { lat_.post(i)[cell] = orecv_[phase][k]; });
+    }
+    stats_.halo_s += omp_get_wtime() - t0;
+  }
+
   // Ghost layers from the neighbours (see decomposed_gas_solver.h): per cut axis, the populations
   // heading +a from the last owned layer into the next block's low ghost layer, then those heading
   // -a from the first owned layer into the previous block's high ghost layer.
   void exchange_halo() {
-    const int n[3] = {lat_.nx(), lat_.ny(), lat_.nz()};
+    const double t0 = omp_get_wtime();
     for (int a = 0; a < 3; ++a) {
       if (dec_.dims[a] == 1) continue;
-      const int b = a == 0 ? 1 : 0, c = a == 2 ? 1 : 2;  // the other two axes
-      const std::size_t layer = std::size_t(n[b]) * std::size_t(n[c]);
+      const std::size_t count = layer_values(a);
       for (int phase = 0; phase < 2; ++phase) {
         const std::vector<int>& pops = phase == 0 ? plus_[a] : minus_[a];
         const int send_layer = phase == 0 ? ghost_lo_[a] + own_[a] - 1 : ghost_lo_[a];
         const int recv_layer = phase == 0 ? 0 : ghost_lo_[a] + own_[a];
         const int dest = grid_.neighbour[a][phase == 0 ? 1 : 0], src = grid_.neighbour[a][phase == 0 ? 0 : 1];
-        const std::size_t count = pops.size() * layer;
         sbuf_.resize(count);
         rbuf_.resize(count);
-        auto walk = [&](int l, auto&& f) {
-          std::size_t k = 0;
-          int v[3];
-          v[a] = l;
-          for (int i : pops)
-            for (v[c] = 0; v[c] < n[c]; ++v[c])
-              for (v[b] = 0; v[b] < n[b]; ++v[b]) f(i, lat_.cell(v[0], v[1], v[2]), k++);
-        };
-        if (dest >= 0) walk(send_layer, [&](int i, std::size_t cell, std::size_t k) { sbuf_[k] = lat_.post(i)[cell]; });
+        if (dest >= 0) walk_layer(a, send_layer, pops, [&](int i, std::size_t cell, std::size_t k) { sbuf_[k] = lat_.post(i)[cell]; });
         parallel::sendrecv(sbuf_.data(), dest >= 0 ? count * sizeof(T) : 0, dest, rbuf_.data(),
                            src >= 0 ? count * sizeof(T) : 0, src, 10 * a + phase);
-        if (src >= 0) walk(recv_layer, [&](int i, std::size_t cell, std::size_t k) { lat_.post(i)[cell] = rbuf_[k]; });
+        if (src >= 0) walk_layer(a, recv_layer, pops, [&](int i, std::size_t cell, std::size_t k) { lat_.post(i)[cell] = rbuf_[k]; });
+        if (dest >= 0) stats_.halo_bytes += double(count * sizeof(T));
       }
     }
+    stats_.halo_s += omp_get_wtime() - t0;
   }
 
   // Maps the particles (whole-lattice units) onto this block when any moved (SolidMapper's rule):
@@ -394,7 +477,9 @@ class DecomposedGasSolverT final : public GasSolver {
       r[0] += fl_[k].x; r[1] += fl_[k].y; r[2] += fl_[k].z;
       r[3] += tl_[k].x; r[4] += tl_[k].y; r[5] += tl_[k].z;
     }
+    const double t0 = omp_get_wtime();
     parallel::allreduce_sum(red_.data(), red_.size());
+    stats_.reduce_s += omp_get_wtime() - t0;
     force.resize(np);
     torque.resize(np);
     for (std::size_t p = 0; p < np; ++p) {
@@ -422,6 +507,10 @@ class DecomposedGasSolverT final : public GasSolver {
   std::optional<PressureSplit> split_;
   std::vector<int> plus_[3], minus_[3];
   std::vector<T> sbuf_, rbuf_;
+  bool overlap_ = false;
+  parallel::Exchange ex_;
+  std::vector<T> osend_[2], orecv_[2];
+  CommStats stats_;
 };
 
 }  // namespace

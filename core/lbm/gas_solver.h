@@ -17,6 +17,12 @@ struct NodeIndex {  // a lattice node of the whole (global) lattice
   int x = 0, y = 0, z = 0;
 };
 
+struct CommStats {  // what a decomposed solver spent on its ranks' exchanges (zeros on one rank)
+  double halo_bytes = 0;      // sent by this rank, all steps
+  double halo_s = 0;          // wall seconds in the halo exchange (packing included)
+  double reduce_s = 0;        // wall seconds in the force and layer reductions
+};
+
 struct SolidSums {  // over all solid nodes: how many, the sum of eps and of B (psm_weight)
   double nodes = 0, eps = 0, b = 0;
 };
@@ -61,6 +67,7 @@ class GasSolver {
   // with import_split_state (which also puts G(y) back on the lattice).
   virtual const PressureSplit* pressure_split() const = 0;
   virtual void import_split_state(const std::vector<double>& s) = 0;
+  virtual CommStats comm_stats() const { return {}; }
 };
 
 // pressure_split: carry the x-z-mean pressure gradient by a layer body force (needs the y inlet

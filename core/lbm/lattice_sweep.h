@@ -118,58 +118,77 @@ void Lattice<T>::sweep_with(const Kern& kern) {
   const T* __restrict cur = cur_;
   T* __restrict nxt = nxt_;
   const std::size_t stride = stride_;
+  const bool planned = plan_.between != nullptr;
 #pragma omp parallel if (ncell_ >= kParallelCells)
   {
     constexpr int K = kSweepChunk<T>;
     constexpr std::size_t V = 64 / sizeof(T);  // cells per 64-byte line
     alignas(64) T buf[Q * K];
-#pragma omp for collapse(2) schedule(static)
-    for (int z = 0; z < nz; ++z)
-      for (int y = 0; y < ny; ++y) {
-        const std::size_t rb = cell(0, y, z), re = rb + nx;
-        const PullClass& mid = pull_class(1, y, z);
-        const PullClass& lo = pull_class(0, y, z);
-        const PullClass& hi = pull_class(nx - 1, y, z);
-        kern.row_begin(rb);
-        // The row's reference-density sources (lattice.h), one per pull class, or none.
-        T am[Q], al[Q], ah[Q];
-        const bool src = pull_source(mid, y, am);
-        if (src) { pull_source(lo, y, al); pull_source(hi, y, ah); }
-        const T* sm = src ? am : nullptr;
-        const T* sl = src ? al : nullptr;
-        const T* sh = src ? ah : nullptr;
-        if (mid.open) {  // Zou-He row
-          node_to(kern, rb, lo, y == 0, nxt + rb, stride, sl);
-          for (std::size_t c = rb + 1; c < re - 1; ++c) node_to(kern, c, mid, y == 0, nxt + c, stride, sm);
-          node_to(kern, re - 1, hi, y == 0, nxt + re - 1, stride, sh);
-          kern.row_end();
-          continue;
-        }
-        if (!nt) {  // the row with the interior offsets straight into the next copy, then the x edges again
-          for (std::size_t c = rb; c < re; c += K) {
-            const int m = int(std::min<std::size_t>(K, re - c));
-            kern.run(cur + c, nxt + c, stride, m, mid.off, c, 0, m, sm);
-          }
-          node_to(kern, rb, lo, false, nxt + rb, stride, sl);
-          node_to(kern, re - 1, hi, false, nxt + re - 1, stride, sh);
-          kern.row_end();
-          continue;
-        }
-        // Whole 64-byte lines through run() (lanes outside the row are computed and dropped), the
-        // two x-edge nodes recomputed into the buffer, then the row's part of the buffer streamed
-        // out (full aligned lines non-temporal).
-        const std::size_t end = (re + V - 1) / V * V;
-        for (std::size_t c = rb / V * V; c < end; c += K) {
-          const std::size_t e = std::min(end, c + K);
-          const std::size_t s0 = std::max(c, rb), s1 = std::min(e, re);
-          kern.run(cur + c, buf, K, int(e - c), mid.off, c, int(s0 - c), int(s1 - c), sm);
-          if (rb >= c && rb < e) node_to(kern, rb, lo, false, buf + (rb - c), K, sl);
-          if (re - 1 >= c && re - 1 < e) node_to(kern, re - 1, hi, false, buf + (re - 1 - c), K, sh);
-          for (int i = 0; i < Q; ++i)
-            detail::stream_copy(nxt + std::size_t(i) * stride + s0, buf + i * K + (s0 - c), int(s1 - s0));
-        }
+    auto row = [&](int z, int y) {
+      const std::size_t rb = cell(0, y, z), re = rb + nx;
+      const PullClass& mid = pull_class(1, y, z);
+      const PullClass& lo = pull_class(0, y, z);
+      const PullClass& hi = pull_class(nx - 1, y, z);
+      kern.row_begin(rb);
+      // The row's reference-density sources (lattice.h), one per pull class, or none.
+      T am[Q], al[Q], ah[Q];
+      const bool src = pull_source(mid, y, am);
+      if (src) { pull_source(lo, y, al); pull_source(hi, y, ah); }
+      const T* sm = src ? am : nullptr;
+      const T* sl = src ? al : nullptr;
+      const T* sh = src ? ah : nullptr;
+      if (mid.open) {  // Zou-He row
+        node_to(kern, rb, lo, y == 0, nxt + rb, stride, sl);
+        for (std::size_t c = rb + 1; c < re - 1; ++c) node_to(kern, c, mid, y == 0, nxt + c, stride, sm);
+        node_to(kern, re - 1, hi, y == 0, nxt + re - 1, stride, sh);
         kern.row_end();
+        return;
       }
+      if (!nt) {  // the row with the interior offsets straight into the next copy, then the x edges again
+        for (std::size_t c = rb; c < re; c += K) {
+          const int m = int(std::min<std::size_t>(K, re - c));
+          kern.run(cur + c, nxt + c, stride, m, mid.off, c, 0, m, sm);
+        }
+        node_to(kern, rb, lo, false, nxt + rb, stride, sl);
+        node_to(kern, re - 1, hi, false, nxt + re - 1, stride, sh);
+        kern.row_end();
+        return;
+      }
+      // Whole 64-byte lines through run() (lanes outside the row are computed and dropped), the
+      // two x-edge nodes recomputed into the buffer, then the row's part of the buffer streamed
+      // out (full aligned lines non-temporal).
+      const std::size_t end = (re + V - 1) / V * V;
+      for (std::size_t c = rb / V * V; c < end; c += K) {
+        const std::size_t e = std::min(end, c + K);
+        const std::size_t s0 = std::max(c, rb), s1 = std::min(e, re);
+        kern.run(cur + c, buf, K, int(e - c), mid.off, c, int(s0 - c), int(s1 - c), sm);
+        if (rb >= c && rb < e) node_to(kern, rb, lo, false, buf + (rb - c), K, sl);
+        if (re - 1 >= c && re - 1 < e) node_to(kern, re - 1, hi, false, buf + (re - 1 - c), K, sh);
+        for (int i = 0; i < Q; ++i)
+          detail::stream_copy(nxt + std::size_t(i) * stride + s0, buf + i * K + (s0 - c), int(s1 - s0));
+      }
+      kern.row_end();
+    };
+    if (!planned) {
+#pragma omp for collapse(2) schedule(static)
+      for (int z = 0; z < nz; ++z)
+        for (int y = 0; y < ny; ++y) row(z, y);
+    } else {
+      // A sweep plan (set_sweep_plan): the first rows, then between() on the master thread, then the rest.
+      for (int part = 0; part < 2; ++part) {
+        for (const RowBox& b : part == 0 ? plan_.first : plan_.second) {
+#pragma omp for collapse(2) schedule(static)
+          for (int z = b.z0; z < b.z1; ++z)
+            for (int y = b.y0; y < b.y1; ++y) row(z, y);
+        }
+        if (part == 0) {
+          detail::store_fence();  // this thread's streamed rows are visible before between() reads them
+#pragma omp barrier
+#pragma omp master
+          plan_.between();
+        }
+      }
+    }
     detail::store_fence();
   }
 }

@@ -112,7 +112,38 @@ void sendrecv(const void* sbuf, std::size_t sbytes, int dest, void* rbuf, std::s
   MPI_Sendrecv(sbuf, int(sbytes), MPI_BYTE, dest < 0 ? MPI_PROC_NULL : dest, tag, rbuf, int(rbytes), MPI_BYTE,
                src < 0 ? MPI_PROC_NULL : src, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
 }
+struct Exchange::Impl {
+  std::vector<MPI_Request> req;
+};
+Exchange::Exchange() : impl_(new Impl) {}
+Exchange::~Exchange() {
+  wait();
+  delete impl_;
+}
+void Exchange::send(const void* buf, std::size_t bytes, int dest, int tag) {
+  if (dest < 0 || g_size == 1) return;
+  impl_->req.emplace_back();
+  MPI_Isend(buf, int(bytes), MPI_BYTE, dest, tag, MPI_COMM_WORLD, &impl_->req.back());
+}
+void Exchange::receive(void* buf, std::size_t bytes, int src, int tag) {
+  if (src < 0 || g_size == 1) return;
+  impl_->req.emplace_back();
+  MPI_Irecv(buf, int(bytes), MPI_BYTE, src, tag, MPI_COMM_WORLD, &impl_->req.back());
+}
+void Exchange::wait() {
+  if (impl_->req.empty()) return;
+  MPI_Waitall(int(impl_->req.size()), impl_->req.data(), MPI_STATUSES_IGNORE);
+  impl_->req.clear();
+}
+bool Exchange::pending() const { return !impl_->req.empty(); }
 #else
+struct Exchange::Impl {};
+Exchange::Exchange() : impl_(new Impl) {}
+Exchange::~Exchange() { delete impl_; }
+void Exchange::send(const void*, std::size_t, int, int) {}
+void Exchange::receive(void*, std::size_t, int, int) {}
+void Exchange::wait() {}
+bool Exchange::pending() const { return false; }
 bool compiled_with_mpi() { return false; }
 void init(int*, char***) {}
 void finalize() {}

@@ -35,6 +35,24 @@ void gather_to_root(const std::vector<double>& mine, std::vector<double>& all, s
 // partner on that side).
 void sendrecv(const void* sbuf, std::size_t sbytes, int dest, void* rbuf, std::size_t rbytes, int src, int tag);
 
+// Non-blocking sends and receives, started one by one and completed together by wait() (which
+// the destructor also calls). Buffers must stay put until then.
+class Exchange {
+ public:
+  Exchange();
+  ~Exchange();
+  Exchange(const Exchange&) = delete;
+  Exchange& operator=(const Exchange&) = delete;
+  void send(const void* buf, std::size_t bytes, int dest, int tag);
+  void receive(void* buf, std::size_t bytes, int src, int tag);
+  void wait();
+  bool pending() const;
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
 // A Cartesian grid of dims[0] x dims[1] x dims[2] ranks (row-major, x slowest as MPI_Cart_create
 // orders it): this rank's coordinates and its neighbours on each side of each axis (-1: none).
 struct CartGrid {

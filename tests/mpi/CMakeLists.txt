@@ -25,4 +25,5 @@ set_tests_properties(mpi.cli PROPERTIES LABELS "mpi" TIMEOUT 900)
 # Every shipped gas scene runs on 2 ranks (a few steps each).
 add_test(NAME mpi.shipped_scenes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_scenes.sh $<TARGET_FILE:bedlab-cli>
                                          ${BEDLAB_MPIEXEC} ${PROJECT_SOURCE_DIR}/resources/scenes)
-set_tests_properties(mpi.shipped_scenes PROPERTIES LABELS "mpi" TIMEOUT 900)
+# (alone: the wide scene's 63 M-node lattice takes 12 GB on the two ranks)
+set_tests_properties(mpi.shipped_scenes PROPERTIES LABELS "mpi" TIMEOUT 900 RUN_SERIAL TRUE)

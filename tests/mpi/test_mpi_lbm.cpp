@@ -6,6 +6,7 @@
 //  - checkpoint on P ranks (gathered to rank 0, written and read back) and resume: bitwise.
 #include <gtest/gtest.h>
 
+#include <omp.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -142,6 +143,48 @@ TEST(MpiLbm, FluidOnlyEqualsOneRankBitwise) {
       }
       if (parallel::is_root()) EXPECT_GT(moved, 1e-4);  // the state did change: the comparison can fail
     }
+  parallel::set_requested_grid({0, 0, 0});
+}
+
+// The same on a lattice large enough for the threaded sweep (Lattice's kParallelCells), 2 OpenMP
+// threads per rank: the overlapped halo (posted by the master thread between the boundary and the
+// interior rows) and the sequential one.
+TEST(MpiLbm, ThreadedSweepWithTheOverlappedHaloEqualsOneRankBitwise) {
+  ASSERT_GE(parallel::size(), 2);
+  omp_set_num_threads(2);
+  LatticeSpec s;
+  s.nx = 48; s.ny = 40; s.nz = 36;  // 69 120 cells
+  s.bc = {Bc::NoSlip, Bc::NoSlip, Bc::VelocityInlet, Bc::PressureOutlet, Bc::NoSlip, Bc::NoSlip};
+  s.collision = Collision::TRT;
+  s.tau = 0.55;
+  ASSERT_GE(std::size_t(s.nx) * s.ny * s.nz, kParallelCells);
+  for (const auto& grid : grids()) {
+    parallel::set_requested_grid({1, 1, 1});
+    auto one = make_gas_solver(s, true, {}, {}, false);
+    parallel::set_requested_grid(grid);
+    auto many = make_gas_solver(s, true, {}, {}, false);
+    const std::vector<double> g0 = random_state(s, 3);
+    one->import_state(g0, 0);
+    many->import_state(g0, 0);
+    std::vector<Vec3> f, t;
+    for (int step = 0; step < 20; ++step) {
+      one->advance({}, {0, 0.02, 0}, f, t);
+      many->advance({}, {0, 0.02, 0}, f, t);
+    }
+    std::vector<double> a, b;
+    long long sa = 0, sb = 0;
+    one->export_state(a, sa);
+    many->export_state(b, sb);
+    long long differ = 0;
+    if (parallel::is_root()) {
+      differ = a.size() == b.size() ? 0 : -1;
+      for (std::size_t k = 0; differ >= 0 && k < a.size(); ++k) differ += a[k] != b[k];
+    }
+    differ = from_root(differ);
+    if (parallel::is_root()) std::printf("threaded column on %s: %lld populations differ\n", grid_name(grid).c_str(), differ);
+    EXPECT_EQ(differ, 0) << grid_name(grid);
+  }
+  omp_set_num_threads(1);
   parallel::set_requested_grid({0, 0, 0});
 }
 

@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""Predicted strong scaling of a decomposed LBM-DEM run (docs/performance.md, "Beyond one machine").
+
+Per LBM step on P ranks (one core each):
+  compute  = block nodes / R_coupled                      (measured coupled MLUPS per core; an x cut also
+                                                          sweeps its ghost columns, y/z cuts skip ghost rows)
+  halo     = messages * latency + bytes / bandwidth      (5 float populations per face node, each cut
+                                                          face sent once per step; the block grid is the
+                                                          one with the least halo area, >= 3 nodes/axis,
+                                                          cutting x and z only: the bed sits in the lower
+                                                          part, so a y cut would idle the upper ranks)
+  reduce   = 2 ceil(log2 P) (latency + 48 n / bandwidth)  (force + torque of every particle: reduce to
+                                                          rank 0 and broadcast, binomial trees)
+  dem      = k n / R_dem                                  (replicated DEM: every rank steps every particle)
+  dem_dec  = k (n / P / R_dem + ghosts)                   (decomposed DEM: its share, plus per DEM step a
+                                                          ghost exchange of the particles within d + skin
+                                                          of each cut face, 104 B each, and its messages)
+  step     = max(compute, halo) + reduce + dem            (halo overlapped with the interior sweep)
+  step_dec = max(compute, halo) + dem_dec
+Efficiency E(P) = step(1) / (P step(P)).
+usage: model.py [--coupled-mlups 67] [--dem-rate 12e6] [--bandwidth-gbit 100] [--latency-us 2]
+"""
+import argparse
+import math
+
+
+def grids(p, n):
+    for px in range(1, p + 1):
+        if p % px:
+            continue
+        for py in range(1, p // px + 1):
+            if (p // px) % py:
+                continue
+            pz = p // px // py
+            d = (px, py, pz)
+            if py == 1 and all(n[a] // d[a] >= 3 for a in range(3)):
+                yield d
+
+
+def step_time(p, case, a):
+    n = case["nodes"]
+    best = None
+    for d in grids(p, n):
+        b = [n[i] / d[i] for i in range(3)]
+        faces = [(b[1] * b[2]), (b[0] * b[2]), (b[0] * b[1])]
+        msgs = sum(2 for i in range(3) if d[i] > 1)
+        byts = sum(2 * faces[i] * 5 * 4 for i in range(3) if d[i] > 1)
+        halo = msgs * a.latency_us * 1e-6 + byts / (a.bandwidth_gbit * 1e9 / 8)
+        if best is None or halo < best[1]:
+            best = (d, halo, byts)
+    if best is None:
+        return None
+    d, halo, byts = best
+    swept = (n[0] / d[0] + (2 if d[0] > 1 else 0)) * n[1] / d[1] * n[2] / d[2]
+    compute = swept / (a.coupled_mlups * 1e6)
+    stages = math.ceil(math.log2(p)) if p > 1 else 0
+    reduce = 2 * stages * (a.latency_us * 1e-6 + 48 * case["particles"] / (a.bandwidth_gbit * 1e9 / 8))
+    dem = case["k"] * case["particles"] / a.dem_rate
+    # Ghost particles: number density x cut-face area x (d + skin), on each cut face.
+    dx = 0.9e-3 / case["N"]
+    box = [v * dx for v in n]
+    density = case["particles"] / (box[0] * box[1] * box[2])
+    bm = [box[i] / d[i] for i in range(3)]
+    face_m2 = [bm[1] * bm[2], bm[0] * bm[2], bm[0] * bm[1]]
+    ghosts = sum(2 * face_m2[i] * 1.05e-3 * density for i in range(3) if d[i] > 1)
+    ghost_t = msgs * a.latency_us * 1e-6 + 104 * ghosts / (a.bandwidth_gbit * 1e9 / 8)
+    dem_dec = case["k"] * (case["particles"] / p / a.dem_rate + (ghost_t if p > 1 else 0))
+    return {"grid": d, "compute": compute, "halo": halo, "bytes": byts, "reduce": reduce, "dem": dem,
+            "dem_dec": dem_dec, "replicated": max(compute, halo) + reduce + dem,
+            "decomposed": max(compute, halo) + dem_dec}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--coupled-mlups", type=float, default=67.0)
+    ap.add_argument("--dem-rate", type=float, default=12e6)
+    ap.add_argument("--bandwidth-gbit", type=float, default=100.0)
+    ap.add_argument("--latency-us", type=float, default=2.0)
+    a = ap.parse_args()
+    cases = [
+        {"name": "Table 1 bed, N = 16", "nodes": (512, 1024, 96), "particles": 6144, "k": 1, "N": 16},
+        {"name": "bed 10x wider, N = 8", "nodes": (2560, 512, 48), "particles": 61440, "k": 2, "N": 8},
+    ]
+    print(f"coupled {a.coupled_mlups} MLUPS per core, DEM {a.dem_rate:.3g} particle-steps/s per core, "
+          f"network {a.bandwidth_gbit} Gb/s, {a.latency_us} us")
+    print()
+    print("| case | P | rank grid | compute [ms] | halo [ms] (MB sent per rank) | force reduction [ms] | replicated DEM [ms] "
+          "| decomposed DEM [ms] | E, replicated DEM | E, decomposed DEM |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for c in cases:
+        t1 = step_time(1, c, a)
+        for p in (16, 128, 1024):
+            t = step_time(p, c, a)
+            if t is None:
+                print(f"| {c['name']} | {p} | no x-z grid with >= 3 nodes per axis | | | | | | | |")
+                continue
+            e_rep = t1["replicated"] / (p * t["replicated"])
+            e_dec = t1["decomposed"] / (p * t["decomposed"])
+            g = "x".join(str(v) for v in t["grid"])
+            print(f"| {c['name']} | {p} | {g} | {1e3 * t['compute']:.3g} | {1e3 * t['halo']:.3g} ({t['bytes'] / 1e6:.3g}) "
+                  f"| {1e3 * t['reduce']:.3g} | {1e3 * t['dem']:.3g} | {1e3 * t['dem_dec']:.3g} | {e_rep:.2f} | {e_dec:.2f} |")
+
+
+if __name__ == "__main__":
+    main()
