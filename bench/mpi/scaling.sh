@@ -1,19 +1,21 @@
 #!/usr/bin/env bash
 # Strong scaling of the LBM gas on this machine, one sequence: the Table 1 box at N cells per
 # diameter, fluid only and coupled to the moving bed, on 1 rank x 1 thread, 1 rank x 2 threads
-# (OpenMP), 2 ranks x 1 thread (x cut, the automatic grid) and 2 ranks cut across y; then the
+# (OpenMP) and 2 ranks x 1 thread cut along x, y and z, in rounds; then the
 # replicated DEM (bedlab-bench-dem, settled Table 1 bed) on 1 rank and on each of 2 ranks.
-# usage: bench/mpi/scaling.sh BUILD [N] [STEPS]      (BUILD holds bench/mpi/bedlab-bench-mpi)
+# usage: bench/mpi/scaling.sh BUILD [N] [STEPS] [ROUNDS]   (BUILD holds bench/mpi/bedlab-bench-mpi)
 set -euo pipefail
-build=$1 n=${2:-8} steps=${3:-20}
+build=$1 n=${2:-8} steps=${3:-20} rounds=${4:-2}
 b=$build/bench/mpi/bedlab-bench-mpi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mpi="mpiexec --oversubscribe --allow-run-as-root --bind-to none"
 echo "# load before: $(cut -d' ' -f1-3 /proc/loadavg)"
-OMP_NUM_THREADS=1 $b --n "$n" --steps "$steps"
-OMP_NUM_THREADS=2 $b --n "$n" --steps "$steps"
-$mpi -x OMP_NUM_THREADS=1 -n 2 $b --n "$n" --steps "$steps"
-$mpi -x OMP_NUM_THREADS=1 -n 2 $b --n "$n" --steps "$steps" --grid 1x2x1
+for r in $(seq "$rounds"); do
+  echo "# round $r"
+  OMP_NUM_THREADS=1 $b --n "$n" --steps "$steps"
+  OMP_NUM_THREADS=2 $b --n "$n" --steps "$steps"
+  for g in 2x1x1 1x2x1 1x1x2; do $mpi -x OMP_NUM_THREADS=1 -n 2 $b --n "$n" --steps "$steps" --grid $g; done
+done
 if [ -x "$build/bench/dem/bedlab-bench-dem" ]; then
   echo "# replicated DEM: every rank integrates every particle"
   OMP_NUM_THREADS=1 "$build/bench/dem/bedlab-bench-dem" --threads 1 --steps 4000
