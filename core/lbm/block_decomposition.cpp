@@ -1,6 +1,7 @@
 // Block decomposition of a lattice (block_decomposition.h).
 #include "lbm/block_decomposition.h"
 
+#include <algorithm>
 #include <limits>
 #include <string>
 
@@ -21,8 +22,40 @@ bool fits(const std::array<int, 3>& n, const std::array<int, 3>& d) {
 
 }  // namespace
 
+namespace {
+void fill_starts(BlockDecomposition& b, const std::array<int, 3>& n) {
+  for (int a = 0; a < 3; ++a) {
+    b.start[a].resize(std::size_t(b.dims[a]) + 1);
+    for (int c = 0; c <= b.dims[a]; ++c) b.start[a][std::size_t(c)] = int((long long)c * n[a] / b.dims[a]);
+  }
+}
+}  // namespace
+
+double block_cost(const BlockDecomposition& b, const std::array<int, 3>& n, const std::vector<double>& layer_load) {
+  double worst = 0;
+  for (int cx = 0; cx < b.dims[0]; ++cx)
+    for (int cy = 0; cy < b.dims[1]; ++cy)
+      for (int cz = 0; cz < b.dims[2]; ++cz) {
+        const int c[3] = {cx, cy, cz};
+        double load = 0;
+        for (int y = b.lo(1, cy); y < b.lo(1, cy) + b.count(1, cy); ++y)
+          load += layer_load.empty() ? double(n[0]) * n[2] : layer_load[std::size_t(y)];
+        // The block's share of each layer by node count (particles assumed even across x and z).
+        load *= double(b.count(0, cx)) * b.count(2, cz) / (double(n[0]) * n[2]);
+        if (b.dims[0] > 1) load *= kXCutFactor;
+        double halo = 0;
+        for (int a = 0; a < 3; ++a) {
+          if (b.dims[a] == 1) continue;
+          const double face = double(b.count(a == 0 ? 1 : 0, c[a == 0 ? 1 : 0])) * b.count(a == 2 ? 1 : 2, c[a == 2 ? 1 : 2]);
+          halo += 2 * face * 5 * 4;  // both faces, 5 float populations per node
+        }
+        worst = std::max(worst, load + kHaloNodesPerByte * halo);
+      }
+  return worst;
+}
+
 BlockDecomposition decompose(const std::array<int, 3>& n, int ranks, const std::array<int, 3>& requested,
-                             bool periodic_x) {
+                             const std::vector<double>& layer_load) {
   const std::string lat = std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]);
   BlockDecomposition b;
   const bool asked = requested[0] > 0 || requested[1] > 0 || requested[2] > 0;
@@ -43,11 +76,12 @@ BlockDecomposition decompose(const std::array<int, 3>& n, int ranks, const std::
     for (int px = 1; px <= ranks; ++px)
       for (int py = 1; px * py <= ranks; ++py) {
         if (ranks % (px * py)) continue;
-        const std::array<int, 3> d{px, py, ranks / (px * py)};
-        if (!fits(n, d)) continue;
-        const double area = (periodic_x ? 2.0 : 1.0) * double(d[0] - 1) * n[1] * n[2] +
-                            3.0 * double(d[1] - 1) * n[0] * n[2] + double(d[2] - 1) * n[0] * n[1];
-        if (area < best) { best = area; b.dims = d; }
+        BlockDecomposition c;
+        c.dims = {px, py, ranks / (px * py)};
+        if (!fits(n, c.dims)) continue;
+        fill_starts(c, n);
+        const double cost = block_cost(c, n, layer_load);
+        if (cost < best) { best = cost; b = c; }
       }
     if (best == std::numeric_limits<double>::infinity())
       throw InputError("ranks", "= " + std::to_string(ranks) + " (mpirun -np): the " + lat +
@@ -56,10 +90,7 @@ BlockDecomposition decompose(const std::array<int, 3>& n, int ranks, const std::
                                     std::to_string((n[0] / kMinBlockNodes) * (n[1] / kMinBlockNodes) * (n[2] / kMinBlockNodes)) +
                                     " ranks with a grid whose factors fit");
   }
-  for (int a = 0; a < 3; ++a) {
-    b.start[a].resize(std::size_t(b.dims[a]) + 1);
-    for (int c = 0; c <= b.dims[a]; ++c) b.start[a][std::size_t(c)] = int((long long)c * n[a] / b.dims[a]);
-  }
+  fill_starts(b, n);
   return b;
 }
 

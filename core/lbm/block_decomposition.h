@@ -18,12 +18,21 @@ struct BlockDecomposition {
 };
 
 // Splits n[0] x n[1] x n[2] nodes over `ranks`. `requested` (the --mpi-grid of the run, zeros for
-// automatic) fixes the rank grid; automatic picks, among grids whose blocks hold >= kMinBlockNodes
-// per axis, the one with the least halo area, a cut across y (the bed's height, where the particles
-// sit low) counting thrice and one across a periodic x axis twice (it is not bitwise the whole
-// lattice's update: decomposed_gas_solver.h). Throws InputError naming "--mpi-grid" or the rank
-// count when no grid fits.
+// automatic) fixes the rank grid. Automatic picks, among grids whose blocks hold >= kMinBlockNodes
+// per axis, the one with the least estimated time per step (block_cost) on its busiest rank.
+// `layer_load` (size n[1], optional) is the work of each y layer in node updates: its nodes plus
+// the nodes particles cover (a partially saturated node costs about two fluid ones); empty means
+// uniform. Throws InputError naming "--mpi-grid" or the rank count when no grid fits.
 BlockDecomposition decompose(const std::array<int, 3>& n, int ranks, const std::array<int, 3>& requested,
-                             bool periodic_x = false);
+                             const std::vector<double>& layer_load = {});
+
+// The estimate automatic decomposition minimises, in node updates: the busiest block's load
+// (times kXCutFactor with an x cut: its rows are no longer whole 64-byte lines, and it sweeps its
+// ghost columns) plus its halo at kHaloNodesPerByte (bench/mpi/scaling.sh on the Table 1 box:
+// an x cut ran the fluid sweep at 98 MLUPS against 219 cut along z; 2.6 MB of halo took ~0.8 ms,
+// i.e. ~0.02 node updates per byte at ~110 MLUPS per rank).
+constexpr double kXCutFactor = 2.2;
+constexpr double kHaloNodesPerByte = 0.02;
+double block_cost(const BlockDecomposition& b, const std::array<int, 3>& n, const std::vector<double>& layer_load);
 
 }  // namespace bedlab::lbm

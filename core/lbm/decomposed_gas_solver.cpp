@@ -28,6 +28,7 @@ class DecomposedGasSolverT final : public GasSolver {
         if (component(i, a) == -1) minus_[a].push_back(i);
       }
     plan_sweep();
+    for (int a = 0; a < 3; ++a) stats_.grid[a] = d.dims[a];
   }
 
   void advance(const std::vector<ParticleState>& parts, const Vec3& u_in, std::vector<Vec3>& force,

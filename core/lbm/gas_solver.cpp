@@ -130,13 +130,13 @@ std::unique_ptr<GasSolver> make_serial_gas_solver(const LatticeSpec& spec, bool 
 
 std::unique_ptr<GasSolver> make_gas_solver(const LatticeSpec& spec, bool single_precision,
                                            const SolidMapOptions& fraction, const PsmOptions& psm,
-                                           bool pressure_split) {
+                                           bool pressure_split, const std::vector<double>& layer_load) {
   const std::array<int, 3> g = parallel::requested_grid();
   if (parallel::size() == 1 || (g[0] == 1 && g[1] == 1 && g[2] == 1))
     return make_serial_gas_solver(spec, single_precision, fraction, psm, pressure_split);
   if (pressure_split && (spec.bc[2] != Bc::VelocityInlet || spec.bc[3] != Bc::PressureOutlet))
     throw std::invalid_argument("the pressure split needs a y inlet and a y outlet");
-  const BlockDecomposition d = decompose({spec.nx, spec.ny, spec.nz}, parallel::size(), g, spec.bc[0] == Bc::Periodic);
+  const BlockDecomposition d = decompose({spec.nx, spec.ny, spec.nz}, parallel::size(), g, layer_load);
   return make_decomposed_gas_solver(spec, d, single_precision, fraction, psm, pressure_split);
 }
 

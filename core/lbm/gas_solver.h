@@ -21,6 +21,7 @@ struct CommStats {  // what a decomposed solver spent on its ranks' exchanges (z
   double halo_bytes = 0;      // sent by this rank, all steps
   double halo_s = 0;          // wall seconds in the halo exchange (packing included)
   double reduce_s = 0;        // wall seconds in the force and layer reductions
+  int grid[3] = {1, 1, 1};    // ranks per axis
 };
 
 struct SolidSums {  // over all solid nodes: how many, the sum of eps and of B (psm_weight)
@@ -77,8 +78,9 @@ class GasSolver {
 std::unique_ptr<GasSolver> make_serial_gas_solver(const LatticeSpec& spec, bool single_precision,
                                                   const SolidMapOptions& fraction, const PsmOptions& psm,
                                                   bool pressure_split = false);
+// layer_load: the work per y layer for the automatic rank grid (block_decomposition.h; empty: uniform).
 std::unique_ptr<GasSolver> make_gas_solver(const LatticeSpec& spec, bool single_precision,
                                            const SolidMapOptions& fraction, const PsmOptions& psm,
-                                           bool pressure_split = false);
+                                           bool pressure_split = false, const std::vector<double>& layer_load = {});
 
 }  // namespace bedlab::lbm

@@ -121,7 +121,7 @@ class LbmEffect final : public Effect {
     outlet_top_m_ = n[1] * u_.dx_m;
     trimmed_ = p_.outlet_height_m > 0 && outlet_top_m_ < sc.box_m.y * (1 - 1e-9);
     if (trimmed_) check_below_outlet(w.particles, w.time_s, true);
-    solver_ = make_gas_solver(s, p_.single_precision, p_.fraction, p_.psm, split_);
+    solver_ = make_gas_solver(s, p_.single_precision, p_.fraction, p_.psm, split_, layer_load(s, w.particles));
     area_ = sc.box_m.x * sc.box_m.z;
     density_swing_ = bed_density_swing(sc, w.particles);
     first_step_ = w.step;
@@ -293,6 +293,22 @@ class LbmEffect final : public Effect {
   double p_ref_si(int y) const {
     const PressureSplit* ps = solver_->pressure_split();
     return ps ? u_.pressure_to_si(3 * ps->p_ref(y)) : 0.0;
+  }
+
+  // Work per lattice layer y for the automatic rank grid of a decomposed run
+  // (block_decomposition.h): its nodes, plus the nodes the particles cover now (a partially
+  // saturated node costs about one more fluid node).
+  std::vector<double> layer_load(const LatticeSpec& s, const Particles& P) const {
+    std::vector<double> load(std::size_t(s.ny), double(s.nx) * s.nz);
+    const double inv = 1 / u_.dx_m;
+    for (std::size_t i = 0; i < P.n_local; ++i) {
+      const double r = P.radius[i] * inv, y = P.pos[i].y * inv + gap_;
+      for (int l = std::max(0, int(std::floor(y - r))); l <= std::min(s.ny - 1, int(std::floor(y + r))); ++l) {
+        const double h = std::clamp(std::min(l + 1.0, y + r) - std::max(double(l), y - r), 0.0, 2 * r);
+        load[std::size_t(l)] += 2 * r * r * h;  // 4 r^3 over the height 2 r: ~ the sphere's volume (4.19 r^3)
+      }
+    }
+    return load;
   }
 
   // With the outlet below the box top, every particle must stay in the gas: y + r below the

@@ -1,7 +1,7 @@
 # LBM tests: lattice (Poiseuille, duct, Zou-He), PSM (solid fraction, drag, Galilean), units, effect, resume, packed bed.
 add_executable(test_lbm test_lattice.cpp test_psm.cpp test_effect.cpp test_coupling.cpp test_resume.cpp test_packed_bed.cpp
                         test_solid_map_incremental.cpp test_solid_map_sampling.cpp test_pressure_split.cpp
-                        test_outlet_height.cpp test_inlet_gap.cpp test_gas_speed_guard.cpp)
+                        test_outlet_height.cpp test_inlet_gap.cpp test_gas_speed_guard.cpp test_block_decomposition.cpp)
 target_link_libraries(test_lbm PRIVATE bedlab_lbm bedlab_core GTest::gtest_main)
 gtest_discover_tests(test_lbm PROPERTIES LABELS "lbm" DISCOVERY_TIMEOUT 60)
 # PSM effective wall position (plane Poiseuille between partially saturated slabs, docs/models/psm-wall-position.md).
