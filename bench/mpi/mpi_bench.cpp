@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../lbm/random_bed.h"
+#include "lbm/block_decomposition.h"
 #include "lbm/gas_solver.h"
 #include "parallel/comm.h"
 
@@ -57,7 +58,11 @@ int main(int argc, char** argv) {
   const Vec3 u_in{0, 0.016, 0};
   int rc = 0;
   try {
-    auto gas = make_gas_solver(s, single, map, {}, true);
+    // The bed: a random packing of the Table 1 count, moving as in bench lbm --moving.
+    const auto centres = lbm::testing::random_bed(6144, d, {32 * d, 64 * d, 6 * d}, 7, 300);
+    std::vector<double> ys, rs;
+    for (const Vec3& c : centres) { ys.push_back(c.y / dx); rs.push_back(0.5 * N); }
+    auto gas = make_gas_solver(s, single, map, {}, true, layer_load(s.nx, s.ny, s.nz, ys, rs));
     std::vector<Vec3> F, T;
     auto timed = [&](auto&& body) {
       parallel::barrier();
@@ -70,8 +75,6 @@ int main(int argc, char** argv) {
     const CommStats c0 = gas->comm_stats();
     const double fluid_s = timed([&] { for (int k = 0; k < steps; ++k) gas->advance({}, u_in, F, T); });
     const CommStats c1 = gas->comm_stats();
-    // The bed: a random packing of the Table 1 count, moving as in bench lbm --moving.
-    const auto centres = lbm::testing::random_bed(6144, d, {32 * d, 64 * d, 6 * d}, 7, 300);
     std::vector<ParticleState> parts;
     std::vector<Vec3> vel;
     std::mt19937_64 rng(11);

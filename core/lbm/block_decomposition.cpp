@@ -2,6 +2,7 @@
 #include "lbm/block_decomposition.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -30,6 +31,16 @@ void fill_starts(BlockDecomposition& b, const std::array<int, 3>& n) {
   }
 }
 }  // namespace
+
+std::vector<double> layer_load(int nx, int ny, int nz, const std::vector<double>& y, const std::vector<double>& r) {
+  std::vector<double> load(std::size_t(ny), double(nx) * nz);
+  for (std::size_t i = 0; i < y.size() && i < r.size(); ++i)
+    for (int l = std::max(0, int(std::floor(y[i] - r[i]))); l <= std::min(ny - 1, int(std::floor(y[i] + r[i]))); ++l) {
+      const double h = std::clamp(std::min(l + 1.0, y[i] + r[i]) - std::max(double(l), y[i] - r[i]), 0.0, 2 * r[i]);
+      load[std::size_t(l)] += 2 * r[i] * r[i] * h;  // 4 r^3 over the height 2 r: ~ the sphere's volume (4.19 r^3)
+    }
+  return load;
+}
 
 double block_cost(const BlockDecomposition& b, const std::array<int, 3>& n, const std::vector<double>& layer_load) {
   double worst = 0;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/errors.h"
+#include "lbm/block_decomposition.h"
 #include "lbm/gas_solver.h"
 #include "lbm/lbm_params.h"
 #include "lbm/units.h"
@@ -295,20 +296,14 @@ class LbmEffect final : public Effect {
     return ps ? u_.pressure_to_si(3 * ps->p_ref(y)) : 0.0;
   }
 
-  // Work per lattice layer y for the automatic rank grid of a decomposed run
-  // (block_decomposition.h): its nodes, plus the nodes the particles cover now (a partially
-  // saturated node costs about one more fluid node).
+  // Work per lattice layer for the automatic rank grid of a decomposed run (block_decomposition.h).
   std::vector<double> layer_load(const LatticeSpec& s, const Particles& P) const {
-    std::vector<double> load(std::size_t(s.ny), double(s.nx) * s.nz);
-    const double inv = 1 / u_.dx_m;
+    std::vector<double> y(P.n_local), r(P.n_local);
     for (std::size_t i = 0; i < P.n_local; ++i) {
-      const double r = P.radius[i] * inv, y = P.pos[i].y * inv + gap_;
-      for (int l = std::max(0, int(std::floor(y - r))); l <= std::min(s.ny - 1, int(std::floor(y + r))); ++l) {
-        const double h = std::clamp(std::min(l + 1.0, y + r) - std::max(double(l), y - r), 0.0, 2 * r);
-        load[std::size_t(l)] += 2 * r * r * h;  // 4 r^3 over the height 2 r: ~ the sphere's volume (4.19 r^3)
-      }
+      y[i] = P.pos[i].y / u_.dx_m + gap_;
+      r[i] = P.radius[i] / u_.dx_m;
     }
-    return load;
+    return lbm::layer_load(s.nx, s.ny, s.nz, y, r);
   }
 
   // With the outlet below the box top, every particle must stay in the gas: y + r below the
