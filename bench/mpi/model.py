@@ -3,12 +3,13 @@
 
 Per LBM step on P ranks (one core each):
   compute  = block nodes / R_coupled                      (measured coupled MLUPS per core; an x cut also
-                                                          sweeps its ghost columns, y/z cuts skip ghost rows)
+                                                          sweeps its ghost columns and runs at 1/2.2 of the
+                                                          rate, y/z cuts skip ghost rows)
   halo     = messages * latency + bytes / bandwidth      (5 float populations per face node, each cut
                                                           face sent once per step; the block grid is the
-                                                          one with the least halo area, >= 3 nodes/axis,
-                                                          cutting x and z only: the bed sits in the lower
-                                                          part, so a y cut would idle the upper ranks)
+                                                          one with the least max(compute, halo), >= 3
+                                                          nodes/axis, cutting x and z only: the bed sits in
+                                                          the lower part, so a y cut would idle upper ranks)
   reduce   = 2 ceil(log2 P) (latency + 48 n / bandwidth)  (force + torque of every particle: reduce to
                                                           rank 0 and broadcast, binomial trees)
   dem      = k n / R_dem                                  (replicated DEM: every rank steps every particle)
@@ -18,7 +19,7 @@ Per LBM step on P ranks (one core each):
   step     = max(compute, halo) + reduce + dem            (halo overlapped with the interior sweep)
   step_dec = max(compute, halo) + dem_dec
 Efficiency E(P) = step(1) / (P step(P)).
-usage: model.py [--coupled-mlups 67] [--dem-rate 12e6] [--bandwidth-gbit 100] [--latency-us 2]
+usage: model.py [--coupled-mlups 67] [--dem-rate 12e6] [--bandwidth-gbit 100] [--latency-us 2] [--x-cut-factor 2.2]
 """
 import argparse
 import math
@@ -46,13 +47,13 @@ def step_time(p, case, a):
         msgs = sum(2 for i in range(3) if d[i] > 1)
         byts = sum(2 * faces[i] * 5 * 4 for i in range(3) if d[i] > 1)
         halo = msgs * a.latency_us * 1e-6 + byts / (a.bandwidth_gbit * 1e9 / 8)
-        if best is None or halo < best[1]:
-            best = (d, halo, byts)
+        swept = (b[0] + (2 if d[0] > 1 else 0)) * b[1] * b[2] * (a.x_cut_factor if d[0] > 1 else 1)
+        compute = swept / (a.coupled_mlups * 1e6)
+        if best is None or max(compute, halo) < max(best[1], best[2]):
+            best = (d, compute, halo, byts, msgs)
     if best is None:
         return None
-    d, halo, byts = best
-    swept = (n[0] / d[0] + (2 if d[0] > 1 else 0)) * n[1] / d[1] * n[2] / d[2]
-    compute = swept / (a.coupled_mlups * 1e6)
+    d, compute, halo, byts, msgs = best
     stages = math.ceil(math.log2(p)) if p > 1 else 0
     reduce = 2 * stages * (a.latency_us * 1e-6 + 48 * case["particles"] / (a.bandwidth_gbit * 1e9 / 8))
     dem = case["k"] * case["particles"] / a.dem_rate
@@ -76,13 +77,15 @@ def main():
     ap.add_argument("--dem-rate", type=float, default=12e6)
     ap.add_argument("--bandwidth-gbit", type=float, default=100.0)
     ap.add_argument("--latency-us", type=float, default=2.0)
+    # core/lbm/block_decomposition.h: an x cut's rows are no longer whole 64-byte lines (measured 2.2)
+    ap.add_argument("--x-cut-factor", type=float, default=2.2)
     a = ap.parse_args()
     cases = [
         {"name": "Table 1 bed, N = 16", "nodes": (512, 1024, 96), "particles": 6144, "k": 1, "N": 16},
         {"name": "bed 10x wider, N = 8", "nodes": (2560, 512, 48), "particles": 61440, "k": 2, "N": 8},
     ]
     print(f"coupled {a.coupled_mlups} MLUPS per core, DEM {a.dem_rate:.3g} particle-steps/s per core, "
-          f"network {a.bandwidth_gbit} Gb/s, {a.latency_us} us")
+          f"network {a.bandwidth_gbit} Gb/s, {a.latency_us} us, x cut {a.x_cut_factor}x")
     print()
     print("| case | P | rank grid | compute [ms] | halo [ms] (MB sent per rank) | force reduction [ms] | replicated DEM [ms] "
           "| decomposed DEM [ms] | E, replicated DEM | E, decomposed DEM |")
