@@ -29,8 +29,9 @@
 // of 19 offsets per class drives the sweep (lattice_sweep.h). Each row (y, z) runs in whole 64-byte
 // lines through one branch-free `omp simd` loop (one base pointer, 19 constant offsets, no
 // remainder loop); its two x-edge nodes are then recomputed with their own class, and Zou-He rows
-// take the scalar path. Stores go through a small per-thread buffer and non-temporal (streaming)
-// stores where AVX-512 is available: the next copy is not read during the sweep, so skipping the
+// take the scalar path. Where the rows are whole 64-byte lines (nx a multiple of 16 floats or 8
+// doubles), stores go through a small per-thread buffer and non-temporal (streaming) stores where
+// AVX-512 is available: the next copy is not read during the sweep, so skipping the
 // write-allocate saves a third of the memory traffic. Zeroed pads around both copies keep the
 // interior-offset loads of the row-end lines in bounds.
 #pragma once

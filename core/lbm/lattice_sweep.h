@@ -114,7 +114,11 @@ template <class Kern>
 void Lattice<T>::sweep_with(const Kern& kern) {
   pending_ = false;
   const int nx = spec_.nx, ny = spec_.ny, nz = spec_.nz;
-  const bool nt = nt_stores_;
+  // Non-temporal stores only where every row is whole 64-byte lines: a row that starts or ends
+  // inside a line shares it with the next row, and a line written partly by plain and partly by
+  // streaming stores costs more than the write-allocate saved (cube 130, float, 1 thread: 40 MLUPS
+  // streamed against 77 plain; 128: 84 either way).
+  const bool nt = nt_stores_ && nx % int(64 / sizeof(T)) == 0;
   const T* __restrict cur = cur_;
   T* __restrict nxt = nxt_;
   const std::size_t stride = stride_;

@@ -35,6 +35,7 @@ const std::map<std::string, List>& expected() {
       {"teach-bubbles-no-slip", plus(kDem, {"gas:cfd", "drag:beetstra"})},
       {"demo-bubbling", plus(kDem, {"gas:cfd", "drag:beetstra"})},  // the default demo: a CFD-DEM bubbling bed
       {"paper-lbm-dem-bubbling", plus(kDem, {"gas:lbm"})},
+      {"paper-wide-lbm-dem", plus(kDem, {"gas:lbm"})},         // the Table 1 bed ten times wider
       {"table1-half-settle", kDem},                              // the half Table 1 bed, no gas
       {"table1-half-cfd-dem", plus(kDem, {"gas:cfd", "drag:beetstra"})},
       {"table1-half-lbm-dem", plus(kDem, {"gas:lbm"})},
