@@ -15,7 +15,7 @@ namespace bedlab::cli {
 
 namespace {
 const char* kHelp =
-    "usage: bedlab-cli study accuracy [--quick] [--out DIR] [--threads N] [--models dem,lbm,cfd,psm] [--doc FILE]\n"
+    "usage: bedlab-cli study accuracy [--quick] [--out DIR] [--threads N] [--models dem,lbm,cfd,psm,timestep] [--doc FILE]\n"
     "       bedlab-cli study convergence --help   (PSM drag on simple-cubic arrays against Zick & Homsy)\n"
     "Runs each accuracy knob over its range on a fixed reference problem and writes DIR/accuracy.csv,\n"
     "DIR/accuracy.md and (with the headless renderer) DIR/pareto_<model>.png: error vs wall time.\n"
@@ -27,13 +27,17 @@ const char* kHelp =
     "                says so), e.g. --models psm --keep docs/accuracy/accuracy.csv\n"
     "  --keep-note T what the doc says about the kept rows (e.g. the options they were measured with)\n"
     "  --replot CSV  draw the charts of an earlier run's accuracy.csv into --out (runs nothing)\n"
-    "  --models  comma-separated subset of dem, lbm, cfd, psm (default all; psm: the PSM drag on\n"
-    "            simple-cubic arrays against Zick & Homsy vs cells per diameter)\n";
+    "  --models  comma-separated subset of dem, lbm, cfd, psm, timestep (default dem,lbm,cfd,psm; psm:\n"
+    "            the PSM drag on simple-cubic arrays against Zick & Homsy vs cells per diameter;\n"
+    "            timestep: the LBM-DEM time step on a moving bed, read from the runs of\n"
+    "            bench/lbm/timestep/run.sh, ~2 h of one core, which this does not rerun)\n"
+    "  --timestep-csv FILE  that study's table (default out/timestep/timestep.csv)\n";
 }
 
 int cmd_study(const ArgList& argv) {
   if (!argv.empty() && argv[0] == "convergence") return study::cmd_study_convergence(argv);
-  Args a(argv, {"--out", "--threads", "--models", "--doc", "--replot", "--keep", "--keep-note"}, {"--help", "--quick"});
+  Args a(argv, {"--out", "--threads", "--models", "--doc", "--replot", "--keep", "--keep-note", "--timestep-csv"},
+         {"--help", "--quick"});
   if (a.has("--help")) { std::fputs(kHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1 || a.positional()[0] != "accuracy")
     throw InputError("study", std::string("expects \"accuracy\"\n") + kHelp);
@@ -43,8 +47,8 @@ int cmd_study(const ArgList& argv) {
   for (std::size_t p = 0; p <= models.size();) {
     std::size_t q = models.find(',', p);
     std::string m = models.substr(p, q == std::string::npos ? std::string::npos : q - p);
-    if (m != "dem" && m != "lbm" && m != "cfd" && m != "psm")
-      throw InputError("--models", "\"" + m + "\" is not one of dem, lbm, cfd, psm");
+    if (m != "dem" && m != "lbm" && m != "cfd" && m != "psm" && m != "timestep")
+      throw InputError("--models", "\"" + m + "\" is not one of dem, lbm, cfd, psm, timestep");
     if (q == std::string::npos) break;
     p = q + 1;
   }
@@ -83,11 +87,20 @@ int cmd_study(const ArgList& argv) {
   if (want("lbm")) add("lbm", study::run_lbm);
   if (want("cfd")) add("cfd", study::run_cfd);
   if (want("psm")) add("psm", study::run_psm);
+  if (want("timestep")) {
+    const std::string csv = a.value("--timestep-csv").value_or("out/timestep/timestep.csv");
+    auto v = study::read_timestep(o, csv);  // bad input: InputError naming --timestep-csv
+    pts.insert(pts.end(), v.begin(), v.end());
+  }
   m.load_end = study::load_average_text();
   if (auto keep = a.value("--keep")) {
     std::vector<study::Point> kept;
     for (auto& p : study::read_csv(*keep)) {
-      const std::string id = p.model == "DEM" ? "dem" : p.model == "LBM-DEM" ? "lbm" : p.model == "CFD-DEM" ? "cfd" : "psm";
+      const std::string id = p.model == "DEM"                  ? "dem"
+                             : p.model == "LBM-DEM"            ? "lbm"
+                             : p.model == "CFD-DEM"            ? "cfd"
+                             : p.model == "LBM-DEM moving bed" ? "timestep"
+                                                               : "psm";
       if (!want(id.c_str())) kept.push_back(p);
     }
     std::printf("kept %zu rows of the models not run from %s\n", kept.size(), keep->c_str());

@@ -47,7 +47,8 @@ std::vector<std::string> write_charts(const std::vector<Point>& pts, const std::
     c.title = model == "LBM PSM"
                   ? "LBM PSM drag K on simple-cubic arrays vs Zick & Homsy (tau 0.52): error vs wall time, points: N"
                   : model + ": error vs wall time per accuracy knob (points: its setting; other knobs at defaults)";
-    c.x_title = "wall time [s]";
+    // (the moving-bed rows are recorded runs on 1 or 2 threads: core seconds, study_timestep.cpp)
+    c.x_title = model == "LBM-DEM moving bed" ? "core seconds: wall time x threads [s]" : "wall time [s]";
     c.y_title = "relative error [%]";
     std::set<std::string> measures;
     for (const auto& p : pts)

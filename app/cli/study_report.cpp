@@ -206,7 +206,12 @@ std::string accuracy_doc(const std::vector<Point>& pts, const Machine& m, bool q
        "U = 0.1 m/s): pressure drop vs Ergun, and for the Beetstra rows vs Beetstra's own uniform-bed gradient "
        "(the grid and mapping error alone); a fluidised bed (600 particles, U = 0.4 m/s): time-averaged pressure drop vs the buoyant "
        "bed weight per area. Part of the Ergun error is the drag law itself (Beetstra and Di Felice are "
-       "not Ergun), so the cell-size rows show how the error moves, not a convergence to zero.\n\n"
+       "not Ergun), so the cell-size rows show how the error moves, not a convergence to zero.\n"
+    << "- **LBM-DEM moving bed** (`--models timestep`): the quarter Table 1 bed (384 particles, 7.2 x 14.4 x 5.4 mm, "
+       "N = 8) fluidised at 0.4 m/s for 0.35 s at several gas.lbm.max_lattice_velocity, with and without the "
+       "pressure split (bench/lbm/timestep/run.sh; its runs are read, not rerun): the mean gas pressure drop, "
+       "bed height and particle rms speed over 0.15-0.35 s (4 blocks) against the finest unsplit run; the "
+       "note gives the difference in combined standard errors, the part of the error that is not noise.\n\n"
     << "## Results\n" << markdown_tables(pts) << findings(pts) << "\n## Charts (relative error [%] vs wall time [s], log axes)\n\n";
   if (chart_files.empty()) s << "(this build has no headless renderer: no PNG charts)\n";
   for (const auto& f : chart_files) s << "![" << f << "](" << f << ")\n\n";

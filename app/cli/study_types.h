@@ -1,6 +1,7 @@
 // `bedlab-cli study accuracy`: one measured point of an accuracy knob (setting -> error, wall time)
 // and the machine it was measured on. Shared by the per-model studies and the report writers.
 #pragma once
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -48,5 +49,7 @@ std::vector<Point> run_dem(const Options& o);
 std::vector<Point> run_lbm(const Options& o);
 std::vector<Point> run_cfd(const Options& o);
 std::vector<Point> run_psm(const Options& o);  // PSM drag on SC arrays vs N (study_psm_accuracy.cpp)
+// The moving-bed time step from bench/lbm/timestep's table (study_timestep.cpp).
+std::vector<Point> read_timestep(const Options& o, const std::filesystem::path& csv);
 
 }  // namespace bedlab::cli::study

@@ -1,6 +1,7 @@
 # `bedlab-cli study accuracy --quick` through the real binary, the quality presets, and the
 # built-effect list of every shipped scene as `scene explain` prints it.
-add_executable(test_study test_study_cli.cpp test_presets.cpp test_scene_effects.cpp test_shipped_recordings.cpp)
+add_executable(test_study test_study_cli.cpp test_presets.cpp test_scene_effects.cpp test_shipped_recordings.cpp
+                          test_study_timestep.cpp)
 target_link_libraries(test_study PRIVATE bedlab_core GTest::gtest_main)
 target_include_directories(test_study PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
 target_compile_definitions(test_study PRIVATE BEDLAB_CLI="$<TARGET_FILE:bedlab-cli>"
