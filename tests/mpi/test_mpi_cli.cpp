@@ -1,6 +1,6 @@
 // bedlab-cli under mpiexec, through the real binaries: a 2-rank LBM-DEM run against the same run on
 // one process (outputs within round-off, written once), resume on 2 ranks (bitwise), and a rank
-// grid that does not fit (a clear error before any work).
+// grid that does not fit (a clear error before any work); a 2-rank checkpoint resumed on one process.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -133,6 +133,20 @@ TEST(MpiCli, TwoRanksRunAsOneWithinRoundOffAndResumeBitwise) {
   }
   EXPECT_EQ(bad, 0);
   EXPECT_TRUE(slurp(dir / "two" / "timeseries.csv") == slurp(dir / "resumed" / "timeseries.csv"));
+
+  // The checkpoint holds the whole lattice: one process resumes it too, within round-off.
+  fs::copy(dir / "two", dir / "resumed1", fs::copy_options::recursive);
+  fs::remove(dir / "resumed1" / "summary.json");
+  auto r4 = cli("resume " + (dir / "resumed1").string() + " --quiet");
+  ASSERT_EQ(r4.status, 0) << r4.output;
+  SnapshotReader e((dir / "resumed1" / "snapshots.h5").string());
+  ASSERT_EQ(e.count(), b.count());
+  double worst1 = 0;
+  const Particles pb = b.particles(b.count() - 1, 1000), pe = e.particles(e.count() - 1, 1000);
+  for (std::size_t k = 0; k < pb.size(); ++k)
+    for (int d = 0; d < 3; ++d) worst1 = std::max(worst1, std::abs(pb.pos[k][d] - pe.pos[k][d]));
+  std::printf("2-rank checkpoint resumed on 1 process: largest position difference %.3g m at the end\n", worst1);
+  EXPECT_LT(worst1, 1e-12);
   fs::remove_all(dir);
 }
 
