@@ -3,7 +3,9 @@
 //  - fluid only, from a random state, each axis cut (and two axes on 4 ranks): populations bitwise;
 //  - a coupled LBM-DEM bed through Simulation: per-particle gas forces within reduction-order
 //    round-off, diagnostics to 1e-12, the replicated DEM identical on every rank;
-//  - checkpoint on P ranks (gathered to rank 0, written and read back) and resume: bitwise.
+//  - checkpoint on P ranks (gathered to rank 0, written and read back) and resume: bitwise;
+//  - moving spheres across cut periodic faces (their images on the neighbouring blocks): the same
+//    force and torque within round-off.
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -185,6 +187,50 @@ TEST(MpiLbm, ThreadedSweepWithTheOverlappedHaloEqualsOneRankBitwise) {
     EXPECT_EQ(differ, 0) << grid_name(grid);
   }
   omp_set_num_threads(1);
+  parallel::set_requested_grid({0, 0, 0});
+}
+
+// Particles across a cut periodic boundary: each rank maps the images that reach its block, and a
+// particle's force is the sum over ranks and images. A fully periodic box driven by a body force,
+// spheres straddling the x faces and a corner; the forces against one rank, within round-off.
+TEST(MpiLbm, ParticlesAcrossACutPeriodicBoundaryFeelTheSameForce) {
+  ASSERT_GE(parallel::size(), 2);
+  LatticeSpec s;
+  s.nx = 24; s.ny = 20; s.nz = 22;
+  s.collision = Collision::TRT;
+  s.tau = 0.8;
+  s.body_force = {2e-6, 1e-6, -1.5e-6};
+  std::vector<ParticleState> parts = {
+      {{0.4, 10.2, 11.1}, {0.001, 0, 0}, {0, 0, 0.0005}, 4.2},   // across x = 0
+      {{23.7, 3.1, 5.3}, {0, -0.002, 0}, {0.0004, 0, 0}, 3.1},   // across x = nx
+      {{0.2, 0.3, 21.8}, {0.001, 0.001, -0.001}, {}, 2.6},        // a corner: images on three axes
+  };
+  SolidMapOptions map;
+  map.method = FractionMethod::Sampling;
+  for (const auto& grid : grids()) {
+    if (s.nx / grid[0] < 3 || s.ny / grid[1] < 3 || s.nz / grid[2] < 3) continue;
+    parallel::set_requested_grid({1, 1, 1});
+    auto one = make_gas_solver(s, false, map, {}, false);
+    parallel::set_requested_grid(grid);
+    auto many = make_gas_solver(s, false, map, {}, false);
+    std::vector<Vec3> f1, t1, f2, t2;
+    double worst = 0, scale = 0;
+    for (int step = 0; step < 60; ++step) {
+      for (ParticleState& p : parts) p.x = p.x + p.v;  // moving: re-mapped every step
+      one->advance(parts, {}, f1, t1);
+      many->advance(parts, {}, f2, t2);
+      for (std::size_t k = 0; k < parts.size(); ++k)
+        for (int a = 0; a < 3; ++a) {
+          worst = std::max({worst, std::abs(f1[k][a] - f2[k][a]), std::abs(t1[k][a] - t2[k][a])});
+          scale = std::max({scale, std::abs(f1[k][a]), std::abs(t1[k][a])});
+        }
+    }
+    if (parallel::is_root())
+      std::printf("periodic images on %s: largest force/torque difference %.3g of %.3g\n", grid_name(grid).c_str(), worst,
+                  scale);
+    EXPECT_GT(scale, 1e-6);  // the particles do feel the gas
+    EXPECT_LT(worst, 1e-12 * scale) << grid_name(grid);  // a lost or doubled image would be ~1e-2 of it
+  }
   parallel::set_requested_grid({0, 0, 0});
 }
 
