@@ -9,11 +9,12 @@ if(NOT BEDLAB_MPIEXEC)
 endif()
 add_executable(test_mpi_lbm test_mpi_lbm.cpp)
 target_link_libraries(test_mpi_lbm PRIVATE bedlab_core GTest::gtest)
-# Open MPI refuses to run as root without these; --oversubscribe lets 2 (or 4) ranks share 2 cores.
+# Open MPI refuses to run as root without these; --oversubscribe lets 2 (or 4) ranks share 2 cores;
+# shared memory without the single-copy (CMA) path, which containers without ptrace refuse.
 set(BEDLAB_MPI_RUN ${BEDLAB_MPIEXEC} --oversubscribe --allow-run-as-root -x OMP_NUM_THREADS=1)
 foreach(np 2 4)
   add_test(NAME mpi.lbm_np${np} COMMAND ${BEDLAB_MPI_RUN} -n ${np} $<TARGET_FILE:test_mpi_lbm>)
-  set_tests_properties(mpi.lbm_np${np} PROPERTIES LABELS "mpi" ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" TIMEOUT 900)
+  set_tests_properties(mpi.lbm_np${np} PROPERTIES LABELS "mpi" ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none" TIMEOUT 900)
 endforeach()
 # bedlab-cli under mpiexec (the test starts mpiexec itself).
 add_executable(test_mpi_cli test_mpi_cli.cpp)
@@ -21,9 +22,10 @@ target_link_libraries(test_mpi_cli PRIVATE bedlab_core GTest::gtest_main)
 target_compile_definitions(test_mpi_cli PRIVATE BEDLAB_CLI="$<TARGET_FILE:bedlab-cli>" BEDLAB_MPIEXEC="${BEDLAB_MPIEXEC}")
 add_dependencies(test_mpi_cli bedlab-cli)
 add_test(NAME mpi.cli COMMAND test_mpi_cli)
-set_tests_properties(mpi.cli PROPERTIES LABELS "mpi" TIMEOUT 900)
+set_tests_properties(mpi.cli PROPERTIES LABELS "mpi" TIMEOUT 900 ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")
 # Every shipped gas scene runs on 2 ranks (a few steps each).
 add_test(NAME mpi.shipped_scenes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_scenes.sh $<TARGET_FILE:bedlab-cli>
                                          ${BEDLAB_MPIEXEC} ${PROJECT_SOURCE_DIR}/resources/scenes)
 # (alone: the wide scene's 63 M-node lattice takes 12 GB on the two ranks)
-set_tests_properties(mpi.shipped_scenes PROPERTIES LABELS "mpi" TIMEOUT 900 RUN_SERIAL TRUE)
+set_tests_properties(mpi.shipped_scenes PROPERTIES LABELS "mpi" TIMEOUT 900 RUN_SERIAL TRUE
+                     ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")

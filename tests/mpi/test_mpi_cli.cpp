@@ -23,7 +23,8 @@ namespace {
 const std::string kMpi = std::string(BEDLAB_MPIEXEC) +
                          " --oversubscribe --allow-run-as-root -x OMP_NUM_THREADS=1 -x OMPI_ALLOW_RUN_AS_ROOT=1 "
                          "-x OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 -n ";
-const std::string kEnv = "OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ";
+const std::string kEnv =
+    "OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none ";
 
 test::CliResult mpi_cli(int np, const std::string& args) {
   return test::run_cli(args, kEnv + kMpi + std::to_string(np) + " ");
