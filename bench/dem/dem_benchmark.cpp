@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <numbers>
 #include <nlohmann/json.hpp>
@@ -131,7 +133,38 @@ nlohmann::ordered_json timed(Simulation& sim, long steps, PrescribedGasDrag* dra
 }
 }  // namespace
 
+namespace {
+// The settled bed for --settled-cache: raw doubles of pos, vel, omega, radius, mass, inv_mass,
+// inv_inertia and the ids.
+bool load_bed(const std::string& path, Particles& p) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  std::uint64_t n = 0;
+  bool ok = std::fread(&n, sizeof n, 1, f) == 1 && n == p.size();
+  auto rd = [&](auto& v) { ok = ok && std::fread(v.data(), sizeof v[0], v.size(), f) == v.size(); };
+  rd(p.pos); rd(p.vel); rd(p.omega); rd(p.radius); rd(p.mass); rd(p.inv_mass); rd(p.inv_inertia); rd(p.id);
+  std::fclose(f);
+  return ok;
+}
+void save_bed(const std::string& path, const Particles& p) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return;
+  const std::uint64_t n = p.size();
+  std::fwrite(&n, sizeof n, 1, f);
+  auto wr = [&](const auto& v) { std::fwrite(v.data(), sizeof v[0], v.size(), f); };
+  wr(p.pos); wr(p.vel); wr(p.omega); wr(p.radius); wr(p.mass); wr(p.inv_mass); wr(p.inv_inertia); wr(p.id);
+  std::fclose(f);
+}
+}  // namespace
+
 std::string run_dem_benchmark(int threads, long steps, const std::string& lammps) {
+  return run_dem_benchmark(threads, steps, lammps, DemBenchOptions{});
+}
+
+std::string run_dem_benchmark(int threads, long steps, const std::string& lammps, const DemBenchOptions& o) {
+  auto want = [&](const char* ph) {
+    return o.phases.empty() || std::find(o.phases.begin(), o.phases.end(), ph) != o.phases.end();
+  };
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   Simulation sim(dem_peers_scene());
@@ -139,13 +172,27 @@ std::string run_dem_benchmark(int threads, long steps, const std::string& lammps
   out["threads"] = threads;
   out["steps"] = steps;
   out["particles"] = sim.particles().size();
-  out["settling"] = timed(sim, steps);
-  sim.advance_to(0.2);
-  out["settled"] = timed(sim, steps);
+  if (want("settling")) out["settling"] = timed(sim, steps);
+  if (!want("settled") && !want("fluidised")) {
+    omp_set_num_threads(saved);
+    return out.dump();
+  }
+  Particles bed = sim.particles();
+  if (!o.settled_cache.empty() && load_bed(o.settled_cache, bed)) {
+    sim.restore(bed, 0.2, 100000);
+  } else {
+    sim.advance_to(0.2);
+    if (!o.settled_cache.empty()) save_bed(o.settled_cache, sim.particles());
+  }
+  if (want("settled")) out["settled"] = timed(sim, steps);
   const BedMetrics m = bed_metrics(sim.particles(), sim.scene().box_m);
   out["top_centre_m"] = m.top_centre_m;
   out["bed_height_m"] = m.bed_height_m;
   out["bed_void_fraction"] = m.bed_void_fraction;
+  if (!want("fluidised")) {
+    omp_set_num_threads(saved);
+    return out.dump();
+  }
   // Fluidised: the settled bed under the prescribed gas at kFluidisedU, untimed for 0.05 s
   // (the bed expands and keeps moving), then timed.
   PrescribedGasDrag drag(sim.scene(), kFluidisedU);
@@ -153,13 +200,15 @@ std::string run_dem_benchmark(int threads, long steps, const std::string& lammps
     sim.step();
     drag.kick(sim.particles(), sim.dt_s());
   }
-  out["fluidised"] = timed(sim, steps, &drag);
-  out["fluidised"]["superficial_gas_velocity_m_per_s"] = kFluidisedU;
+  if (want("fluidised")) {
+    out["fluidised"] = timed(sim, steps, &drag);
+    out["fluidised"]["superficial_gas_velocity_m_per_s"] = kFluidisedU;
+  }
   if (!lammps.empty()) {  // the peer's figures of the same run: ratios per phase
     const auto peer = nlohmann::ordered_json::parse(lammps);
     out["lammps_same_run"] = peer;
     for (const char* ph : {"settling", "settled"})
-      if (peer.contains(ph) && peer[ph].get<double>() > 0)
+      if (out.contains(ph) && peer.contains(ph) && peer[ph].get<double>() > 0)
         out["ratio_vs_lammps"][ph] = out[ph]["particle_steps_per_s"].get<double>() / peer[ph].get<double>();
   }
   omp_set_num_threads(saved);

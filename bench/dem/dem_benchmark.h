@@ -53,4 +53,13 @@ class PrescribedGasDrag {
 //  ["lammps_same_run":{...},"ratio_vs_lammps":{"settling":..,"settled":..}]}
 std::string run_dem_benchmark(int threads, long steps, const std::string& lammps = "");
 
+// Options for quick measurements: which phases to time ("settling", "settled", "fluidised"; all
+// when empty), and a file holding the bed settled to t = 0.2 s (written when missing, read when
+// present; no contact history, so the settled phase starts from unloaded tangential springs).
+struct DemBenchOptions {
+  std::vector<std::string> phases;
+  std::string settled_cache;
+};
+std::string run_dem_benchmark(int threads, long steps, const std::string& lammps, const DemBenchOptions& o);
+
 }  // namespace bedlab::bench

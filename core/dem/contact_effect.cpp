@@ -3,12 +3,17 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
 
 #include "common/errors.h"
 
+#include "dem/contact_simd.h"
 #include "dem/kernel_variant.h"
 #include "dem/parallel.h"
 #include "dem/time_step.h"
+#include "dem/wall_effect.h"
 #include "scene/scene.h"
 
 namespace bedlab::dem {
@@ -18,7 +23,11 @@ ContactEffect::ContactEffect(const Scene& s, bool friction, bool rotation)
   const bool tdash = params_.eta_t > 0 && params_.kt > 0;
   const bool pair = !params_.nominal_mass;
   kernel_ = pick_kernel<ContactEffect>(friction_, rotation_, tdash, pair);
-  nl_.configure(s.box_m, neighbour_skin_m(s));
+  // The bed is layered along gravity (when there is one): the list's slabs go across it.
+  const Vec3& g = s.gravity_m_per_s2;
+  const double ag[3] = {std::abs(g.x), std::abs(g.y), std::abs(g.z)};
+  const int gaxis = static_cast<int>(std::max_element(ag, ag + 3) - ag);
+  nl_.configure(s.box_m, neighbour_skin_m(s), ag[gaxis] > 0 ? gaxis : -1);
 }
 
 void ContactEffect::setup(World& w) {
@@ -28,7 +37,25 @@ void ContactEffect::setup(World& w) {
 
 void ContactEffect::rebuild(const Particles& p, int threads) {
   nl_.build(p, threads);
+  after_build(p, threads);
+}
+
+void ContactEffect::after_build(const Particles& p, int threads) {
   setup_buffers(p, threads);
+  if (fused_on_ && fused_.walls) fused_.walls->list_sorted(p, nl_.perm, nl_.chunk, threads);
+}
+
+ContactEffect::~ContactEffect() {
+  if (std::getenv("BEDLAB_DEM_PROFILE"))
+    for (int t = 0; t < 2; ++t)
+      std::fprintf(stderr, "thread %d: wait1 %.3f kernel %.3f wait2 %.3f reduce %.3f  slots %d\n", t, prof_[t][0], prof_[t][1], prof_[t][2], prof_[t][3],
+                   threads_ > t ? nl_.chunk[t + 1] - nl_.chunk[t] : 0);
+}
+
+void ContactEffect::attach_fused(const FusedDem& f) {
+  fused_ = f;
+  fused_on_ = true;
+  if (f.walls) f.walls->set_fused(true);
 }
 
 void ContactEffect::setup_buffers(const Particles& p, int threads) {
@@ -50,6 +77,16 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
         const double is = ims_[a] + ims_[nl_.nbr[k]];   // 1/m_ij = 1/m_i + 1/m_j (frozen: 0)
         pair_sqrt_m_[k] = is > 0 ? std::sqrt(1.0 / is) : 0.0;
       }
+  }
+  pair_row_.resize(nl_.pair_count());
+  for (std::size_t a = 0; a < n; ++a)
+    for (int k = nl_.row_start[a]; k < nl_.row_start[a + 1]; ++k) pair_row_[k] = static_cast<int>(a);
+  touch_.resize(threads);
+  res_.resize(threads);
+  for (int t = 0; t < threads; ++t) {
+    const std::size_t m = static_cast<std::size_t>(nl_.row_start[nl_.chunk[t + 1]] - nl_.row_start[nl_.chunk[t]]) + 8;
+    touch_[t].resize(m);
+    res_[t].resize(6 * m);
   }
   fbuf_.resize(threads);
   tbuf_.resize(threads);
@@ -106,7 +143,7 @@ void ContactEffect::add_forces(World& w) {
   if (restore_pending_) {  // the list the checkpointed run had, with its contact history
     restore_pending_ = false;
     nl_.restore(p, restore_pos_, restore_history_, threads);
-    setup_buffers(p, threads);
+    after_build(p, threads);
     restore_pos_.clear();
     restore_history_.clear();
   }
@@ -166,6 +203,269 @@ bool ContactEffect::step_region(Particles& p, double dt, bool check) {
   return moved != 0;
 }
 
+double ContactEffect::fused_step(World& w, bool drift, bool kick) {
+  Particles& p = w.particles;
+  const double dt = w.dt_s;
+  const int threads = kernel_threads(static_cast<long>(p.size()));
+  if (restore_pending_) {  // the list the checkpointed run had, with its contact history
+    restore_pending_ = false;
+    nl_.restore(p, restore_pos_, restore_history_, threads);
+    after_build(p, threads);
+    restore_pos_.clear();
+    restore_history_.clear();
+  }
+  if (threads != threads_ || nl_.builds() == 0 || p.size() != nl_.size()) {
+    if (drift) {  // (a new list: drift in index order first, then build at the new positions)
+      const double h = 0.5 * dt;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        p.vel[i] += (p.inv_mass[i] * h) * p.force[i];
+        p.pos[i] += (p.inv_mass[i] > 0 ? dt : 0.0) * p.vel[i];
+        if (fused_.rotation) p.omega[i] += (p.inv_inertia[i] * h) * p.torque[i];
+      }
+      drift = false;
+    }
+    rebuild(p, threads);
+  }
+  double sum = 0;
+  if (fused_region(p, dt, drift, true, kick, sum)) {
+    rebuild(p, threads_);
+    fused_region(p, dt, false, false, kick, sum);
+  }
+  return sum;
+}
+
+bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check, bool kick, double& sum) {
+  const int* perm = nl_.perm.data();
+  const int* chunk = nl_.chunk.data();
+  const Vec3* x0 = nl_.build_positions().data();
+  const double lim2 = 0.25 * nl_.skin() * nl_.skin();
+  const double h = 0.5 * dt;
+  const bool rot_k = rotation_;          // contact torques
+  const bool rot_i = fused_.rotation;    // omega integrated
+  const bool grav = fused_.gravity;
+  const Vec3 g = fused_.g;
+  WallEffect* walls = fused_.walls;
+  constexpr int kPad = 16;  // ints per cache line: one flag per line
+  flag_.assign(static_cast<std::size_t>(threads_) * kPad, 0);
+  part_sum_.assign(static_cast<std::size_t>(threads_) * 8, 0.0);
+  Vec3* pos = p.pos.data();
+  Vec3* vel = p.vel.data();
+  Vec3* om = p.omega.data();
+  Vec3* force = p.force.data();
+  Vec3* torque = p.torque.data();
+  const double* im = p.inv_mass.data();
+  const double* ii = p.inv_inertia.data();
+  const double* mass = p.mass.data();
+  bool stale = false;
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+    const int t = omp_get_thread_num();
+    const int k0 = chunk[t], k1 = chunk[t + 1];
+    int moved = 0;
+    for (int k = k0; k < k1; ++k) {  // first half kick, drift, gather, rebuild test
+      const int i = perm[k];
+      Vec3 x = pos[i], v = vel[i];
+      if (drift) {
+        v += (im[i] * h) * force[i];
+        x += (im[i] > 0 ? dt : 0.0) * v;
+        vel[i] = v;
+        pos[i] = x;
+        if (rot_i) om[i] += (ii[i] * h) * torque[i];
+      }
+      xs_[k] = x;
+      vs_[k] = v;
+      if (rot_k) ws_[k] = om[i];
+      if (check) {
+        const Vec3 d = x - x0[i];
+        moved |= dot(d, d) > lim2 ? 1 : 0;
+      }
+    }
+    flag_[t * kPad] = moved;
+    double tp0 = omp_get_wtime();
+#pragma omp barrier
+    double tp1 = omp_get_wtime();
+    int any = 0;
+    for (int th = 0; th < threads_; ++th) any |= flag_[th * kPad];
+    if (!any) {
+      (this->*kernel_)(dt, t);
+      if (walls) walls->fused_kernel(p, dt, t, fbuf_[t].data(), rot_k ? tbuf_[t].data() : nullptr);
+      double tp2 = omp_get_wtime();
+#pragma omp barrier
+      double tp3 = omp_get_wtime();
+      prof_[t][0] += tp1 - tp0; prof_[t][1] += tp2 - tp1; prof_[t][2] += tp3 - tp2;
+      // Each slot: its owner's buffer, then the lower threads' (partners b > a of their rows),
+      // in thread order (deterministic for a given thread count).
+      double s = 0;
+      for (int k = k0; k < k1; ++k) {
+        const int i = perm[k];
+        Vec3 f = fbuf_[t][k], tq;
+        if (rot_k) tq = tbuf_[t][k];
+        for (int th = 0; th < t; ++th)
+          if (k < hi_[th]) {
+            f += fbuf_[th][k];
+            if (rot_k) tq += tbuf_[th][k];
+          }
+        if (grav) f += mass[i] * g;
+        force[i] = f;
+        torque[i] = tq;
+        if (kick) {
+          const Vec3 v = vel[i] + (im[i] * h) * f;
+          vel[i] = v;
+          const Vec3& x = pos[i];
+          s += x.x + x.y + x.z + v.x + v.y + v.z;
+          if (rot_i) {
+            const Vec3 w = om[i] + (ii[i] * h) * tq;
+            om[i] = w;
+            s += w.x + w.y + w.z;
+          }
+        }
+      }
+      part_sum_[t * 8] = s;
+      prof_[t][3] += omp_get_wtime() - tp3;
+    }
+#pragma omp master
+    stale = any != 0;
+  }
+  if (!stale && kick) {
+    sum = 0;
+    for (int th = 0; th < threads_; ++th) sum += part_sum_[th * 8];
+  }
+  return stale;
+}
+
+double ContactEffect::fused_kick(Particles& p, double dt) {
+  const int* perm = nl_.perm.data();
+  const int* chunk = nl_.chunk.data();
+  const double h = 0.5 * dt;
+  const bool rot_i = fused_.rotation;
+  part_sum_.assign(static_cast<std::size_t>(threads_) * 8, 0.0);
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+    const int t = omp_get_thread_num();
+    double s = 0;
+    for (int k = chunk[t]; k < chunk[t + 1]; ++k) {
+      const int i = perm[k];
+      const Vec3 v = p.vel[i] + (p.inv_mass[i] * h) * p.force[i];
+      p.vel[i] = v;
+      const Vec3& x = p.pos[i];
+      s += x.x + x.y + x.z + v.x + v.y + v.z;
+      if (rot_i) {
+        const Vec3 w = p.omega[i] + (p.inv_inertia[i] * h) * p.torque[i];
+        p.omega[i] = w;
+        s += w.x + w.y + w.z;
+      }
+    }
+    part_sum_[t * 8] = s;
+  }
+  double sum = 0;
+  for (int th = 0; th < threads_; ++th) sum += part_sum_[th * 8];
+  return sum;
+}
+
+bool ContactEffect::simd_ = kAvx512;
+
+// The pair kernel on AVX-512: (1) the thread's listed pairs 8 at a time, distance test, the
+// touching ones' pair indices compressed into touch_[t] (the others' history ends); (2) the
+// touching pairs 8 at a time through contact_force8, the new delta_t scattered back, force
+// and n x F_t stored per pair; (3) a scalar pass adds them to both particles in pair order.
+template <bool Fric, bool Rot, bool TDash, bool PairMass>
+void ContactEffect::kernel_simd(double dt, int t) {
+#if defined(BEDLAB_DEM_AVX512)
+  using namespace simd;
+  const ContactParams c = params_;
+  const Vec3* x = xs_.data();
+  const Vec3* v = vs_.data();
+  const Vec3* w = Rot ? ws_.data() : nullptr;
+  const double* r = rs_.data();
+  const int* nbr = nl_.nbr.data();
+  const int* pa = pair_row_.data();
+  Vec3* shear = nl_.shear.data();
+  const double* psm = PairMass ? pair_sqrt_m_.data() : nullptr;
+  const double sm_nom = std::sqrt(0.5 * c.m_nominal);
+  Vec3* F = fbuf_[t].data();
+  Vec3* T = Rot ? tbuf_[t].data() : nullptr;
+  int* tk = touch_[t].data();
+  double* res = res_[t].data();
+  const int k0 = nl_.row_start[nl_.chunk[t]], k1 = nl_.row_start[nl_.chunk[t + 1]];
+  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  int nt = 0;
+  for (int k = k0; k < k1; k += 8) {
+    const int cnt = k1 - k < 8 ? k1 - k : 8;
+    const M m = static_cast<M>((1u << cnt) - 1);
+    const __m256i ib = _mm256_maskz_loadu_epi32(m, nbr + k);
+    const __m256i ia = _mm256_maskz_loadu_epi32(m, pa + k);
+    const V3 d = sub(gather3(m, ia, x), gather3(m, ib, x));
+    const D cut = add(gather1(m, ia, r), gather1(m, ib, r));
+    const M touch = lt(dot(d, d), mul(cut, cut)) & m;
+    _mm256_mask_compressstoreu_epi32(tk + nt, touch, _mm256_add_epi32(_mm256_set1_epi32(k), iota));
+    nt += __builtin_popcount(touch);
+    if constexpr (Fric) {
+      for (unsigned off = m & ~touch & 0xffu; off; off &= off - 1) shear[k + __builtin_ctz(off)] = Vec3{};
+    }
+  }
+  const int m_all = nt;  // results: fx fy fz tx ty tz, each of stride ms
+  const std::size_t ms = touch_[t].size();
+  const D zero = _mm512_setzero_pd(), one = set1(1.0);
+  const D dampn = set1(c.damp_n_per_sqrt_kg), dampt = set1(c.damp_t_per_sqrt_kg), smn = set1(sm_nom);
+  for (int j = 0; j < m_all; j += 8) {
+    const int cnt = m_all - j < 8 ? m_all - j : 8;
+    const M m = static_cast<M>((1u << cnt) - 1);
+    const __m256i kv = _mm256_maskz_loadu_epi32(m, tk + j);
+    const __m256i ia = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), m, kv, pa, 4);
+    const __m256i ib = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), m, kv, nbr, 4);
+    const V3 d = sub(gather3(m, ia, x), gather3(m, ib, x));
+    const D ra = gather1(m, ia, r), rb = gather1(m, ib, r);
+    const D r2 = dot(d, d);
+    const D cut = add(ra, rb);
+    const D dist = sqrt(r2);
+    const M pos = gt(dist, zero);
+    const D inv = div(one, sel(pos, dist, one));
+    const V3 nrm{sel(pos, mul(d.x, inv), one), sel(pos, mul(d.y, inv), zero), sel(pos, mul(d.z, inv), zero)};
+    const D sm = PairMass ? gather1(m, kv, psm) : smn;
+    const V3 dv = sub(gather3(m, ia, v), gather3(m, ib, v));
+    V3 wa{zero, zero, zero}, wb{zero, zero, zero};
+    if constexpr (Rot) {
+      wa = gather3(m, ia, w);
+      wb = gather3(m, ib, w);
+    }
+    V3 s{zero, zero, zero};
+    if constexpr (Fric) s = gather3(m, kv, shear);
+    V3 f, nxf{zero, zero, zero};
+    contact_force8<Fric, Rot, TDash>(c, nrm, sub(cut, dist), ra, rb, dv, wa, wb, mul(dampn, sm), mul(dampt, sm), s, dt,
+                                     f, nxf);
+    if constexpr (Fric) {
+      const __m256i k3 = _mm256_add_epi32(_mm256_add_epi32(kv, kv), kv);
+      double* sb = &shear->x;
+      _mm512_mask_i32scatter_pd(sb, m, k3, s.x, 8);
+      _mm512_mask_i32scatter_pd(sb + 1, m, k3, s.y, 8);
+      _mm512_mask_i32scatter_pd(sb + 2, m, k3, s.z, 8);
+    }
+    _mm512_mask_storeu_pd(res + j, m, f.x);
+    _mm512_mask_storeu_pd(res + ms + j, m, f.y);
+    _mm512_mask_storeu_pd(res + 2 * ms + j, m, f.z);
+    if constexpr (Rot) {
+      _mm512_mask_storeu_pd(res + 3 * ms + j, m, nxf.x);
+      _mm512_mask_storeu_pd(res + 4 * ms + j, m, nxf.y);
+      _mm512_mask_storeu_pd(res + 5 * ms + j, m, nxf.z);
+    }
+  }
+  for (int j = 0; j < m_all; ++j) {
+    const int k = tk[j], a = pa[k], b = nbr[k];
+    const Vec3 f{res[j], res[ms + j], res[2 * ms + j]};
+    F[a] += f;
+    F[b] -= f;
+    if constexpr (Rot) {
+      const Vec3 q{res[3 * ms + j], res[4 * ms + j], res[5 * ms + j]};
+      T[a] -= r[a] * q;
+      T[b] -= r[b] * q;
+    }
+  }
+#else
+  (void)dt;
+  (void)t;
+#endif
+}
+
 template <bool Fric, bool Rot, bool TDash, bool PairMass>
 void ContactEffect::kernel(double dt, int t) {
   const ContactParams c = params_;
@@ -184,6 +484,12 @@ void ContactEffect::kernel(double dt, int t) {
   for (int k = lo_[t]; k < hi_[t]; ++k) F[k] = Vec3{};
   if constexpr (Rot)
     for (int k = lo_[t]; k < hi_[t]; ++k) T[k] = Vec3{};
+  if constexpr (kAvx512) {
+    if (simd_) {
+      kernel_simd<Fric, Rot, TDash, PairMass>(dt, t);
+      return;
+    }
+  }
   const Vec3 zero{};
   for (int a = nl_.chunk[t]; a < nl_.chunk[t + 1]; ++a) {
     const Vec3 xa = x[a], va = v[a];

@@ -5,14 +5,27 @@
 #include <vector>
 
 #include "dem/contact_law.h"
+#include "dem/contact_simd.h"
 #include "dem/neighbor_list.h"
 #include "model/effect.h"
 
 namespace bedlab::dem {
 
+class WallEffect;
+
+// What the engine's fused DEM step does besides the contacts (ContactEffect::attach_fused).
+struct FusedDem {
+  WallEffect* walls = nullptr;  // walls listed and evaluated in the contacts' sorted order
+  bool gravity = false;         // F += m g
+  Vec3 g;
+  bool rotation = false;        // integrate omega (the engine's "rotation")
+};
+
 class ContactEffect : public Effect {
  public:
   ContactEffect(const Scene& s, bool friction, bool rotation);
+  ~ContactEffect() override;
+  double prof_[2][8] = {};
   std::string name() const override { return "contacts"; }
   void setup(World& w) override;
   void add_forces(World& w) override;
@@ -35,6 +48,26 @@ class ContactEffect : public Effect {
 
   template <bool Fric, bool Rot, bool TDash, bool PairMass>
   void kernel(double dt, int thread);  // thread's rows, inside the step's parallel region
+  // The AVX-512 pair kernel (contact_simd.h) where the build has it (default on), else the
+  // scalar one. Process-wide; for tests and benchmarks that compare the two.
+  static void set_simd(bool on) { simd_ = on && kAvx512; }
+  static bool simd() { return simd_; }
+
+  // Fused DEM step: the engine steps gravity, contacts, walls and velocity Verlet's kicks and
+  // drift in one parallel region per step (two on a step that rebuilds the list). Every
+  // per-particle pass runs in the list's sorted order and thread t always takes the slots of
+  // its row chunk [chunk[t], chunk[t+1]), so a particle's data stays with one thread (core)
+  // from one rebuild to the next. add_forces() is then not used.
+  void attach_fused(const FusedDem& f);
+  bool fused() const { return fused_on_; }
+  // One step's DEM part: when `drift`, the first half kick with F(t) and the drift; then
+  // p.force and p.torque are SET to gravity + contacts + walls at the new positions; when
+  // `kick`, the second half kick with them. Returns the sum of the x, y, z of every position,
+  // velocity (and angular velocity) after the step for the engine's finite check (0 when not
+  // `kick`).
+  double fused_step(World& w, bool drift, bool kick);
+  // The second half kick alone (after other effects added their forces); returns that sum.
+  double fused_kick(Particles& p, double dt);
 
  private:
   void rebuild(const Particles& p, int threads);
@@ -42,6 +75,18 @@ class ContactEffect : public Effect {
   // Gather (+ rebuild test when `check`), kernel, reduction; returns true (and adds no force)
   // when the list is stale.
   bool step_region(Particles& p, double dt, bool check);
+  template <bool Fric, bool Rot, bool TDash, bool PairMass>
+  void kernel_simd(double dt, int thread);
+  static bool simd_;
+  std::vector<int> pair_row_;                 // row a of each listed pair
+  std::vector<std::vector<int>> touch_;       // per thread: touching pairs of this step
+  std::vector<std::vector<double>> res_;      // per thread: their force and n x F_t
+  void after_build(const Particles& p, int threads);  // buffers, fused walls
+  bool fused_region(Particles& p, double dt, bool drift, bool check, bool kick, double& sum);
+  FusedDem fused_;
+  bool fused_on_ = false;
+  std::vector<int> flag_;     // per thread (padded): moved / stale
+  std::vector<double> part_sum_;
   using Kernel = void (ContactEffect::*)(double, int);
   ContactParams params_;
   double dt_limit_s_;

@@ -16,23 +16,6 @@ bool in_plan(const EffectPlanList& plan, const char* name) {
 
 std::string num(double v) { return format_number(v); }
 
-// F_i += m_i g (frozen particles get it too; the integrator ignores them). Serial: a few
-// microseconds for 10^4 particles, less than a fork/join of the threads costs.
-class GravityEffect : public Effect {
- public:
-  explicit GravityEffect(const Vec3& g) : g_(g) {}
-  std::string name() const override { return "gravity"; }
-  void add_forces(World& w) override {
-    Particles& p = w.particles;
-    const long n = static_cast<long>(p.size());
-    const Vec3 g = g_;
-    for (long i = 0; i < n; ++i) p.force[i] += p.mass[i] * g;
-  }
-
- private:
-  Vec3 g_;
-};
-
 bool dem_off(const Scene& s, std::string& why) {
   if (s.effects.dem) return false;
   why = "effects.dem = false: every particle is frozen";

@@ -34,9 +34,10 @@ int CellGrid::cell_index(const Vec3& x, int& ix, int& iy, int& iz) const {
   return (iz * ny + iy) * nx + ix;  // x fastest: slabs of x-rows, sorted order follows
 }
 
-void NeighborList::configure(const Vec3& box, double skin_m) {
+void NeighborList::configure(const Vec3& box, double skin_m, int layer_axis) {
   if (!(skin_m > 0)) throw InputError("run.neighbour_skin_m", "must be > 0 (0 selects 0.15 d)");
   box_ = box;
+  layer_axis_ = layer_axis;
   skin_ = skin_m;
   builds_ = 0;
   perm.clear();
@@ -90,13 +91,32 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   CellGrid g;
   g.setup(box_, 2 * rmax + skin_);
   const int nc = g.count();
+  // Sorted order: cells by (slow, mid, fast) axis with the axis of most cells slowest and the
+  // one of fewest fastest, except that the layer axis (gravity's: a bed is layered along it,
+  // its contacts at the bottom) is not the slowest. A pair's partner b > a then lies at most
+  // one slow layer ahead, so the rows of one thread touch few slots of another's; the threads'
+  // row chunks are slabs across the bed, alike in contacts; and the fast axis's three cells of
+  // the stencil are one contiguous range of slots.
+  const int ncell[3] = {g.nx, g.ny, g.nz};
+  int ax[3] = {0, 1, 2};  // ax[0] slowest ... ax[2] fastest
+  std::stable_sort(ax, ax + 3, [&](int u, int v) { return ncell[u] > ncell[v]; });
+  if (layer_axis_ >= 0 && ax[0] == layer_axis_ && ncell[ax[1]] > 1) std::swap(ax[0], ax[1]);
+  const int ns = ncell[ax[0]], nm = ncell[ax[1]], nf = ncell[ax[2]];
+  auto key_of = [&](const Vec3& x, int c[3]) {
+    int i3[3];
+    g.cell_index(x, i3[0], i3[1], i3[2]);
+    c[0] = i3[ax[0]];
+    c[1] = i3[ax[1]];
+    c[2] = i3[ax[2]];
+    return (c[0] * nm + c[1]) * nf + c[2];
+  };
 
   // Stable counting sort by cell (deterministic: ties keep index order).
   cell_of_.resize(n);
   cell_start_.assign(nc + 1, 0);
-  int ix, iy, iz;
+  int cc[3];
   for (int i = 0; i < n; ++i) {
-    cell_of_[i] = g.cell_index(X[i], ix, iy, iz);
+    cell_of_[i] = key_of(X[i], cc);
     ++cell_start_[cell_of_[i] + 1];
   }
   for (int c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
@@ -105,35 +125,42 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
     std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
     for (int i = 0; i < n; ++i) perm[fill[cell_of_[i]]++] = i;
   }
-  std::vector<Vec3> xs(n);
-  std::vector<double> rs(n);
+  xs_.resize(n);
+  rs_.resize(n);
   for (int a = 0; a < n; ++a) {
-    xs[a] = X[perm[a]];
-    rs[a] = p.radius[perm[a]];
+    xs_[a] = X[perm[a]];
+    rs_[a] = p.radius[perm[a]];
   }
+  const Vec3* xs = xs_.data();
+  const double* rs = rs_.data();
 
-  // Pairs b > a within r_a + r_b + skin, over the 27-cell stencil. Rows are split into
-  // `threads` static pieces built in parallel and concatenated in order (deterministic).
-  std::vector<std::vector<int>> part(threads);
-  std::vector<int> count(n + 1, 0);
+  // Pairs b > a within r_a + r_b + skin, over the 27-cell stencil walked in slot order (so
+  // each row's partners ascend). Rows are split into `threads` static pieces built in parallel
+  // and concatenated in order (deterministic).
+  if (static_cast<int>(part_.size()) < threads) part_.resize(threads);
+  count_.assign(n + 1, 0);
+  int* count = count_.data();
 #pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
   for (int t = 0; t < threads; ++t) {
     const int a0 = static_cast<int>(static_cast<long long>(n) * t / threads);
     const int a1 = static_cast<int>(static_cast<long long>(n) * (t + 1) / threads);
-    std::vector<int>& out = part[t];
+    std::vector<int>& out = part_[t];
+    out.clear();
     out.reserve(static_cast<std::size_t>(a1 - a0) * 8);
-    int jx, jy, jz;
+    int c[3];
     for (int a = a0; a < a1; ++a) {
-      g.cell_index(xs[a], jx, jy, jz);
+      key_of(xs[a], c);
       const std::size_t before = out.size();
-      for (int cz = std::max(0, jz - 1); cz <= std::min(g.nz - 1, jz + 1); ++cz)
-        for (int cy = std::max(0, jy - 1); cy <= std::min(g.ny - 1, jy + 1); ++cy) {
-          const int row = (cz * g.ny + cy) * g.nx;
-          const int b0 = std::max(a + 1, cell_start_[row + std::max(0, jx - 1)]);
-          const int b1 = cell_start_[row + std::min(g.nx - 1, jx + 1) + 1];
+      const Vec3 xa = xs[a];
+      const double ra = rs[a];
+      for (int cs = std::max(0, c[0] - 1); cs <= std::min(ns - 1, c[0] + 1); ++cs)
+        for (int cm = std::max(0, c[1] - 1); cm <= std::min(nm - 1, c[1] + 1); ++cm) {
+          const int row = (cs * nm + cm) * nf;
+          const int b0 = std::max(a + 1, cell_start_[row + std::max(0, c[2] - 1)]);
+          const int b1 = cell_start_[row + std::min(nf - 1, c[2] + 1) + 1];
           for (int b = b0; b < b1; ++b) {
-            const Vec3 d = xs[a] - xs[b];
-            const double cut = rs[a] + rs[b] + skin_;
+            const Vec3 d = xa - xs[b];
+            const double cut = ra + rs[b] + skin_;
             if (dot(d, d) < cut * cut) out.push_back(b);
           }
         }
@@ -145,7 +172,7 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   for (int a = 0; a < n; ++a) row_start[a + 1] = row_start[a] + count[a + 1];
   nbr.clear();
   nbr.reserve(row_start[n]);
-  for (auto& v : part) nbr.insert(nbr.end(), v.begin(), v.end());
+  for (int t = 0; t < threads; ++t) nbr.insert(nbr.end(), part_[t].begin(), part_[t].end());
   shear.assign(nbr.size(), Vec3{});
 
   // Row chunks for the force kernel, balanced by pair count (+ a per-row cost of 1 pair).
@@ -158,10 +185,9 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
     chunk[t] = a;
   }
 
-  std::vector<std::int64_t> ids(n);
-  for (int a = 0; a < n; ++a) ids[a] = p.id[perm[a]];
-  carry_history(std::move(old), ids);
-  sorted_ids_ = std::move(ids);
+  sorted_ids_.resize(n);
+  for (int a = 0; a < n; ++a) sorted_ids_[a] = p.id[perm[a]];
+  carry_history(std::move(old), sorted_ids_);
   pos_at_build_ = X;
   ++builds_;
 }

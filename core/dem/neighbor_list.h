@@ -1,7 +1,7 @@
 // Linked cells + Verlet half list with skin, in cell-sorted order, with per-pair contact history.
 //
-// On each build the particles are counting-sorted by cell: `perm[k]` is the particle index of
-// sorted slot k. Pairs are stored in that sorted space (a < b, CSR row a), so a kernel that
+// On each build the particles are counting-sorted by cell (the axis with the most cells
+// slowest, the one with the fewest fastest): `perm[k]` is the particle index of sorted slot k. Pairs are stored in that sorted space (a < b, CSR row a), so a kernel that
 // gathers positions/velocities into sorted order walks memory almost sequentially.
 // Cutoff of a pair: r_a + r_b + skin. The list stays valid until some particle has moved more
 // than skin / 2 since the build (then no pair can have come into contact unseen).
@@ -19,7 +19,8 @@ namespace bedlab::dem {
 class NeighborList {
  public:
   // box: domain size (origin at 0; particles outside are binned into the edge cells).
-  void configure(const Vec3& box, double skin_m);
+  // layer_axis: the axis a bed is layered along (gravity's, 0..2), or -1 (see build_from).
+  void configure(const Vec3& box, double skin_m, int layer_axis = -1);
   double skin() const { return skin_; }
 
   // Never built, particle count changed, or some particle moved > skin/2 since the build.
@@ -60,9 +61,13 @@ class NeighborList {
   void carry_history(std::vector<HistoryEntry> old, const std::vector<std::int64_t>& ids);
   Vec3 box_;
   double skin_ = 0;
+  int layer_axis_ = -1;
   std::vector<Vec3> pos_at_build_;  // index space
   std::vector<std::int64_t> sorted_ids_;  // particle ids of the sorted slots at the last build
-  std::vector<int> cell_start_, cell_of_;
+  std::vector<int> cell_start_, cell_of_, count_;
+  std::vector<Vec3> xs_;                 // build scratch: sorted positions and radii
+  std::vector<double> rs_;
+  std::vector<std::vector<int>> part_;   // build scratch: pairs of each thread's rows
   long long builds_ = 0;
 };
 

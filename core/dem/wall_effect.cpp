@@ -70,17 +70,27 @@ void WallEffect::load_state(const EffectState& s) {
   }
 }
 
-void WallEffect::rebuild(const Particles& p, int threads) {
+void WallEffect::rebuild(const Particles& p, int threads) { list(p, threads, nullptr, nullptr); }
+
+void WallEffect::list_sorted(const Particles& p, const std::vector<int>& perm, const std::vector<int>& chunk, int threads) {
+  list(p, threads, perm.data(), chunk.data());
+}
+
+void WallEffect::list(const Particles& p, int threads, const int* perm, const int* slot_chunk) {
   std::vector<std::pair<std::int64_t, Vec3>> old = history();
   cand_i_.clear();
+  cand_dst_.clear();
   cand_face_.clear();
   const int n = static_cast<int>(p.size());
-  for (int i = 0; i < n; ++i)
+  for (int k = 0; k < n; ++k) {
+    const int i = perm ? perm[k] : k;
     for (int f : faces_)
       if (gap(p, i, f) < p.radius[i] + skin_) {
         cand_i_.push_back(i);
+        cand_dst_.push_back(k);
         cand_face_.push_back(static_cast<std::uint8_t>(f));
       }
+  }
   shear_.assign(cand_i_.size(), Vec3{});
   if (!old.empty())
     for (std::size_t c = 0; c < cand_i_.size(); ++c) {
@@ -94,16 +104,24 @@ void WallEffect::rebuild(const Particles& p, int threads) {
   chunk_.assign(threads_ + 1, nc);
   chunk_[0] = 0;
   for (int t = 1; t < threads_; ++t) {
-    int c = static_cast<int>(static_cast<long long>(nc) * t / threads_);
-    c = std::max(c, chunk_[t - 1]);
-    while (c > 0 && c < nc && cand_i_[c] == cand_i_[c - 1]) ++c;  // one particle, one thread
+    int c;
+    if (slot_chunk) {  // the candidates of the slots thread t owns
+      c = static_cast<int>(std::lower_bound(cand_dst_.begin(), cand_dst_.end(), slot_chunk[t]) - cand_dst_.begin());
+    } else {
+      c = static_cast<int>(static_cast<long long>(nc) * t / threads_);
+      c = std::max(c, chunk_[t - 1]);
+      while (c > 0 && c < nc && cand_i_[c] == cand_i_[c - 1]) ++c;  // one particle, one thread
+    }
     chunk_[t] = c;
   }
-  pos_at_build_ = p.pos;
+  if (!perm) pos_at_build_ = p.pos;
   ids_at_build_ = p.id;
 }
 
-void WallEffect::setup(World& w) { rebuild(w.particles, kernel_threads(static_cast<long>(w.particles.size()))); }
+void WallEffect::setup(World& w) {
+  if (fused_) return;  // listed with the contacts' neighbour list (ContactEffect::rebuild)
+  rebuild(w.particles, kernel_threads(static_cast<long>(w.particles.size())));
+}
 
 void WallEffect::add_forces(World& w) {
   Particles& p = w.particles;
@@ -126,12 +144,12 @@ void WallEffect::add_forces(World& w) {
 #pragma omp single
       rebuild(p, threads);
     }
-    (this->*kernel_)(p, dt, omp_get_thread_num());
+    (this->*kernel_)(p, dt, omp_get_thread_num(), p.force.data(), p.torque.data());
   }
 }
 
 template <bool Fric, bool Rot, bool TDash, bool PairMass>
-void WallEffect::kernel(Particles& p, double dt, int t) {
+void WallEffect::kernel(Particles& p, double dt, int t, Vec3* F, Vec3* T) {
   const ContactParams c = params_;
   const double sm_nom = std::sqrt(c.m_nominal);  // "nominal": m of the nominal sphere
   const Vec3 zero{};
@@ -151,8 +169,8 @@ void WallEffect::kernel(Particles& p, double dt, int t) {
     const ContactResult res = contact_force<Fric, Rot, TDash>(
         c, nrm, delta, r, 0.0, p.vel[i], Rot ? p.omega[i] : zero, zero, c.damp_n_per_sqrt_kg * sm,
         c.damp_t_per_sqrt_kg * sm, shear_[k], dt);
-    p.force[i] += res.f;
-    if constexpr (Rot) p.torque[i] -= r * res.n_cross_ft;
+    F[cand_dst_[k]] += res.f;
+    if constexpr (Rot) T[cand_dst_[k]] -= r * res.n_cross_ft;
   }
 }
 

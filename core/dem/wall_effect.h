@@ -30,13 +30,25 @@ class WallEffect : public Effect {
   void save_state(EffectState& s) override;
   void load_state(const EffectState& s) override;
 
+  // Thread's candidates, inside a parallel region: adds candidate c's force to F[dst(c)] and its
+  // torque to T[dst(c)] (dst: the particle index, or the sorted slot when listed by list_sorted).
   template <bool Fric, bool Rot, bool TDash, bool PairMass>
-  void kernel(Particles& p, double dt, int thread);  // thread's candidates, inside add_forces' region
+  void kernel(Particles& p, double dt, int thread, Vec3* F, Vec3* T);
+
+  // Fused DEM step (ContactEffect::attach_fused): the candidates are listed with the contacts'
+  // neighbour list, in its sorted order, each thread taking those of the slots it owns
+  // (slot_chunk, the list's row chunks), and add_forces / setup are not used.
+  void set_fused(bool on) { fused_ = on; }
+  void list_sorted(const Particles& p, const std::vector<int>& perm, const std::vector<int>& slot_chunk, int threads);
+  void fused_kernel(Particles& p, double dt, int thread, Vec3* F_sorted, Vec3* T_sorted) {
+    (this->*kernel_)(p, dt, thread, F_sorted, T_sorted);
+  }
 
  private:
   void rebuild(const Particles& p, int threads);
+  void list(const Particles& p, int threads, const int* perm, const int* slot_chunk);
   double gap(const Particles& p, int i, int face) const;  // distance centre - wall
-  using Kernel = void (WallEffect::*)(Particles&, double, int);
+  using Kernel = void (WallEffect::*)(Particles&, double, int, Vec3*, Vec3*);
   ContactParams params_;
   double dt_limit_s_;
   bool friction_, rotation_;
@@ -44,13 +56,15 @@ class WallEffect : public Effect {
   Vec3 box_;
   double skin_ = 0;
   std::vector<int> faces_;           // active faces: 0..5 = x_min, x_max, y_min, y_max, z_min, z_max
-  std::vector<int> cand_i_;          // candidates sorted by particle index
+  std::vector<int> cand_i_;          // candidates sorted by particle index (or by slot when fused)
+  std::vector<int> cand_dst_;        // where each candidate's force goes: particle index or slot
   std::vector<std::uint8_t> cand_face_;
   std::vector<Vec3> shear_;
   std::vector<int> chunk_;           // thread t: candidates [chunk_[t], chunk_[t+1]), split at particle boundaries
   std::vector<Vec3> pos_at_build_;
   std::vector<std::int64_t> ids_at_build_;
   int threads_ = 0;
+  bool fused_ = false;
   std::vector<std::pair<std::int64_t, Vec3>> history() const;  // sorted by key
 };
 

@@ -5,7 +5,10 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "dem/contact_effect.h"
+#include "dem/dem_effects.h"
 #include "dem/integrator.h"
+#include "dem/wall_effect.h"
 #include "dem/time_step.h"
 #include "engine/effect_list.h"
 #include "engine/initial_state.h"
@@ -58,6 +61,26 @@ void Simulation::init() {
         << e->name() << "\" is stable at; allowed [0, " << e->max_inlet_velocity_m_per_s() << "] m/s";
       throw InputError("gas.inlet", m.str());
     }
+  // Fused DEM step when the list starts with the DEM effects (gravity, contacts, walls) and
+  // holds contacts: they are then stepped together in the contacts' region, others after.
+  {
+    dem::FusedDem f;
+    dem::ContactEffect* contacts = nullptr;
+    std::size_t k = 0;
+    for (; k < effects_.size(); ++k) {
+      Effect* e = effects_[k].get();
+      if (auto* c = dynamic_cast<dem::ContactEffect*>(e)) contacts = c;
+      else if (auto* wl = dynamic_cast<dem::WallEffect*>(e)) f.walls = wl;
+      else if (auto* g = dynamic_cast<dem::GravityEffect*>(e)) { f.gravity = true; f.g = g->g(); }
+      else break;
+    }
+    if (contacts) {
+      f.rotation = rotation_;
+      contacts->attach_fused(f);
+      fused_ = contacts;
+      for (; k < effects_.size(); ++k) others_.push_back(effects_[k].get());
+    }
+  }
   world_ = std::make_unique<World>(World{scene_, particles_});
   world_->dt_s = dt_;
   world_->inlet_velocity_m_per_s = inlet_velocity_m_per_s();
@@ -98,8 +121,52 @@ void Simulation::compute_forces() {
   }
 }
 
+void Simulation::step_fused() {
+  using clock = std::chrono::steady_clock;
+  World& w = *world_;
+  auto* contacts = static_cast<dem::ContactEffect*>(fused_);
+  auto others = [&] {
+    for (Effect* e : others_) {
+      auto t0 = clock::now();
+      e->add_forces(w);
+      e->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+    }
+  };
+  if (!forces_valid_) {  // F(t0) for the first half kick
+    w.initial_force_pass = true;
+    auto t0 = clock::now();
+    contacts->fused_step(w, false, false);
+    fused_->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+    others();
+    w.initial_force_pass = false;
+    forces_valid_ = true;
+  }
+  auto t0 = clock::now();
+  double sum = contacts->fused_step(w, true, others_.empty());
+  fused_->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+  if (!others_.empty()) {
+    others();
+    sum = contacts->fused_kick(particles_, dt_);
+  }
+  for (auto& e : effects_) e->end_step(w);
+  ++step_;
+  time_ = step_ * dt_;
+  if (!std::isfinite(sum)) {  // check_finite names the field and particle
+    check_finite();
+    throw NumericalError("particle state overflowed (|x| or |v| ~ 1e308) at t = " + std::to_string(time_) + " s");
+  }
+}
+
 void Simulation::step() {
   World& w = *world_;
+  if (fused_) {
+    w.time_s = time_;
+    w.step = step_;
+    w.dt_s = dt_;
+    w.inlet_velocity_m_per_s = inlet_velocity_m_per_s();
+    step_fused();
+    return;
+  }
   w.time_s = time_;
   w.step = step_;
   w.dt_s = dt_;

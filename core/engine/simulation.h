@@ -58,6 +58,7 @@ class Simulation {
   void init();                // effects, dt checks, world; after particles_ are in place
   void compute_forces();      // zero forces, then every effect's add_forces (timed)
   void check_finite() const;  // NaN/Inf watchdog: throws NumericalError naming field, particle, time
+  void step_fused();          // step() when fused_ (gravity, contacts, walls in one region)
   Scene scene_;
   Particles particles_;
   EffectPlanList plan_;
@@ -69,6 +70,10 @@ class Simulation {
   long long step_ = 0;
   bool rotation_ = true;
   bool forces_valid_ = false;  // F(t) of the current state has been evaluated
+  // The fused DEM step (ContactEffect::attach_fused): the DEM effects at the head of the list
+  // run inside the contacts' parallel region; `others_` (gas models) follow as usual.
+  Effect* fused_ = nullptr;  // the contacts effect (its wall_seconds holds the fused step's)
+  std::vector<Effect*> others_;
 };
 
 }  // namespace bedlab
