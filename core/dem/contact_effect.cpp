@@ -3,8 +3,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 
 #include "common/errors.h"
@@ -45,13 +43,6 @@ void ContactEffect::after_build(const Particles& p, int threads) {
   if (fused_on_ && fused_.walls) fused_.walls->list_sorted(p, nl_.perm, nl_.chunk, threads);
 }
 
-ContactEffect::~ContactEffect() {
-  if (std::getenv("BEDLAB_DEM_PROFILE"))
-    for (int t = 0; t < 2; ++t)
-      std::fprintf(stderr, "thread %d: wait1 %.3f kernel %.3f wait2 %.3f reduce %.3f  slots %d\n", t, prof_[t][0], prof_[t][1], prof_[t][2], prof_[t][3],
-                   threads_ > t ? nl_.chunk[t + 1] - nl_.chunk[t] : 0);
-}
-
 void ContactEffect::attach_fused(const FusedDem& f) {
   fused_ = f;
   fused_on_ = true;
@@ -66,9 +57,16 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
   xs_.resize(n);
   vs_.resize(n);
   if (rotation_) ws_.resize(n);
+  iis_.resize(n);
+  ms_.resize(n);
+  x0s_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    rs_[k] = p.radius[nl_.perm[k]];
-    ims_[k] = p.inv_mass[nl_.perm[k]];
+    const int i = nl_.perm[k];
+    rs_[k] = p.radius[i];
+    ims_[k] = p.inv_mass[i];
+    iis_[k] = p.inv_inertia[i];
+    ms_[k] = p.mass[i];
+    x0s_[k] = nl_.build_positions()[i];
   }
   if (!params_.nominal_mass) {
     pair_sqrt_m_.resize(nl_.pair_count());
@@ -85,8 +83,8 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
   res_.resize(threads);
   for (int t = 0; t < threads; ++t) {
     const std::size_t m = static_cast<std::size_t>(nl_.row_start[nl_.chunk[t + 1]] - nl_.row_start[nl_.chunk[t]]) + 8;
-    touch_[t].resize(m);
-    res_[t].resize(6 * m);
+    touch_[t].resize(3 * m);
+    res_[t].resize(11 * m);
   }
   fbuf_.resize(threads);
   tbuf_.resize(threads);
@@ -237,7 +235,7 @@ double ContactEffect::fused_step(World& w, bool drift, bool kick) {
 bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check, bool kick, double& sum) {
   const int* perm = nl_.perm.data();
   const int* chunk = nl_.chunk.data();
-  const Vec3* x0 = nl_.build_positions().data();
+  const Vec3* x0 = x0s_.data();  // sorted space, as the constants below
   const double lim2 = 0.25 * nl_.skin() * nl_.skin();
   const double h = 0.5 * dt;
   const bool rot_k = rotation_;          // contact torques
@@ -253,9 +251,9 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   Vec3* om = p.omega.data();
   Vec3* force = p.force.data();
   Vec3* torque = p.torque.data();
-  const double* im = p.inv_mass.data();
-  const double* ii = p.inv_inertia.data();
-  const double* mass = p.mass.data();
+  const double* im = ims_.data();
+  const double* ii = iis_.data();
+  const double* mass = ms_.data();
   bool stale = false;
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
@@ -266,33 +264,32 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
       const int i = perm[k];
       Vec3 x = pos[i], v = vel[i];
       if (drift) {
-        v += (im[i] * h) * force[i];
-        x += (im[i] > 0 ? dt : 0.0) * v;
+        v += (im[k] * h) * force[i];
+        x += (im[k] > 0 ? dt : 0.0) * v;
         vel[i] = v;
         pos[i] = x;
-        if (rot_i) om[i] += (ii[i] * h) * torque[i];
+        if (rot_i) om[i] += (ii[k] * h) * torque[i];
       }
       xs_[k] = x;
       vs_[k] = v;
       if (rot_k) ws_[k] = om[i];
       if (check) {
-        const Vec3 d = x - x0[i];
+        const Vec3 d = x - x0[k];
         moved |= dot(d, d) > lim2 ? 1 : 0;
       }
     }
     flag_[t * kPad] = moved;
-    double tp0 = omp_get_wtime();
 #pragma omp barrier
-    double tp1 = omp_get_wtime();
     int any = 0;
     for (int th = 0; th < threads_; ++th) any |= flag_[th * kPad];
     if (!any) {
       (this->*kernel_)(dt, t);
-      if (walls) walls->fused_kernel(p, dt, t, fbuf_[t].data(), rot_k ? tbuf_[t].data() : nullptr);
-      double tp2 = omp_get_wtime();
+      if (walls) {
+        const WallEffect::WallInputs in{xs_.data(), vs_.data(), rot_k ? ws_.data() : nullptr, rs_.data(), ms_.data(),
+                                        ims_.data(), nullptr};
+        walls->fused_kernel(in, dt, t, fbuf_[t].data(), rot_k ? tbuf_[t].data() : nullptr);
+      }
 #pragma omp barrier
-      double tp3 = omp_get_wtime();
-      prof_[t][0] += tp1 - tp0; prof_[t][1] += tp2 - tp1; prof_[t][2] += tp3 - tp2;
       // Each slot: its owner's buffer, then the lower threads' (partners b > a of their rows),
       // in thread order (deterministic for a given thread count).
       double s = 0;
@@ -305,23 +302,22 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
             f += fbuf_[th][k];
             if (rot_k) tq += tbuf_[th][k];
           }
-        if (grav) f += mass[i] * g;
+        if (grav) f += mass[k] * g;
         force[i] = f;
         torque[i] = tq;
         if (kick) {
-          const Vec3 v = vel[i] + (im[i] * h) * f;
+          const Vec3 v = vel[i] + (im[k] * h) * f;
           vel[i] = v;
           const Vec3& x = pos[i];
           s += x.x + x.y + x.z + v.x + v.y + v.z;
           if (rot_i) {
-            const Vec3 w = om[i] + (ii[i] * h) * tq;
+            const Vec3 w = om[i] + (ii[k] * h) * tq;
             om[i] = w;
             s += w.x + w.y + w.z;
           }
         }
       }
       part_sum_[t * 8] = s;
-      prof_[t][3] += omp_get_wtime() - tp3;
     }
 #pragma omp master
     stale = any != 0;
@@ -365,9 +361,10 @@ double ContactEffect::fused_kick(Particles& p, double dt) {
 bool ContactEffect::simd_ = kAvx512;
 
 // The pair kernel on AVX-512: (1) the thread's listed pairs 8 at a time, distance test, the
-// touching ones' pair indices compressed into touch_[t] (the others' history ends); (2) the
-// touching pairs 8 at a time through contact_force8, the new delta_t scattered back, force
-// and n x F_t stored per pair; (3) a scalar pass adds them to both particles in pair order.
+// touching ones' pair index, particles, separation and radii compressed into touch_[t] and
+// res_[t] (the others' history ends); (2) the touching pairs 8 at a time through
+// contact_force8, the new delta_t scattered back, force and n x F_t stored per pair; (3) a
+// scalar pass adds them to both particles in pair order.
 template <bool Fric, bool Rot, bool TDash, bool PairMass>
 void ContactEffect::kernel_simd(double dt, int t) {
 #if defined(BEDLAB_DEM_AVX512)
@@ -384,8 +381,14 @@ void ContactEffect::kernel_simd(double dt, int t) {
   const double sm_nom = std::sqrt(0.5 * c.m_nominal);
   Vec3* F = fbuf_[t].data();
   Vec3* T = Rot ? tbuf_[t].data() : nullptr;
-  int* tk = touch_[t].data();
-  double* res = res_[t].data();
+  const std::size_t ms = touch_[t].size() / 3;  // capacity: the thread's listed pairs + 8
+  int* tk = touch_[t].data();   // touching pairs: pair index, row a, partner b
+  int* tia = tk + ms;
+  int* tib = tk + 2 * ms;
+  double* res = res_[t].data();  // per touching pair: d (3), r_a, r_b, then f (3), n x F_t (3)
+  double *tdx = res, *tdy = res + ms, *tdz = res + 2 * ms, *tra = res + 3 * ms, *trb = res + 4 * ms;
+  double *tfx = res + 5 * ms, *tfy = res + 6 * ms, *tfz = res + 7 * ms;
+  double *tqx = res + 8 * ms, *tqy = res + 9 * ms, *tqz = res + 10 * ms;
   const int k0 = nl_.row_start[nl_.chunk[t]], k1 = nl_.row_start[nl_.chunk[t + 1]];
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   int nt = 0;
@@ -395,26 +398,34 @@ void ContactEffect::kernel_simd(double dt, int t) {
     const __m256i ib = _mm256_maskz_loadu_epi32(m, nbr + k);
     const __m256i ia = _mm256_maskz_loadu_epi32(m, pa + k);
     const V3 d = sub(gather3(m, ia, x), gather3(m, ib, x));
-    const D cut = add(gather1(m, ia, r), gather1(m, ib, r));
+    const D ra = gather1(m, ia, r), rb = gather1(m, ib, r);
+    const D cut = add(ra, rb);
     const M touch = lt(dot(d, d), mul(cut, cut)) & m;
-    _mm256_mask_compressstoreu_epi32(tk + nt, touch, _mm256_add_epi32(_mm256_set1_epi32(k), iota));
+    // Compress the touching lanes to the front and store all 8 (the tail is overwritten next).
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(tk + nt),
+                        _mm256_maskz_compress_epi32(touch, _mm256_add_epi32(_mm256_set1_epi32(k), iota)));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(tia + nt), _mm256_maskz_compress_epi32(touch, ia));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(tib + nt), _mm256_maskz_compress_epi32(touch, ib));
+    _mm512_storeu_pd(tdx + nt, _mm512_maskz_compress_pd(touch, d.x));
+    _mm512_storeu_pd(tdy + nt, _mm512_maskz_compress_pd(touch, d.y));
+    _mm512_storeu_pd(tdz + nt, _mm512_maskz_compress_pd(touch, d.z));
+    _mm512_storeu_pd(tra + nt, _mm512_maskz_compress_pd(touch, ra));
+    _mm512_storeu_pd(trb + nt, _mm512_maskz_compress_pd(touch, rb));
     nt += __builtin_popcount(touch);
     if constexpr (Fric) {
       for (unsigned off = m & ~touch & 0xffu; off; off &= off - 1) shear[k + __builtin_ctz(off)] = Vec3{};
     }
   }
-  const int m_all = nt;  // results: fx fy fz tx ty tz, each of stride ms
-  const std::size_t ms = touch_[t].size();
   const D zero = _mm512_setzero_pd(), one = set1(1.0);
   const D dampn = set1(c.damp_n_per_sqrt_kg), dampt = set1(c.damp_t_per_sqrt_kg), smn = set1(sm_nom);
-  for (int j = 0; j < m_all; j += 8) {
-    const int cnt = m_all - j < 8 ? m_all - j : 8;
+  for (int j = 0; j < nt; j += 8) {
+    const int cnt = nt - j < 8 ? nt - j : 8;
     const M m = static_cast<M>((1u << cnt) - 1);
     const __m256i kv = _mm256_maskz_loadu_epi32(m, tk + j);
-    const __m256i ia = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), m, kv, pa, 4);
-    const __m256i ib = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), m, kv, nbr, 4);
-    const V3 d = sub(gather3(m, ia, x), gather3(m, ib, x));
-    const D ra = gather1(m, ia, r), rb = gather1(m, ib, r);
+    const __m256i ia = _mm256_maskz_loadu_epi32(m, tia + j);
+    const __m256i ib = _mm256_maskz_loadu_epi32(m, tib + j);
+    const V3 d{_mm512_maskz_loadu_pd(m, tdx + j), _mm512_maskz_loadu_pd(m, tdy + j), _mm512_maskz_loadu_pd(m, tdz + j)};
+    const D ra = _mm512_maskz_loadu_pd(m, tra + j), rb = _mm512_maskz_loadu_pd(m, trb + j);
     const D r2 = dot(d, d);
     const D cut = add(ra, rb);
     const D dist = sqrt(r2);
@@ -440,24 +451,24 @@ void ContactEffect::kernel_simd(double dt, int t) {
       _mm512_mask_i32scatter_pd(sb + 1, m, k3, s.y, 8);
       _mm512_mask_i32scatter_pd(sb + 2, m, k3, s.z, 8);
     }
-    _mm512_mask_storeu_pd(res + j, m, f.x);
-    _mm512_mask_storeu_pd(res + ms + j, m, f.y);
-    _mm512_mask_storeu_pd(res + 2 * ms + j, m, f.z);
+    _mm512_mask_storeu_pd(tfx + j, m, f.x);
+    _mm512_mask_storeu_pd(tfy + j, m, f.y);
+    _mm512_mask_storeu_pd(tfz + j, m, f.z);
     if constexpr (Rot) {
-      _mm512_mask_storeu_pd(res + 3 * ms + j, m, nxf.x);
-      _mm512_mask_storeu_pd(res + 4 * ms + j, m, nxf.y);
-      _mm512_mask_storeu_pd(res + 5 * ms + j, m, nxf.z);
+      _mm512_mask_storeu_pd(tqx + j, m, nxf.x);
+      _mm512_mask_storeu_pd(tqy + j, m, nxf.y);
+      _mm512_mask_storeu_pd(tqz + j, m, nxf.z);
     }
   }
-  for (int j = 0; j < m_all; ++j) {
-    const int k = tk[j], a = pa[k], b = nbr[k];
-    const Vec3 f{res[j], res[ms + j], res[2 * ms + j]};
+  for (int j = 0; j < nt; ++j) {
+    const int a = tia[j], b = tib[j];
+    const Vec3 f{tfx[j], tfy[j], tfz[j]};
     F[a] += f;
     F[b] -= f;
     if constexpr (Rot) {
-      const Vec3 q{res[3 * ms + j], res[4 * ms + j], res[5 * ms + j]};
-      T[a] -= r[a] * q;
-      T[b] -= r[b] * q;
+      const Vec3 q{tqx[j], tqy[j], tqz[j]};
+      T[a] -= tra[j] * q;
+      T[b] -= trb[j] * q;
     }
   }
 #else

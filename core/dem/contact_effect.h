@@ -24,8 +24,6 @@ struct FusedDem {
 class ContactEffect : public Effect {
  public:
   ContactEffect(const Scene& s, bool friction, bool rotation);
-  ~ContactEffect() override;
-  double prof_[2][8] = {};
   std::string name() const override { return "contacts"; }
   void setup(World& w) override;
   void add_forces(World& w) override;
@@ -100,6 +98,10 @@ class ContactEffect : public Effect {
   // Sorted-space copies (slot k = particle perm[k]).
   std::vector<Vec3> xs_, vs_, ws_;
   std::vector<double> rs_, ims_;
+  // Per-particle constants (inverse mass and inertia, mass) and the build positions, in sorted
+  // space, refreshed at every build (the engine sets masses only before the first).
+  std::vector<double> iis_, ms_;
+  std::vector<Vec3> x0s_;
   std::vector<double> pair_sqrt_m_;  // sqrt(m_ij) per pair (damping mass "pair")
   std::vector<std::vector<Vec3>> fbuf_, tbuf_;  // per-thread force / torque, sorted space
   std::vector<int> lo_, hi_;                    // slots thread t writes: [lo_[t], hi_[t])

@@ -101,6 +101,31 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   int ax[3] = {0, 1, 2};  // ax[0] slowest ... ax[2] fastest
   std::stable_sort(ax, ax + 3, [&](int u, int v) { return ncell[u] > ncell[v]; });
   if (layer_axis_ >= 0 && ax[0] == layer_axis_ && ncell[ax[1]] > 1) std::swap(ax[0], ax[1]);
+  // When the particle index order follows one axis (a lattice built layer by layer, or a bed
+  // settled from it), that axis goes slowest: the threads' slot chunks are then also nearly
+  // index ranges, and the per-particle arrays (index space) are written by one thread per
+  // cache line. Measure per axis: how often consecutive indices fall on opposite sides of
+  // the mean plane (about the two-thread split; the same choice for every thread count).
+  if (n > 64) {
+    long flips[3] = {0, 0, 0};
+    Vec3 mean;
+    for (int i = 0; i < n; ++i) mean += X[i];
+    mean *= 1.0 / n;
+    for (int i = 1; i < n; ++i)
+      for (int a = 0; a < 3; ++a) flips[a] += (X[i][a] < mean[a]) != (X[i - 1][a] < mean[a]);
+    int best = ax[0];
+    for (int a = 0; a < 3; ++a)
+      if (ncell[a] > 1 && 4 * flips[a] < flips[best]) best = a;
+    if (best != ax[0]) {
+      int rest[2], m = 0;
+      for (int a = 0; a < 3; ++a)
+        if (a != best) rest[m++] = a;
+      if (ncell[rest[0]] < ncell[rest[1]]) std::swap(rest[0], rest[1]);
+      ax[0] = best;
+      ax[1] = rest[0];
+      ax[2] = rest[1];
+    }
+  }
   const int ns = ncell[ax[0]], nm = ncell[ax[1]], nf = ncell[ax[2]];
   auto key_of = [&](const Vec3& x, int c[3]) {
     int i3[3];
@@ -139,7 +164,9 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   // and concatenated in order (deterministic).
   if (static_cast<int>(part_.size()) < threads) part_.resize(threads);
   count_.assign(n + 1, 0);
+  touching_.assign(n, 0);
   int* count = count_.data();
+  int* touching = touching_.data();
 #pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
   for (int t = 0; t < threads; ++t) {
     const int a0 = static_cast<int>(static_cast<long long>(n) * t / threads);
@@ -160,8 +187,12 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
           const int b1 = cell_start_[row + std::min(nf - 1, c[2] + 1) + 1];
           for (int b = b0; b < b1; ++b) {
             const Vec3 d = xa - xs[b];
-            const double cut = ra + rs[b] + skin_;
-            if (dot(d, d) < cut * cut) out.push_back(b);
+            const double cut = ra + rs[b] + skin_, touch = ra + rs[b];
+            const double r2 = dot(d, d);
+            if (r2 < cut * cut) {
+              out.push_back(b);
+              touching[a] += r2 < touch * touch;
+            }
           }
         }
       count[a + 1] = static_cast<int>(out.size() - before);
@@ -175,14 +206,18 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   for (int t = 0; t < threads; ++t) nbr.insert(nbr.end(), part_[t].begin(), part_[t].end());
   shear.assign(nbr.size(), Vec3{});
 
-  // Row chunks for the force kernel, balanced by pair count (+ a per-row cost of 1 pair).
+  // Row chunks for the threads, balanced by cost: a listed pair 1, a touching one 3 more, a
+  // row (its particle's passes) 3.
   chunk.assign(threads + 1, n);
   chunk[0] = 0;
-  const double total = static_cast<double>(nbr.size()) + n;
-  for (int t = 1, a = 0; t < threads; ++t) {
-    const double target = total * t / threads;
-    while (a < n && row_start[a] + a < target) ++a;
-    chunk[t] = a;
+  if (threads > 1) {
+    std::vector<double> cum(n + 1, 0.0);
+    for (int a = 0; a < n; ++a) cum[a + 1] = cum[a] + (row_start[a + 1] - row_start[a]) + 3.0 * touching[a] + 3.0;
+    for (int t = 1, a = 0; t < threads; ++t) {
+      const double target = cum[n] * t / threads;
+      while (a < n && cum[a] < target) ++a;
+      chunk[t] = a;
+    }
   }
 
   sorted_ids_.resize(n);

@@ -64,7 +64,7 @@ class NeighborList {
   int layer_axis_ = -1;
   std::vector<Vec3> pos_at_build_;  // index space
   std::vector<std::int64_t> sorted_ids_;  // particle ids of the sorted slots at the last build
-  std::vector<int> cell_start_, cell_of_, count_;
+  std::vector<int> cell_start_, cell_of_, count_, touching_;
   std::vector<Vec3> xs_;                 // build scratch: sorted positions and radii
   std::vector<double> rs_;
   std::vector<std::vector<int>> part_;   // build scratch: pairs of each thread's rows

@@ -144,30 +144,35 @@ void WallEffect::add_forces(World& w) {
 #pragma omp single
       rebuild(p, threads);
     }
-    (this->*kernel_)(p, dt, omp_get_thread_num(), p.force.data(), p.torque.data());
+    const WallInputs in{p.pos.data(), p.vel.data(), p.omega.data(), p.radius.data(), p.mass.data(), p.inv_mass.data(),
+                        cand_i_.data()};
+    (this->*kernel_)(in, dt, omp_get_thread_num(), p.force.data(), p.torque.data());
   }
 }
 
 template <bool Fric, bool Rot, bool TDash, bool PairMass>
-void WallEffect::kernel(Particles& p, double dt, int t, Vec3* F, Vec3* T) {
+void WallEffect::kernel(const WallInputs& in, double dt, int t, Vec3* F, Vec3* T) {
   const ContactParams c = params_;
   const double sm_nom = std::sqrt(c.m_nominal);  // "nominal": m of the nominal sphere
   const Vec3 zero{};
+  const int* src = in.src;
   for (int k = chunk_[t]; k < chunk_[t + 1]; ++k) {
-    const int i = cand_i_[k];
+    const int i = src[k];
     const int face = cand_face_[k];
-    const double r = p.radius[i];
-    const double delta = r - gap(p, i, face);
+    const int axis = face / 2;
+    const double r = in.r[i];
+    const double x = in.x[i][axis];
+    const double delta = r - ((face % 2 == 0) ? x : box_[axis] - x);
     if (delta <= 0) {
       if constexpr (Fric) shear_[k] = zero;
       continue;
     }
     Vec3 nrm;  // from the wall into the particle
-    nrm[face / 2] = (face % 2 == 0) ? 1.0 : -1.0;
+    nrm[axis] = (face % 2 == 0) ? 1.0 : -1.0;
     double sm = sm_nom;
-    if constexpr (PairMass) sm = p.inv_mass[i] > 0 ? std::sqrt(p.mass[i]) : 0.0;
+    if constexpr (PairMass) sm = in.im[i] > 0 ? std::sqrt(in.m[i]) : 0.0;
     const ContactResult res = contact_force<Fric, Rot, TDash>(
-        c, nrm, delta, r, 0.0, p.vel[i], Rot ? p.omega[i] : zero, zero, c.damp_n_per_sqrt_kg * sm,
+        c, nrm, delta, r, 0.0, in.v[i], Rot ? in.w[i] : zero, zero, c.damp_n_per_sqrt_kg * sm,
         c.damp_t_per_sqrt_kg * sm, shear_[k], dt);
     F[cand_dst_[k]] += res.f;
     if constexpr (Rot) T[cand_dst_[k]] -= r * res.n_cross_ft;

@@ -30,25 +30,34 @@ class WallEffect : public Effect {
   void save_state(EffectState& s) override;
   void load_state(const EffectState& s) override;
 
+  // Per-particle inputs of the kernel: the particle arrays (index space, src = candidate's
+  // particle), or the contacts' sorted copies (src = candidate's slot) in the fused step.
+  struct WallInputs {
+    const Vec3 *x, *v, *w;
+    const double *r, *m, *im;
+    const int* src;
+  };
   // Thread's candidates, inside a parallel region: adds candidate c's force to F[dst(c)] and its
   // torque to T[dst(c)] (dst: the particle index, or the sorted slot when listed by list_sorted).
   template <bool Fric, bool Rot, bool TDash, bool PairMass>
-  void kernel(Particles& p, double dt, int thread, Vec3* F, Vec3* T);
+  void kernel(const WallInputs& in, double dt, int thread, Vec3* F, Vec3* T);
 
   // Fused DEM step (ContactEffect::attach_fused): the candidates are listed with the contacts'
   // neighbour list, in its sorted order, each thread taking those of the slots it owns
   // (slot_chunk, the list's row chunks), and add_forces / setup are not used.
   void set_fused(bool on) { fused_ = on; }
   void list_sorted(const Particles& p, const std::vector<int>& perm, const std::vector<int>& slot_chunk, int threads);
-  void fused_kernel(Particles& p, double dt, int thread, Vec3* F_sorted, Vec3* T_sorted) {
-    (this->*kernel_)(p, dt, thread, F_sorted, T_sorted);
+  void fused_kernel(const WallInputs& sorted, double dt, int thread, Vec3* F_sorted, Vec3* T_sorted) {
+    WallInputs in = sorted;
+    in.src = cand_dst_.data();
+    (this->*kernel_)(in, dt, thread, F_sorted, T_sorted);
   }
 
  private:
   void rebuild(const Particles& p, int threads);
   void list(const Particles& p, int threads, const int* perm, const int* slot_chunk);
   double gap(const Particles& p, int i, int face) const;  // distance centre - wall
-  using Kernel = void (WallEffect::*)(Particles&, double, int, Vec3*, Vec3*);
+  using Kernel = void (WallEffect::*)(const WallInputs&, double, int, Vec3*, Vec3*);
   ContactParams params_;
   double dt_limit_s_;
   bool friction_, rotation_;

@@ -120,3 +120,42 @@ TEST(Neighbors, DeterministicForFixedThreadCount) {
   const auto c = run_with_threads(1, 1000);
   for (std::size_t i = 0; i < a.size() / 2; ++i) EXPECT_NEAR(a[i].y, c[i].y, 1e-9);
 }
+
+namespace {
+// A dense bed with gravity, walls, friction, rotation and the tangential dashpot after `steps`
+// steps, with the AVX-512 pair kernel or the scalar one.
+Particles dense_run(bool simd, int steps, int threads) {
+  const bool saved_simd = ContactEffect::simd();
+  const int saved = omp_get_max_threads();
+  ContactEffect::set_simd(simd);
+  omp_set_num_threads(threads);
+  Scene s = dense_scene();
+  s.box_m = {16e-3, 32e-3, 8e-3};
+  s.particles.count = 2400;
+  s.particles.material.tangential_damping = 0.3;
+  Simulation d(s);
+  test::run(d, steps);
+  ContactEffect::set_simd(saved_simd);
+  omp_set_num_threads(saved);
+  return d.particles();
+}
+}  // namespace
+
+// The vector kernel evaluates the same contact law as the scalar one: both runs agree to
+// round-off growth (here 1e-12 m after 200 steps), forces and torques as well.
+TEST(Neighbors, VectorKernelMatchesScalarKernel) {
+  if (!kAvx512) GTEST_SKIP() << "built without AVX-512: only the scalar kernel exists";
+  const Particles a = dense_run(true, 200, 2), b = dense_run(false, 200, 2);
+  ASSERT_EQ(a.size(), b.size());
+  double fmax = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) fmax = std::max(fmax, norm(b.force[i]));
+  ASSERT_GT(fmax, 0);
+  int touched = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_LT(norm(a.pos[i] - b.pos[i]), 1e-12) << i;
+    EXPECT_LT(norm(a.force[i] - b.force[i]), 1e-6 * fmax) << i;
+    EXPECT_LT(norm(a.omega[i] - b.omega[i]), 1e-6 * (1 + norm(b.omega[i]))) << i;
+    touched += norm(b.torque[i]) > 0;
+  }
+  EXPECT_GT(touched, 20);  // friction torques were exercised
+}
