@@ -62,6 +62,15 @@ class CfdGasEffect : public Effect {
   std::vector<std::string> warnings() const override;
   static constexpr int kMinCellsAcrossWithCentredBox = 10;
 
+  // For the engine's fused DEM step: on a DEM step that takes no fluid step, the held forces
+  // the step adds to particles.force (the engine adds them inside its parallel region and
+  // calls held_step() instead of add_forces()); nullptr on a fluid step or the initial pass.
+  const Vec3* held_forces_without_fluid_step(const World& w) const {
+    if (w.initial_force_pass || coupler_.due(calls_, w.particles.n_local)) return nullptr;
+    return coupler_.force().data();
+  }
+  void held_step() { ++calls_; }  // add_forces() less the addition of the held forces
+
   const GasState& state() const { return state_; }
   const CfdParams& params() const { return params_; }
   const DragLaw& drag() const { return *drag_; }

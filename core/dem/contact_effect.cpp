@@ -201,7 +201,7 @@ bool ContactEffect::step_region(Particles& p, double dt, bool check) {
   return moved != 0;
 }
 
-double ContactEffect::fused_step(World& w, bool drift, bool kick) {
+double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* extra) {
   Particles& p = w.particles;
   const double dt = w.dt_s;
   const int threads = kernel_threads(static_cast<long>(p.size()));
@@ -225,14 +225,15 @@ double ContactEffect::fused_step(World& w, bool drift, bool kick) {
     rebuild(p, threads);
   }
   double sum = 0;
-  if (fused_region(p, dt, drift, true, kick, sum)) {
+  if (fused_region(p, dt, drift, true, kick, extra, sum)) {
     rebuild(p, threads_);
-    fused_region(p, dt, false, false, kick, sum);
+    fused_region(p, dt, false, false, kick, extra, sum);
   }
   return sum;
 }
 
-bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check, bool kick, double& sum) {
+bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check, bool kick, const Vec3* extra,
+                                 double& sum) {
   const int* perm = nl_.perm.data();
   const int* chunk = nl_.chunk.data();
   const Vec3* x0 = x0s_.data();  // sorted space, as the constants below
@@ -303,6 +304,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
             if (rot_k) tq += tbuf_[th][k];
           }
         if (grav) f += mass[k] * g;
+        if (extra) f += extra[i];
         force[i] = f;
         torque[i] = tq;
         if (kick) {

@@ -63,7 +63,9 @@ class ContactEffect : public Effect {
   // `kick`, the second half kick with them. Returns the sum of the x, y, z of every position,
   // velocity (and angular velocity) after the step for the engine's finite check (0 when not
   // `kick`).
-  double fused_step(World& w, bool drift, bool kick);
+  // `extra` (or nullptr): per-particle forces (index space) added before the kick, as the
+  // effect that holds them would add them after this step's (gas models' held forces).
+  double fused_step(World& w, bool drift, bool kick, const Vec3* extra = nullptr);
   // The second half kick alone (after other effects added their forces); returns that sum.
   double fused_kick(Particles& p, double dt);
 
@@ -80,7 +82,7 @@ class ContactEffect : public Effect {
   std::vector<std::vector<int>> touch_;       // per thread: touching pairs of this step
   std::vector<std::vector<double>> res_;      // per thread: their force and n x F_t
   void after_build(const Particles& p, int threads);  // buffers, fused walls
-  bool fused_region(Particles& p, double dt, bool drift, bool check, bool kick, double& sum);
+  bool fused_region(Particles& p, double dt, bool drift, bool check, bool kick, const Vec3* extra, double& sum);
   FusedDem fused_;
   bool fused_on_ = false;
   std::vector<int> flag_;     // per thread (padded): moved / stale

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "cfd/cfd_gas_effect.h"
 #include "dem/contact_effect.h"
 #include "dem/dem_effects.h"
 #include "dem/integrator.h"
@@ -79,6 +80,7 @@ void Simulation::init() {
       contacts->attach_fused(f);
       fused_ = contacts;
       for (; k < effects_.size(); ++k) others_.push_back(effects_[k].get());
+      if (others_.size() == 1) cfd_ = dynamic_cast<cfd::CfdGasEffect*>(others_[0]);
     }
   }
   world_ = std::make_unique<World>(World{scene_, particles_});
@@ -141,10 +143,13 @@ void Simulation::step_fused() {
     w.initial_force_pass = false;
     forces_valid_ = true;
   }
+  // A CFD gas between its fluid steps only adds held forces: inside the region, before the kick.
+  const Vec3* held = cfd_ ? cfd_->held_forces_without_fluid_step(w) : nullptr;
   auto t0 = clock::now();
-  double sum = contacts->fused_step(w, true, others_.empty());
+  double sum = contacts->fused_step(w, true, others_.empty() || held, held);
   fused_->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
-  if (!others_.empty()) {
+  if (held) cfd_->held_step();
+  else if (!others_.empty()) {
     others();
     sum = contacts->fused_kick(particles_, dt_);
   }

@@ -13,6 +13,10 @@
 
 namespace bedlab {
 
+namespace cfd {
+class CfdGasEffect;
+}
+
 class Simulation {
  public:
   // Builds particles (initial packing) and the effects the scene calls for.
@@ -74,6 +78,7 @@ class Simulation {
   // run inside the contacts' parallel region; `others_` (gas models) follow as usual.
   Effect* fused_ = nullptr;  // the contacts effect (its wall_seconds holds the fused step's)
   std::vector<Effect*> others_;
+  cfd::CfdGasEffect* cfd_ = nullptr;  // others_ is this gas alone: its held forces go in the region
 };
 
 }  // namespace bedlab
