@@ -60,6 +60,9 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
   iis_.resize(n);
   ms_.resize(n);
   x0s_.resize(n);
+  slot_.resize(n);
+  fs_.resize(n);
+  ts_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const int i = nl_.perm[k];
     rs_[k] = p.radius[i];
@@ -67,6 +70,7 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
     iis_[k] = p.inv_inertia[i];
     ms_[k] = p.mass[i];
     x0s_[k] = nl_.build_positions()[i];
+    slot_[i] = static_cast<int>(k);
   }
   if (!params_.nominal_mass) {
     pair_sqrt_m_.resize(nl_.pair_count());
@@ -255,28 +259,66 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   const double* im = ims_.data();
   const double* ii = iis_.data();
   const double* mass = ms_.data();
+  // With several threads the particle arrays (index space) are touched only by the thread
+  // owning the particle's index range, the sorted copies only by the slot's owner: passes
+  // over particles (kicks, drift) and over slots (gather, reduction) are separate, with a
+  // barrier between. Else two threads would write the same cache lines of the particle
+  // arrays whenever the index order is not the sorted one (a random fill). One thread: the
+  // passes are fused.
+  const bool split = threads_ > 1;
+  const int n = static_cast<int>(nl_.size());
+  const int* slot = slot_.data();
+  const double* im_i = p.inv_mass.data();
+  const double* ii_i = p.inv_inertia.data();
+  Vec3* fs = fs_.data();
+  Vec3* ts = ts_.data();
   bool stale = false;
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
     const int t = omp_get_thread_num();
     const int k0 = chunk[t], k1 = chunk[t + 1];
+    const int i0 = static_cast<int>(static_cast<long long>(n) * t / threads_);
+    const int i1 = static_cast<int>(static_cast<long long>(n) * (t + 1) / threads_);
     int moved = 0;
-    for (int k = k0; k < k1; ++k) {  // first half kick, drift, gather, rebuild test
-      const int i = perm[k];
-      Vec3 x = pos[i], v = vel[i];
+    if (split) {
       if (drift) {
-        v += (im[k] * h) * force[i];
-        x += (im[k] > 0 ? dt : 0.0) * v;
-        vel[i] = v;
-        pos[i] = x;
-        if (rot_i) om[i] += (ii[k] * h) * torque[i];
+        for (int i = i0; i < i1; ++i) {  // first half kick and drift of the thread's particles
+          const Vec3 v = vel[i] + (im_i[i] * h) * force[i];
+          vel[i] = v;
+          pos[i] += (im_i[i] > 0 ? dt : 0.0) * v;
+          if (rot_i) om[i] += (ii_i[i] * h) * torque[i];
+        }
+#pragma omp barrier
       }
-      xs_[k] = x;
-      vs_[k] = v;
-      if (rot_k) ws_[k] = om[i];
-      if (check) {
-        const Vec3 d = x - x0[k];
-        moved |= dot(d, d) > lim2 ? 1 : 0;
+      for (int k = k0; k < k1; ++k) {  // gather and rebuild test of the thread's slots
+        const int i = perm[k];
+        const Vec3 x = pos[i];
+        xs_[k] = x;
+        vs_[k] = vel[i];
+        if (rot_k) ws_[k] = om[i];
+        if (check) {
+          const Vec3 d = x - x0[k];
+          moved |= dot(d, d) > lim2 ? 1 : 0;
+        }
+      }
+    } else {
+      for (int k = k0; k < k1; ++k) {  // first half kick, drift, gather, rebuild test
+        const int i = perm[k];
+        Vec3 x = pos[i], v = vel[i];
+        if (drift) {
+          v += (im[k] * h) * force[i];
+          x += (im[k] > 0 ? dt : 0.0) * v;
+          vel[i] = v;
+          pos[i] = x;
+          if (rot_i) om[i] += (ii[k] * h) * torque[i];
+        }
+        xs_[k] = x;
+        vs_[k] = v;
+        if (rot_k) ws_[k] = om[i];
+        if (check) {
+          const Vec3 d = x - x0[k];
+          moved |= dot(d, d) > lim2 ? 1 : 0;
+        }
       }
     }
     flag_[t * kPad] = moved;
@@ -292,10 +334,20 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
       }
 #pragma omp barrier
       // Each slot: its owner's buffer, then the lower threads' (partners b > a of their rows),
-      // in thread order (deterministic for a given thread count).
+      // in thread order (deterministic for a given thread count); then gravity, then `extra`.
       double s = 0;
+      auto kick_one = [&](int i, const Vec3& f, const Vec3& tq) {
+        const Vec3 v = vel[i] + (im_i[i] * h) * f;
+        vel[i] = v;
+        const Vec3& x = pos[i];
+        s += x.x + x.y + x.z + v.x + v.y + v.z;
+        if (rot_i) {
+          const Vec3 w = om[i] + (ii_i[i] * h) * tq;
+          om[i] = w;
+          s += w.x + w.y + w.z;
+        }
+      };
       for (int k = k0; k < k1; ++k) {
-        const int i = perm[k];
         Vec3 f = fbuf_[t][k], tq;
         if (rot_k) tq = tbuf_[t][k];
         for (int th = 0; th < t; ++th)
@@ -304,19 +356,26 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
             if (rot_k) tq += tbuf_[th][k];
           }
         if (grav) f += mass[k] * g;
+        if (split) {
+          fs[k] = f;
+          ts[k] = tq;
+          continue;
+        }
+        const int i = perm[k];
         if (extra) f += extra[i];
         force[i] = f;
         torque[i] = tq;
-        if (kick) {
-          const Vec3 v = vel[i] + (im[k] * h) * f;
-          vel[i] = v;
-          const Vec3& x = pos[i];
-          s += x.x + x.y + x.z + v.x + v.y + v.z;
-          if (rot_i) {
-            const Vec3 w = om[i] + (ii[k] * h) * tq;
-            om[i] = w;
-            s += w.x + w.y + w.z;
-          }
+        if (kick) kick_one(i, f, tq);
+      }
+      if (split) {
+#pragma omp barrier
+        for (int i = i0; i < i1; ++i) {
+          Vec3 f = fs[slot[i]];
+          const Vec3 tq = ts[slot[i]];
+          if (extra) f += extra[i];
+          force[i] = f;
+          torque[i] = tq;
+          if (kick) kick_one(i, f, tq);
         }
       }
       part_sum_[t * 8] = s;
@@ -337,12 +396,17 @@ double ContactEffect::fused_kick(Particles& p, double dt) {
   const double h = 0.5 * dt;
   const bool rot_i = fused_.rotation;
   part_sum_.assign(static_cast<std::size_t>(threads_) * 8, 0.0);
+  const int n = static_cast<int>(nl_.size());
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
     const int t = omp_get_thread_num();
     double s = 0;
-    for (int k = chunk[t]; k < chunk[t + 1]; ++k) {
-      const int i = perm[k];
+    // Several threads: the thread's index range (as fused_region's kicks); one: sorted order.
+    const bool split = threads_ > 1;
+    const int a0 = split ? static_cast<int>(static_cast<long long>(n) * t / threads_) : chunk[t];
+    const int a1 = split ? static_cast<int>(static_cast<long long>(n) * (t + 1) / threads_) : chunk[t + 1];
+    for (int k = a0; k < a1; ++k) {
+      const int i = split ? k : perm[k];
       const Vec3 v = p.vel[i] + (p.inv_mass[i] * h) * p.force[i];
       p.vel[i] = v;
       const Vec3& x = p.pos[i];

@@ -104,6 +104,8 @@ class ContactEffect : public Effect {
   // space, refreshed at every build (the engine sets masses only before the first).
   std::vector<double> iis_, ms_;
   std::vector<Vec3> x0s_;
+  std::vector<int> slot_;        // particle index -> sorted slot
+  std::vector<Vec3> fs_, ts_;    // several threads: reduced force / torque per slot
   std::vector<double> pair_sqrt_m_;  // sqrt(m_ij) per pair (damping mass "pair")
   std::vector<std::vector<Vec3>> fbuf_, tbuf_;  // per-thread force / torque, sorted space
   std::vector<int> lo_, hi_;                    // slots thread t writes: [lo_[t], hi_[t])
