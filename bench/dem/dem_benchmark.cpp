@@ -13,6 +13,7 @@
 #include "cfd/drag_law.h"
 #include "metrics/bed_metrics.h"
 #include "dem/contact_effect.h"
+#include "dem/parallel.h"
 #include "dem/wall_effect.h"
 #include "engine/simulation.h"
 
@@ -61,7 +62,11 @@ void PrescribedGasDrag::kick(Particles& p, double dt) {
     const double r = p.radius[i];
     solid[slab_of(p.pos[i].y)] += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   }
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  // Static index ranges, as the engine's threads own the particles (dem/contact_effect.h):
+  // a serial kick would move every velocity's cache line to one core between the steps.
+  const long n = static_cast<long>(p.size());
+#pragma omp parallel for schedule(static) if (dem::parallel(n))
+  for (long i = 0; i < n; ++i) {
     if (!(p.inv_mass[i] > 0)) continue;
     const double eps = std::clamp(1.0 - solid[slab_of(p.pos[i].y)] / v_slab, 0.3, 1.0);
     const Vec3 u{0, u_ / eps, 0};  // interstitial gas velocity
