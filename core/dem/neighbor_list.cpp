@@ -34,9 +34,10 @@ int CellGrid::cell_index(const Vec3& x, int& ix, int& iy, int& iz) const {
   return (iz * ny + iy) * nx + ix;  // x fastest: slabs of x-rows, sorted order follows
 }
 
-void NeighborList::configure(const Vec3& box, double skin_m) {
+void NeighborList::configure(const Vec3& box, double skin_m, int layer_axis) {
   if (!(skin_m > 0)) throw InputError("run.neighbour_skin_m", "must be > 0 (0 selects 0.15 d)");
   box_ = box;
+  layer_axis_ = layer_axis;
   skin_ = skin_m;
   builds_ = 0;
   perm.clear();
@@ -90,13 +91,57 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   CellGrid g;
   g.setup(box_, 2 * rmax + skin_);
   const int nc = g.count();
+  // Sorted order: cells by (slow, mid, fast) axis with the axis of most cells slowest and the
+  // one of fewest fastest, except that the layer axis (gravity's: a bed is layered along it,
+  // its contacts at the bottom) is not the slowest. A pair's partner b > a then lies at most
+  // one slow layer ahead, so the rows of one thread touch few slots of another's; the threads'
+  // row chunks are slabs across the bed, alike in contacts; and the fast axis's three cells of
+  // the stencil are one contiguous range of slots.
+  const int ncell[3] = {g.nx, g.ny, g.nz};
+  int ax[3] = {0, 1, 2};  // ax[0] slowest ... ax[2] fastest
+  std::stable_sort(ax, ax + 3, [&](int u, int v) { return ncell[u] > ncell[v]; });
+  if (layer_axis_ >= 0 && ax[0] == layer_axis_ && ncell[ax[1]] > 1) std::swap(ax[0], ax[1]);
+  // When the particle index order follows one axis (a lattice built layer by layer, or a bed
+  // settled from it), that axis goes slowest: the threads' slot chunks are then also nearly
+  // index ranges, and the per-particle arrays (index space) are written by one thread per
+  // cache line. Measure per axis: how often consecutive indices fall on opposite sides of
+  // the mean plane (about the two-thread split; the same choice for every thread count).
+  if (n > 64) {
+    long flips[3] = {0, 0, 0};
+    Vec3 mean;
+    for (int i = 0; i < n; ++i) mean += X[i];
+    mean *= 1.0 / n;
+    for (int i = 1; i < n; ++i)
+      for (int a = 0; a < 3; ++a) flips[a] += (X[i][a] < mean[a]) != (X[i - 1][a] < mean[a]);
+    int best = ax[0];
+    for (int a = 0; a < 3; ++a)
+      if (ncell[a] > 1 && 4 * flips[a] < flips[best]) best = a;
+    if (best != ax[0]) {
+      int rest[2], m = 0;
+      for (int a = 0; a < 3; ++a)
+        if (a != best) rest[m++] = a;
+      if (ncell[rest[0]] < ncell[rest[1]]) std::swap(rest[0], rest[1]);
+      ax[0] = best;
+      ax[1] = rest[0];
+      ax[2] = rest[1];
+    }
+  }
+  const int ns = ncell[ax[0]], nm = ncell[ax[1]], nf = ncell[ax[2]];
+  auto key_of = [&](const Vec3& x, int c[3]) {
+    int i3[3];
+    g.cell_index(x, i3[0], i3[1], i3[2]);
+    c[0] = i3[ax[0]];
+    c[1] = i3[ax[1]];
+    c[2] = i3[ax[2]];
+    return (c[0] * nm + c[1]) * nf + c[2];
+  };
 
   // Stable counting sort by cell (deterministic: ties keep index order).
   cell_of_.resize(n);
   cell_start_.assign(nc + 1, 0);
-  int ix, iy, iz;
+  int cc[3];
   for (int i = 0; i < n; ++i) {
-    cell_of_[i] = g.cell_index(X[i], ix, iy, iz);
+    cell_of_[i] = key_of(X[i], cc);
     ++cell_start_[cell_of_[i] + 1];
   }
   for (int c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
@@ -105,36 +150,49 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
     std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
     for (int i = 0; i < n; ++i) perm[fill[cell_of_[i]]++] = i;
   }
-  std::vector<Vec3> xs(n);
-  std::vector<double> rs(n);
+  xs_.resize(n);
+  rs_.resize(n);
   for (int a = 0; a < n; ++a) {
-    xs[a] = X[perm[a]];
-    rs[a] = p.radius[perm[a]];
+    xs_[a] = X[perm[a]];
+    rs_[a] = p.radius[perm[a]];
   }
+  const Vec3* xs = xs_.data();
+  const double* rs = rs_.data();
 
-  // Pairs b > a within r_a + r_b + skin, over the 27-cell stencil. Rows are split into
-  // `threads` static pieces built in parallel and concatenated in order (deterministic).
-  std::vector<std::vector<int>> part(threads);
-  std::vector<int> count(n + 1, 0);
+  // Pairs b > a within r_a + r_b + skin, over the 27-cell stencil walked in slot order (so
+  // each row's partners ascend). Rows are split into `threads` static pieces built in parallel
+  // and concatenated in order (deterministic).
+  if (static_cast<int>(part_.size()) < threads) part_.resize(threads);
+  count_.assign(n + 1, 0);
+  touching_.assign(n, 0);
+  int* count = count_.data();
+  int* touching = touching_.data();
 #pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
   for (int t = 0; t < threads; ++t) {
     const int a0 = static_cast<int>(static_cast<long long>(n) * t / threads);
     const int a1 = static_cast<int>(static_cast<long long>(n) * (t + 1) / threads);
-    std::vector<int>& out = part[t];
+    std::vector<int>& out = part_[t];
+    out.clear();
     out.reserve(static_cast<std::size_t>(a1 - a0) * 8);
-    int jx, jy, jz;
+    int c[3];
     for (int a = a0; a < a1; ++a) {
-      g.cell_index(xs[a], jx, jy, jz);
+      key_of(xs[a], c);
       const std::size_t before = out.size();
-      for (int cz = std::max(0, jz - 1); cz <= std::min(g.nz - 1, jz + 1); ++cz)
-        for (int cy = std::max(0, jy - 1); cy <= std::min(g.ny - 1, jy + 1); ++cy) {
-          const int row = (cz * g.ny + cy) * g.nx;
-          const int b0 = std::max(a + 1, cell_start_[row + std::max(0, jx - 1)]);
-          const int b1 = cell_start_[row + std::min(g.nx - 1, jx + 1) + 1];
+      const Vec3 xa = xs[a];
+      const double ra = rs[a];
+      for (int cs = std::max(0, c[0] - 1); cs <= std::min(ns - 1, c[0] + 1); ++cs)
+        for (int cm = std::max(0, c[1] - 1); cm <= std::min(nm - 1, c[1] + 1); ++cm) {
+          const int row = (cs * nm + cm) * nf;
+          const int b0 = std::max(a + 1, cell_start_[row + std::max(0, c[2] - 1)]);
+          const int b1 = cell_start_[row + std::min(nf - 1, c[2] + 1) + 1];
           for (int b = b0; b < b1; ++b) {
-            const Vec3 d = xs[a] - xs[b];
-            const double cut = rs[a] + rs[b] + skin_;
-            if (dot(d, d) < cut * cut) out.push_back(b);
+            const Vec3 d = xa - xs[b];
+            const double cut = ra + rs[b] + skin_, touch = ra + rs[b];
+            const double r2 = dot(d, d);
+            if (r2 < cut * cut) {
+              out.push_back(b);
+              touching[a] += r2 < touch * touch;
+            }
           }
         }
       count[a + 1] = static_cast<int>(out.size() - before);
@@ -145,23 +203,26 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   for (int a = 0; a < n; ++a) row_start[a + 1] = row_start[a] + count[a + 1];
   nbr.clear();
   nbr.reserve(row_start[n]);
-  for (auto& v : part) nbr.insert(nbr.end(), v.begin(), v.end());
+  for (int t = 0; t < threads; ++t) nbr.insert(nbr.end(), part_[t].begin(), part_[t].end());
   shear.assign(nbr.size(), Vec3{});
 
-  // Row chunks for the force kernel, balanced by pair count (+ a per-row cost of 1 pair).
+  // Row chunks for the threads, balanced by cost: a listed pair 1, a touching one 3 more, a
+  // row (its particle's passes) 3.
   chunk.assign(threads + 1, n);
   chunk[0] = 0;
-  const double total = static_cast<double>(nbr.size()) + n;
-  for (int t = 1, a = 0; t < threads; ++t) {
-    const double target = total * t / threads;
-    while (a < n && row_start[a] + a < target) ++a;
-    chunk[t] = a;
+  if (threads > 1) {
+    std::vector<double> cum(n + 1, 0.0);
+    for (int a = 0; a < n; ++a) cum[a + 1] = cum[a] + (row_start[a + 1] - row_start[a]) + 3.0 * touching[a] + 3.0;
+    for (int t = 1, a = 0; t < threads; ++t) {
+      const double target = cum[n] * t / threads;
+      while (a < n && cum[a] < target) ++a;
+      chunk[t] = a;
+    }
   }
 
-  std::vector<std::int64_t> ids(n);
-  for (int a = 0; a < n; ++a) ids[a] = p.id[perm[a]];
-  carry_history(std::move(old), ids);
-  sorted_ids_ = std::move(ids);
+  sorted_ids_.resize(n);
+  for (int a = 0; a < n; ++a) sorted_ids_[a] = p.id[perm[a]];
+  carry_history(std::move(old), sorted_ids_);
   pos_at_build_ = X;
   ++builds_;
 }

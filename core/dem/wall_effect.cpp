@@ -70,17 +70,27 @@ void WallEffect::load_state(const EffectState& s) {
   }
 }
 
-void WallEffect::rebuild(const Particles& p, int threads) {
+void WallEffect::rebuild(const Particles& p, int threads) { list(p, threads, nullptr, nullptr); }
+
+void WallEffect::list_sorted(const Particles& p, const std::vector<int>& perm, const std::vector<int>& chunk, int threads) {
+  list(p, threads, perm.data(), chunk.data());
+}
+
+void WallEffect::list(const Particles& p, int threads, const int* perm, const int* slot_chunk) {
   std::vector<std::pair<std::int64_t, Vec3>> old = history();
   cand_i_.clear();
+  cand_dst_.clear();
   cand_face_.clear();
   const int n = static_cast<int>(p.size());
-  for (int i = 0; i < n; ++i)
+  for (int k = 0; k < n; ++k) {
+    const int i = perm ? perm[k] : k;
     for (int f : faces_)
       if (gap(p, i, f) < p.radius[i] + skin_) {
         cand_i_.push_back(i);
+        cand_dst_.push_back(k);
         cand_face_.push_back(static_cast<std::uint8_t>(f));
       }
+  }
   shear_.assign(cand_i_.size(), Vec3{});
   if (!old.empty())
     for (std::size_t c = 0; c < cand_i_.size(); ++c) {
@@ -94,16 +104,24 @@ void WallEffect::rebuild(const Particles& p, int threads) {
   chunk_.assign(threads_ + 1, nc);
   chunk_[0] = 0;
   for (int t = 1; t < threads_; ++t) {
-    int c = static_cast<int>(static_cast<long long>(nc) * t / threads_);
-    c = std::max(c, chunk_[t - 1]);
-    while (c > 0 && c < nc && cand_i_[c] == cand_i_[c - 1]) ++c;  // one particle, one thread
+    int c;
+    if (slot_chunk) {  // the candidates of the slots thread t owns
+      c = static_cast<int>(std::lower_bound(cand_dst_.begin(), cand_dst_.end(), slot_chunk[t]) - cand_dst_.begin());
+    } else {
+      c = static_cast<int>(static_cast<long long>(nc) * t / threads_);
+      c = std::max(c, chunk_[t - 1]);
+      while (c > 0 && c < nc && cand_i_[c] == cand_i_[c - 1]) ++c;  // one particle, one thread
+    }
     chunk_[t] = c;
   }
-  pos_at_build_ = p.pos;
+  if (!perm) pos_at_build_ = p.pos;
   ids_at_build_ = p.id;
 }
 
-void WallEffect::setup(World& w) { rebuild(w.particles, kernel_threads(static_cast<long>(w.particles.size()))); }
+void WallEffect::setup(World& w) {
+  if (fused_) return;  // listed with the contacts' neighbour list (ContactEffect::rebuild)
+  rebuild(w.particles, kernel_threads(static_cast<long>(w.particles.size())));
+}
 
 void WallEffect::add_forces(World& w) {
   Particles& p = w.particles;
@@ -126,33 +144,38 @@ void WallEffect::add_forces(World& w) {
 #pragma omp single
       rebuild(p, threads);
     }
-    (this->*kernel_)(p, dt, omp_get_thread_num());
+    const WallInputs in{p.pos.data(), p.vel.data(), p.omega.data(), p.radius.data(), p.mass.data(), p.inv_mass.data(),
+                        cand_i_.data()};
+    (this->*kernel_)(in, dt, omp_get_thread_num(), p.force.data(), p.torque.data());
   }
 }
 
 template <bool Fric, bool Rot, bool TDash, bool PairMass>
-void WallEffect::kernel(Particles& p, double dt, int t) {
+void WallEffect::kernel(const WallInputs& in, double dt, int t, Vec3* F, Vec3* T) {
   const ContactParams c = params_;
   const double sm_nom = std::sqrt(c.m_nominal);  // "nominal": m of the nominal sphere
   const Vec3 zero{};
+  const int* src = in.src;
   for (int k = chunk_[t]; k < chunk_[t + 1]; ++k) {
-    const int i = cand_i_[k];
+    const int i = src[k];
     const int face = cand_face_[k];
-    const double r = p.radius[i];
-    const double delta = r - gap(p, i, face);
+    const int axis = face / 2;
+    const double r = in.r[i];
+    const double x = in.x[i][axis];
+    const double delta = r - ((face % 2 == 0) ? x : box_[axis] - x);
     if (delta <= 0) {
       if constexpr (Fric) shear_[k] = zero;
       continue;
     }
     Vec3 nrm;  // from the wall into the particle
-    nrm[face / 2] = (face % 2 == 0) ? 1.0 : -1.0;
+    nrm[axis] = (face % 2 == 0) ? 1.0 : -1.0;
     double sm = sm_nom;
-    if constexpr (PairMass) sm = p.inv_mass[i] > 0 ? std::sqrt(p.mass[i]) : 0.0;
+    if constexpr (PairMass) sm = in.im[i] > 0 ? std::sqrt(in.m[i]) : 0.0;
     const ContactResult res = contact_force<Fric, Rot, TDash>(
-        c, nrm, delta, r, 0.0, p.vel[i], Rot ? p.omega[i] : zero, zero, c.damp_n_per_sqrt_kg * sm,
+        c, nrm, delta, r, 0.0, in.v[i], Rot ? in.w[i] : zero, zero, c.damp_n_per_sqrt_kg * sm,
         c.damp_t_per_sqrt_kg * sm, shear_[k], dt);
-    p.force[i] += res.f;
-    if constexpr (Rot) p.torque[i] -= r * res.n_cross_ft;
+    F[cand_dst_[k]] += res.f;
+    if constexpr (Rot) T[cand_dst_[k]] -= r * res.n_cross_ft;
   }
 }
 
