@@ -3,7 +3,7 @@
 
 Per LBM step on P ranks (one core each):
   compute  = block nodes / R_coupled                      (measured coupled MLUPS per core; an x cut also
-                                                          sweeps its ghost columns and runs at 1/2.2 of the
+                                                          sweeps its ghost columns and runs at 1/1.6 of the
                                                           rate, y/z cuts skip ghost rows)
   halo     = messages * latency + bytes / bandwidth      (5 float populations per face node, each cut
                                                           face sent once per step; the block grid is the
@@ -19,7 +19,7 @@ Per LBM step on P ranks (one core each):
   step     = max(compute, halo) + reduce + dem            (halo overlapped with the interior sweep)
   step_dec = max(compute, halo) + dem_dec
 Efficiency E(P) = step(1) / (P step(P)).
-usage: model.py [--coupled-mlups 67] [--dem-rate 12e6] [--bandwidth-gbit 100] [--latency-us 2] [--x-cut-factor 2.2]
+usage: model.py [--coupled-mlups 67] [--dem-rate 12e6] [--bandwidth-gbit 100] [--latency-us 2] [--x-cut-factor 1.6]
 """
 import argparse
 import math
@@ -77,8 +77,8 @@ def main():
     ap.add_argument("--dem-rate", type=float, default=12e6)
     ap.add_argument("--bandwidth-gbit", type=float, default=100.0)
     ap.add_argument("--latency-us", type=float, default=2.0)
-    # core/lbm/block_decomposition.h: an x cut's rows are no longer whole 64-byte lines (measured 2.2)
-    ap.add_argument("--x-cut-factor", type=float, default=2.2)
+    # core/lbm/block_decomposition.h: an x cut's rows are no longer whole 64-byte lines (measured 1.6)
+    ap.add_argument("--x-cut-factor", type=float, default=1.6)
     a = ap.parse_args()
     cases = [
         {"name": "Table 1 bed, N = 16", "nodes": (512, 1024, 96), "particles": 6144, "k": 1, "N": 16},

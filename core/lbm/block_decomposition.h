@@ -29,14 +29,14 @@ BlockDecomposition decompose(const std::array<int, 3>& n, int ranks, const std::
 // The estimate automatic decomposition minimises, in node updates: the busiest block's load
 // (times kXCutFactor with an x cut: its rows are no longer whole 64-byte lines, and it sweeps its
 // ghost columns) plus its halo at kHaloNodesPerByte (bench/mpi/scaling.sh on the Table 1 box:
-// an x cut ran the fluid sweep at 98 MLUPS against 219 cut along z; 2.6 MB of halo took ~0.8 ms,
-// i.e. ~0.02 node updates per byte at ~110 MLUPS per rank).
+// an x cut ran the fluid sweep at 112 MLUPS against 179 cut along z, the coupled one at 65 against
+// 94; 2.6 MB of halo took ~0.5-1.8 ms, i.e. ~0.02 node updates per byte at ~90 MLUPS per rank).
 // The layer loads of a lattice with particles at heights y (node units, the lattice's own y) of
 // radii r (nodes): each layer's nx nz nodes plus its share of the particles' volume (a partially
 // saturated node costs about one more fluid node; measured coupled/fluid 1.9 on the Table 1 bed).
 std::vector<double> layer_load(int nx, int ny, int nz, const std::vector<double>& y, const std::vector<double>& r);
 
-constexpr double kXCutFactor = 2.2;
+constexpr double kXCutFactor = 1.6;
 constexpr double kHaloNodesPerByte = 0.02;
 double block_cost(const BlockDecomposition& b, const std::array<int, 3>& n, const std::vector<double>& layer_load);
 
