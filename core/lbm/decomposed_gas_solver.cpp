@@ -60,19 +60,7 @@ class DecomposedGasSolverT final : public GasSolver {
     return {u[0] / n, u[1] / n, u[2] / n};
   }
   double max_speed(std::size_t* where) const override {
-    const T* g0 = lat_.post(0);
-    const std::size_t st = lat_.stride();
-    // The same sums as Lattice::max_speed, over the owned nodes.
-    auto speed2 = [g0, st](std::size_t c) {
-      double jx = 0, jy = 0, jz = 0;
-      for (int i = 1; i < Q; ++i) {
-        const double g = double(g0[std::size_t(i) * st + c]);
-        if (EX[i]) jx += EX[i] > 0 ? g : -g;
-        if (EY[i]) jy += EY[i] > 0 ? g : -g;
-        if (EZ[i]) jz += EZ[i] > 0 ? g : -g;
-      }
-      return jx * jx + jy * jy + jz * jz;
-    };
+    auto speed2 = [this](std::size_t c) { return lat_.momentum2(c); };  // as Lattice::max_speed
     double m2 = 0;
     for_owned([&](int x, int y, int z) { m2 = std::max(m2, speed2(lat_.cell(x, y, z))); });
     int owner = 0;

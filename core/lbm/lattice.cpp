@@ -253,20 +253,7 @@ double Lattice<T>::total_mass_deviation() const {
 
 template <class T>
 double Lattice<T>::max_speed(std::size_t* where) const {
-  const T* __restrict g0 = cur_;
-  const std::size_t st = stride_;
-  // j = sum_i e_i g_i in the order of i, the zero components skipped (the same sums as with them).
-  auto speed2 = [g0, st](std::size_t c) {
-    double jx = 0, jy = 0, jz = 0;
-#pragma GCC unroll 19
-    for (int i = 1; i < Q; ++i) {
-      const double g = double(g0[std::size_t(i) * st + c]);
-      if (EX[i]) jx += EX[i] > 0 ? g : -g;
-      if (EY[i]) jy += EY[i] > 0 ? g : -g;
-      if (EZ[i]) jz += EZ[i] > 0 ? g : -g;
-    }
-    return jx * jx + jy * jy + jz * jz;
-  };
+  auto speed2 = [this](std::size_t c) { return momentum2(c); };
   double m2 = 0;
 #pragma omp parallel for simd reduction(max : m2) schedule(static) if (ncell_ >= kParallelCells)
   for (std::size_t c = 0; c < ncell_; ++c) {

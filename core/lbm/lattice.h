@@ -129,6 +129,18 @@ class Lattice {
   // Largest |sum e_i g_i| over all nodes (the stored post-collision momentum, rho0 = 1): the gas's
   // peak lattice speed, for the Mach guard of the coupled run; `where` (if given) gets its cell.
   double max_speed(std::size_t* where = nullptr) const;
+  // |sum e_i g_i|^2 of cell c of the post-collision populations (what max_speed maximises).
+  double momentum2(std::size_t c) const {
+    double jx = 0, jy = 0, jz = 0;  // in the order of i, the zero components skipped
+#pragma GCC unroll 19
+    for (int i = 1; i < Q; ++i) {
+      const double g = double(cur_[std::size_t(i) * stride_ + c]);
+      if (EX[i]) jx += EX[i] > 0 ? g : -g;
+      if (EY[i]) jy += EY[i] > 0 ? g : -g;
+      if (EZ[i]) jz += EZ[i] > 0 ? g : -g;
+    }
+    return jx * jx + jy * jy + jz * jz;
+  }
 
   // Pull offsets (relative to cur_ + cell) of node (x, y, z)'s class; the interior class has no open face.
   const std::ptrdiff_t* pull_offsets(int x, int y, int z) const { return pull_class(x, y, z).off; }
