@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "../engine/cli_runner.h"
+#include "../lbm/small_lbm_bed.h"
 #include "io/hdf5_snapshots.h"
 #include "scene/scene.h"
 
@@ -48,30 +49,10 @@ std::string slurp(const fs::path& p) {
 // 24 frictional spheres in a 4 x 8 x 3 d column at 4 cells per diameter, the gas inlet at 0.3 m/s
 // with the pressure split: 0.02 s, a snapshot and a checkpoint every 0.01 s.
 std::string write_scene(const fs::path& dir) {
-  Json j = {
-      {"version", 1},
-      {"name", "mpi-cli-bed"},
-      {"domain", {{"size_m", {0.0036, 0.0072, 0.0027}}}},
-      {"walls",
-       {{"x_min", "wall"}, {"x_max", "wall"}, {"y_min", "wall"}, {"y_max", "wall"}, {"z_min", "wall"}, {"z_max", "wall"}}},
-      {"particles",
-       {{"count", 24},
-        {"diameter_m", 0.0009},
-        {"density_kg_per_m3", 1000},
-        {"material", {{"kn_N_per_m", 100}, {"kt_N_per_m", 50}, {"restitution", 0.9}, {"friction", 0.3}}}}},
-      {"packing", {{"kind", "random_fill"}, {"seed", 5}, {"fill_height_m", 0.005}, {"initial_speed_m_per_s", 0.02}}},
-      {"gas",
-       {{"model", "lbm"},
-        {"density_kg_per_m3", 1.14},
-        {"viscosity_Pa_s", 1.8e-5},
-        {"inlet", {{"kind", "constant"}, {"velocity_m_per_s", 0.3}}},
-        {"lbm",
-         {{"cells_per_diameter", 4},
-          {"collision", "trt"},
-          {"expected_max_velocity_m_per_s", 0.6},
-          {"pressure_split", "feedback"}}}}},
-      {"run", {{"duration_s", 0.02}, {"dt_fraction_of_collision_time", 0.05}, {"threads", 1}}},
-      {"output", {{"snapshot_every_s", 0.01}, {"checkpoint_every_s", 0.01}}}};
+  Json j = test::small_lbm_bed_json(0.3, true);
+  j["name"] = "mpi-cli-bed";
+  j["run"] = {{"duration_s", 0.02}, {"dt_fraction_of_collision_time", 0.05}, {"threads", 1}};
+  j["output"] = {{"snapshot_every_s", 0.01}, {"checkpoint_every_s", 0.01}};
   const fs::path p = dir / "scene.json";
   std::ofstream(p) << j.dump(2);
   return p.string();

@@ -18,6 +18,7 @@
 #include <random>
 #include <string>
 
+#include "../lbm/small_lbm_bed.h"
 #include "engine/simulation.h"
 #include "io/checkpoint.h"
 #include "lbm/d3q19.h"
@@ -236,33 +237,7 @@ TEST(MpiLbm, ParticlesAcrossACutPeriodicBoundaryFeelTheSameForce) {
 
 namespace {
 
-Scene small_lbm_bed(bool split) {
-  Json j = {
-      {"version", 1},
-      {"name", "mpi-lbm-bed"},
-      {"domain", {{"size_m", {0.0036, 0.0072, 0.0027}}}},
-      {"walls",
-       {{"x_min", "wall"}, {"x_max", "wall"}, {"y_min", "wall"}, {"y_max", "wall"}, {"z_min", "wall"}, {"z_max", "wall"}}},
-      {"particles",
-       {{"count", 24},
-        {"diameter_m", 0.0009},
-        {"density_kg_per_m3", 1000},
-        {"material", {{"kn_N_per_m", 100}, {"kt_N_per_m", 50}, {"restitution", 0.9}, {"friction", 0.3}}}}},
-      {"packing", {{"kind", "random_fill"}, {"seed", 5}, {"fill_height_m", 0.005}, {"initial_speed_m_per_s", 0.02}}},
-      {"effects", {{"gravity", true}, {"contacts", true}, {"friction", true}, {"rotation", true}, {"walls", true}}},
-      {"gas",
-       {{"model", "lbm"},
-        {"density_kg_per_m3", 1.14},
-        {"viscosity_Pa_s", 1.8e-5},
-        {"inlet", {{"kind", "constant"}, {"velocity_m_per_s", 0.3}}},
-        {"lbm",
-         {{"cells_per_diameter", 4},
-          {"collision", "trt"},
-          {"expected_max_velocity_m_per_s", 0.6},
-          {"pressure_split", split ? "feedback" : "none"}}}}},
-      {"run", {{"duration_s", 1.0}, {"dt_fraction_of_collision_time", 0.05}}}};
-  return parse_scene(j);
-}
+Scene small_lbm_bed(bool split) { return parse_scene(test::small_lbm_bed_json(0.3, split)); }
 
 // Largest |a - b| over the particles' gas force (the held force of gas:lbm is in force; both runs
 // have the same contacts only while their trajectories agree, so compare early).
