@@ -66,6 +66,12 @@ CfdGasEffect::CfdGasEffect(const Scene& scene, CfdParams params, std::unique_ptr
 
 double CfdGasEffect::max_stable_dt_s() const { return params_.fluid_dt_s > 0 ? params_.fluid_dt_s : 1e300; }
 
+double CfdGasEffect::max_inlet_velocity_m_per_s() const {
+  if (!(fluid_dt_ > 0)) return 1e300;
+  const double h_min = *std::min_element(grid_.h.begin(), grid_.h.end());
+  return h_min * params_.min_void_fraction / fluid_dt_;
+}
+
 void CfdGasEffect::resolve_time_step(const World& w) {
   const double dt = w.dt_s;
   if (!(dt > 0)) throw InputError("run.dt_s", "gas:cfd needs a positive DEM time step");

@@ -47,6 +47,9 @@ class CfdGasEffect : public Effect {
   void fill_frame(Frame& f) const override;
   // With gas.cfd.fluid_dt_s set, the DEM step must not exceed it.
   double max_stable_dt_s() const override;
+  // The Courant limit of check_stability on a live U (GUI slider): h_min eps_min / dt_f, known
+  // once setup() has fixed the fluid step (before: no cap).
+  double max_inlet_velocity_m_per_s() const override;
   // Checkpoint, one named key per quantity (a resumed run continues bitwise):
   //   gas:cfd/velocity_0..2 (face velocities), gas:cfd/pressure, gas:cfd/void_fraction (of the
   //   last fluid step: the next step's eps_old), gas:cfd/held_forces (3 per particle),

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-#include <set>
 
 namespace bedlab {
 
@@ -20,11 +19,8 @@ double RunRecorder::mean(const std::string& key, double from_s) const {
 }
 
 std::vector<std::string> RunRecorder::columns() const {
-  std::set<std::string> keys;
-  for (const auto& s : samples_)
-    for (const auto& [k, v] : s.values) keys.insert(k);
   std::vector<std::string> out{"time_s", "inlet_velocity_m_per_s"};
-  out.insert(out.end(), keys.begin(), keys.end());
+  out.insert(out.end(), keys_.begin(), keys_.end());
   return out;
 }
 

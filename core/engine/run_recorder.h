@@ -2,6 +2,7 @@
 // time averages over the declared window, the dP(U) table of a sweep and U_mf rising/falling.
 #pragma once
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,10 @@ struct Sample {
 class RunRecorder {
  public:
   explicit RunRecorder(const Scene& scene) : scene_(scene) {}
-  void add(Sample s) { samples_.push_back(std::move(s)); }
+  void add(Sample s) {
+    for (const auto& kv : s.values) keys_.insert(kv.first);
+    samples_.push_back(std::move(s));
+  }
   const std::vector<Sample>& samples() const { return samples_; }
   const Scene& scene() const { return scene_; }
   // Mean of `key` over samples with t >= from_s (NaN if none).
@@ -35,6 +39,7 @@ class RunRecorder {
  private:
   const Scene& scene_;
   std::vector<Sample> samples_;
+  std::set<std::string> keys_;  // every diagnostic seen so far (columns() per sample stays O(keys))
 };
 
 // U_mf from a dP(U) branch: the U where dP first reaches `fraction` of the plateau, interpolated

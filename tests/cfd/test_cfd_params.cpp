@@ -79,6 +79,10 @@ TEST(CfdEffect, FluidStepFromDemStepAndStabilityCheck) {
   gas2->setup(w2);
   EXPECT_EQ(gas2->dem_substeps(), 91);  // round(2e-4 / 2.2e-6)
   EXPECT_DOUBLE_EQ(gas2->max_stable_dt_s(), 2e-4);
+  // A live U is capped at Courant number 1 of this fluid step: h_min eps_min / dt_f, with the
+  // Table 1 grid's smallest cell 28.8 / 10 = 2.88, 57.6 / 21 = 2.743, 5.4 / 2 = 2.7 mm.
+  EXPECT_NEAR(gas2->max_inlet_velocity_m_per_s(), 2.7e-3 * 0.3 / (91 * 2.2e-6), 1e-9);
+  EXPECT_GT(test::make_gas(s2)->max_inlet_velocity_m_per_s(), 1e100);  // no cap before setup
 
   // Courant number (0.3 / 0.3) * 0.01 / 2.7e-3 = 3.7 > 1 is refused, naming the field.
   Scene s3 = parse_scene(test::table1_json({{"fluid_dt_s", 0.01}}));

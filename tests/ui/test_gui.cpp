@@ -277,14 +277,18 @@ TEST(Gui, CompareLiveRunsTwoScenesUnderOneSliderAndOneClock) {
   std::snprintf(clock, sizeof clock, "t = %.4f s (both beds)", a->time_s);
   EXPECT_TRUE(QTest::qWaitFor([&] { return cs->clock_text() == clock; }, 10000)) << cs->clock_text() << " against " << clock;
 
-  // A U both scenes refuse (above the 20 m/s live bound): named field and range, for each bed;
-  // the runs keep their U.
+  // A U both scenes refuse (above the Courant limit of their 0.72 ms fluid step, h_min eps_min /
+  // dt_f with the 2.7 mm cells and eps_min 0.3): named field and range, for each bed; the runs
+  // keep their U.
   w.set_inlet_velocity(25.0);
   ASSERT_TRUE(QTest::qWaitFor([&] { return live->refusal().find("right bed") != std::string::npos; }, 10000));
   const std::string why = live->refusal();
   EXPECT_NE(why.find("left bed (teach-bubbles) refused U = 25.000 m/s"), std::string::npos) << why;
   EXPECT_NE(why.find("inlet_velocity_m_per_s"), std::string::npos) << why;
-  EXPECT_NE(why.find("[0, 20]"), std::string::npos) << why;
+  const auto range = why.find("[0, ");
+  ASSERT_NE(range, std::string::npos) << why;
+  const double courant_cap = 2.7e-3 * 0.3 / (std::round(7.2e-4 / dt) * dt);
+  EXPECT_NEAR(std::stod(why.substr(range + 4)), courant_cap, 1e-4 * courant_cap) << why;
   EXPECT_TRUE(both([&](const runner::Published& p) { return p.stats.inlet_velocity_m_per_s == wanted; }));
   w.set_inlet_velocity(wanted);  // an accepted value clears it
   ASSERT_TRUE(QTest::qWaitFor([&] { return live->refusal().empty(); }, 10000));
