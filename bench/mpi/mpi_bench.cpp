@@ -101,11 +101,11 @@ int main(int argc, char** argv) {
           "\"precision\": \"%s\", \"steps\": %d, \"fluid_s_per_step\": %.6g, \"fluid_mlups\": %.4g, "
           "\"coupled_s_per_step\": %.6g, \"coupled_mlups\": %.4g, \"coupled_over_fluid\": %.4g, \"maps_per_step\": %.3g, "
           "\"halo_bytes_per_step_rank0\": %.6g, \"halo_s_per_step_rank0\": %.4g, \"halo_s_per_step_coupled_rank0\": %.4g, "
-          "\"reduce_s_per_step_coupled_rank0\": %.4g}\n",
+          "\"reduce_s_per_step_coupled_rank0\": %.4g, \"halo_parts_in_sweep\": %d}\n",
           parallel::size(), omp_get_max_threads(), g[0], g[1], g[2], c2.grid[0], c2.grid[1], c2.grid[2], nodes, N, single ? "float" : "double", steps,
           fluid_s / steps, nodes * steps / fluid_s * 1e-6, coupled_s / steps, nodes * steps / coupled_s * 1e-6,
           coupled_s / fluid_s, double(gas->map_count() - maps0) / steps, (c1.halo_bytes - c0.halo_bytes) / steps,
-          (c1.halo_s - c0.halo_s) / steps, (c2.halo_s - c1.halo_s) / steps, (c2.reduce_s - c1.reduce_s) / steps);
+          (c1.halo_s - c0.halo_s) / steps, (c2.halo_s - c1.halo_s) / steps, (c2.reduce_s - c1.reduce_s) / steps, c2.halo_parts_in_sweep);
   } catch (const std::exception& e) {
     if (parallel::is_root()) std::fprintf(stderr, "bedlab-bench-mpi: %s\n", e.what());
     rc = 2;

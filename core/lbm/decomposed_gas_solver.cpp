@@ -272,65 +272,102 @@ class DecomposedGasSolverT final : public GasSolver {
   }
 
   // The sweep's row plan (Lattice::set_sweep_plan): ghost rows are never swept (only their
-  // crossing populations are read, and those come from the neighbours). With one cut axis across
-  // the rows (y or z) the block's boundary layers go first, their outgoing populations are posted
-  // to the neighbours (post_halo) and the interior rows are swept while they travel; otherwise (a
-  // cut along x, whose boundary cells lie in every row, or several cut axes, whose edge ghosts need
-  // the axes one after the other) the exchange follows the sweep (exchange_halo).
+  // crossing populations are read, and those come from the neighbours). With one cut axis the
+  // outgoing populations are posted to the neighbours (post_halo) while the rest of the sweep runs:
+  //  - a cut across the rows (y or z): the block's two boundary layers go first, then the interior;
+  //  - a cut along x, whose boundary cells lie in every row: the rows go in kXSlabs slabs along z
+  //    (or y), and each slab's x-face populations are posted as soon as the slab is swept.
+  // With several cut axes the edge ghosts need the axes one after the other, so the exchange
+  // follows the sweep (exchange_halo).
+  static constexpr int kXSlabs = 4;
   void plan_sweep() {
     int cut = 0, axis = -1;
     for (int a = 0; a < 3; ++a)
       if (dec_.dims[a] > 1) { ++cut; axis = a; }
     const int y0 = ghost_lo_[1], y1 = y0 + own_[1], z0 = ghost_lo_[2], z1 = z0 + own_[2];
     using Box = typename Lattice<T>::RowBox;
-    overlap_ = cut == 1 && axis > 0 && own_[axis] >= 3;
-    if (!overlap_) {
-      lat_.set_sweep_plan({Box{y0, y1, z0, z1}}, {}, [] {});
-      return;
+    using Stage = typename Lattice<T>::SweepStage;
+    chunks_.clear();
+    if (cut == 1 && axis > 0 && own_[axis] >= 3) {
+      const bool lo = grid_.neighbour[axis][0] >= 0, hi = grid_.neighbour[axis][1] >= 0;
+      const int a0 = axis == 1 ? y0 : z0, a1 = axis == 1 ? y1 : z1;
+      auto layers = [&](int b0, int b1) { return axis == 1 ? Box{b0, b1, z0, z1} : Box{y0, y1, b0, b1}; };
+      std::vector<Box> first;
+      if (lo) first.push_back(layers(a0, a0 + 1));
+      if (hi) first.push_back(layers(a1 - 1, a1));
+      const int other = axis == 1 ? 2 : 1;  // walk_layer's outer axis for this cut
+      chunks_.push_back({axis, 0, other == 2 ? lat_.nz() : lat_.ny()});
+      lat_.set_sweep_plan({Stage{first, [this] { post_halo(0); }},
+                           Stage{{layers(a0 + (lo ? 1 : 0), a1 - (hi ? 1 : 0))}, {}}});
+    } else if (cut == 1 && axis == 0) {
+      const bool by_z = own_[2] >= own_[1] || own_[2] >= kXSlabs;  // walk_layer(0, ...) runs z outer
+      const int n = by_z ? own_[2] : own_[1], k = std::min(kXSlabs, n);
+      std::vector<Stage> stages;
+      for (int c = 0; c < k; ++c) {
+        const int s0 = n * c / k, s1 = n * (c + 1) / k;
+        // by z: walk_layer's outer range is the slab; by y: the whole z range, y restricted below.
+        chunks_.push_back(by_z ? Chunk{0, s0, s1, 0, lat_.ny()} : Chunk{0, 0, lat_.nz(), s0, s1});
+        stages.push_back({{by_z ? Box{y0, y1, s0, s1} : Box{s0, s1, z0, z1}}, [this, c] { post_halo(c); }});
+      }
+      lat_.set_sweep_plan(std::move(stages));
+    } else {
+      lat_.set_sweep_plan({Stage{{Box{y0, y1, z0, z1}}, {}}});
     }
-    const bool lo = grid_.neighbour[axis][0] >= 0, hi = grid_.neighbour[axis][1] >= 0;
-    const int a0 = axis == 1 ? y0 : z0, a1 = axis == 1 ? y1 : z1;
-    auto layers = [&](int b0, int b1) { return axis == 1 ? Box{b0, b1, z0, z1} : Box{y0, y1, b0, b1}; };
-    std::vector<Box> first, second;
-    if (lo) first.push_back(layers(a0, a0 + 1));
-    if (hi) first.push_back(layers(a1 - 1, a1));
-    second.push_back(layers(a0 + (lo ? 1 : 0), a1 - (hi ? 1 : 0)));
-    lat_.set_sweep_plan(first, second, [this] { post_halo(); });
+    stats_.halo_parts_in_sweep = int(chunks_.size());
+    osend_.assign(2 * chunks_.size(), {});
+    orecv_.assign(2 * chunks_.size(), {});
   }
-  // The cells of layer l of axis a (full extent of the other two axes) for populations `pops`, in
+  // A part of a face layer: axis a's layer, walk_layer's outer axis c in [c0, c1) and its inner
+  // axis b in [b0, b1) (the whole extents unless the rows go in slabs).
+  struct Chunk {
+    int a, c0, c1, b0 = 0, b1 = 1 << 30;
+  };
+  // The cells of layer l of axis a (the other two axes over the chunk) for populations `pops`, in
   // the order both sides pack and unpack them: f(i, cell, k), k = 0, 1, ...
   template <class F>
-  void walk_layer(int a, int l, const std::vector<int>& pops, F&& f) const {
+  void walk_layer(int a, int l, const std::vector<int>& pops, F&& f, int c0 = 0, int c1 = 1 << 30, int b0 = 0,
+                  int b1 = 1 << 30) const {
     const int n[3] = {lat_.nx(), lat_.ny(), lat_.nz()};
     const int b = a == 0 ? 1 : 0, c = a == 2 ? 1 : 2;  // the other two axes
+    c1 = std::min(c1, n[c]);
+    b1 = std::min(b1, n[b]);
     std::size_t k = 0;
     int v[3];
     v[a] = l;
     for (int i : pops)
-      for (v[c] = 0; v[c] < n[c]; ++v[c])
-        for (v[b] = 0; v[b] < n[b]; ++v[b]) f(i, lat_.cell(v[0], v[1], v[2]), k++);
+      for (v[c] = c0; v[c] < c1; ++v[c])
+        for (v[b] = b0; v[b] < b1; ++v[b]) f(i, lat_.cell(v[0], v[1], v[2]), k++);
   }
   std::size_t layer_values(int a) const {
     const int n[3] = {lat_.nx(), lat_.ny(), lat_.nz()};
     return plus_[a].size() * std::size_t(n[a == 0 ? 1 : 0]) * std::size_t(n[a == 2 ? 1 : 2]);
   }
-  // Overlapped halo, part 1 (inside the sweep, master thread): this step's outgoing boundary
-  // populations from the next copy, sent; the receives posted.
-  void post_halo() {
+  std::size_t chunk_values(const Chunk& ch) const {
+    const int n[3] = {lat_.nx(), lat_.ny(), lat_.nz()};
+    const int b = ch.a == 0 ? 1 : 0, c = ch.a == 2 ? 1 : 2;
+    return plus_[ch.a].size() * std::size_t(std::min(ch.c1, n[c]) - ch.c0) * std::size_t(std::min(ch.b1, n[b]) - ch.b0);
+  }
+  // Overlapped halo, part 1 (inside the sweep, master thread): chunk `ci`'s outgoing boundary
+  // populations of this step from the next copy, sent; the receives posted.
+  void post_halo(std::size_t ci) {
     const double t0 = omp_get_wtime();
-    int a = 1;
-    while (dec_.dims[a] == 1) ++a;
-    const std::size_t count = layer_values(a);
+    const Chunk& ch = chunks_[ci];
+    const int a = ch.a;
+    const std::size_t count = chunk_values(ch);
     for (int phase = 0; phase < 2; ++phase) {
       const std::vector<int>& pops = phase == 0 ? plus_[a] : minus_[a];
       const int send_layer = phase == 0 ? ghost_lo_[a] + own_[a] - 1 : ghost_lo_[a];
       const int dest = grid_.neighbour[a][phase == 0 ? 1 : 0], src = grid_.neighbour[a][phase == 0 ? 0 : 1];
-      osend_[phase].resize(count);
-      orecv_[phase].resize(count);
-      if (src >= 0) ex_.receive(orecv_[phase].data(), count * sizeof(T), src, 10 * a + phase);
+      std::vector<T>& out = osend_[2 * ci + phase];
+      std::vector<T>& in = orecv_[2 * ci + phase];
+      out.resize(count);
+      in.resize(count);
+      const int tag = 10 * a + phase + 100 * int(ci);
+      if (src >= 0) ex_.receive(in.data(), count * sizeof(T), src, tag);
       if (dest >= 0) {
-        walk_layer(a, send_layer, pops, [&](int i, std::size_t cell, std::size_t k) { osend_[phase][k] = lat_.next(i)[cell]; });
-        ex_.send(osend_[phase].data(), count * sizeof(T), dest, 10 * a + phase);
+        walk_layer(a, send_layer, pops, [&](int i, std::size_t cell, std::size_t k) { out[k] = lat_.next(i)[cell]; },
+                   ch.c0, ch.c1, ch.b0, ch.b1);
+        ex_.send(out.data(), count * sizeof(T), dest, tag);
         stats_.halo_bytes += double(count * sizeof(T));
       }
     }
@@ -338,20 +375,23 @@ class DecomposedGasSolverT final : public GasSolver {
   }
   // Part 2 (after the swap): wait, and the received populations into the ghost layers.
   void complete_halo() {
-    if (!overlap_) {
+    if (chunks_.empty()) {
       exchange_halo();
       return;
     }
     const double t0 = omp_get_wtime();
     ex_.wait();
-    int a = 1;
-    while (dec_.dims[a] == 1) ++a;
-    for (int phase = 0; phase < 2; ++phase) {
-      const int src = grid_.neighbour[a][phase == 0 ? 0 : 1];
-      if (src < 0) continue;
-      const int recv_layer = phase == 0 ? 0 : ghost_lo_[a] + own_[a];
-      walk_layer(a, recv_layer, phase == 0 ? plus_[a] : minus_[a],
-                 [&](int i, std::size_t cell, std::size_t k) { lat_.post(i)[cell] = orecv_[phase][k]; });
+    for (std::size_t ci = 0; ci < chunks_.size(); ++ci) {
+      const Chunk& ch = chunks_[ci];
+      const int a = ch.a;
+      for (int phase = 0; phase < 2; ++phase) {
+        const int src = grid_.neighbour[a][phase == 0 ? 0 : 1];
+        if (src < 0) continue;
+        const int recv_layer = phase == 0 ? 0 : ghost_lo_[a] + own_[a];
+        const std::vector<T>& in = orecv_[2 * ci + phase];
+        walk_layer(a, recv_layer, phase == 0 ? plus_[a] : minus_[a],
+                   [&](int i, std::size_t cell, std::size_t k) { lat_.post(i)[cell] = in[k]; }, ch.c0, ch.c1, ch.b0, ch.b1);
+      }
     }
     stats_.halo_s += omp_get_wtime() - t0;
   }
@@ -496,9 +536,9 @@ class DecomposedGasSolverT final : public GasSolver {
   std::optional<PressureSplit> split_;
   std::vector<int> plus_[3], minus_[3];
   std::vector<T> sbuf_, rbuf_;
-  bool overlap_ = false;
+  std::vector<Chunk> chunks_;  // the overlapped halo's parts (plan_sweep); empty: exchange_halo
   parallel::Exchange ex_;
-  std::vector<T> osend_[2], orecv_[2];
+  std::vector<std::vector<T>> osend_, orecv_;  // per chunk and direction
   CommStats stats_;
 };
 

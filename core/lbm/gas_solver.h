@@ -21,6 +21,7 @@ struct CommStats {  // what a decomposed solver spent on its ranks' exchanges (z
   double halo_bytes = 0;      // sent by this rank, all steps
   double halo_s = 0;          // wall seconds in the halo exchange (packing included)
   double reduce_s = 0;        // wall seconds in the force and layer reductions
+  int halo_parts_in_sweep = 0;  // halo messages per neighbour posted inside the sweep (0: after it)
   int grid[3] = {1, 1, 1};    // ranks per axis
 };
 

@@ -101,15 +101,18 @@ class Lattice {
   // Runs the pending sweep with kernel K (see lattice_sweep.h, which defines it).
   template <class K>
   void sweep_with(const K& kern);
-  // Sweep plan (decomposed_gas_solver.h): sweeps the rows (y, z) of the boxes `first`, then runs
-  // between() on the master thread (the other threads wait, then go on), then the rows of `second`;
-  // rows in neither are not updated. Without a plan (the default, or a null between) every row.
+  // Sweep plan (decomposed_gas_solver.h): the stages in order, each sweeping the rows (y, z) of its
+  // boxes and then, if it has one, running after() on the master thread once every thread has
+  // finished the stage's rows (the other threads go on with the next stage meanwhile); rows in no
+  // box are not updated. Without a plan (the default, or no stages) every row.
   struct RowBox {
     int y0, y1, z0, z1;  // rows y0 <= y < y1, z0 <= z < z1
   };
-  void set_sweep_plan(std::vector<RowBox> first, std::vector<RowBox> second, std::function<void()> between) {
-    plan_ = {std::move(first), std::move(second), std::move(between)};
-  }
+  struct SweepStage {
+    std::vector<RowBox> rows;
+    std::function<void()> after;  // may be empty
+  };
+  void set_sweep_plan(std::vector<SweepStage> stages) { plan_ = std::move(stages); }
 
   // Pre-collision populations of node (x, y, z) as the next step will see them (pull with all
   // boundary rules, Zou-He included), deviation form.
@@ -197,10 +200,7 @@ class Lattice {
   T* cur_ = nullptr;
   T* nxt_ = nullptr;
   std::vector<double> dref_;
-  struct SweepPlan {
-    std::vector<RowBox> first, second;
-    std::function<void()> between;
-  } plan_;
+  std::vector<SweepStage> plan_;
   Vec3 u_in_;
   double drho_out_ = 0;
   long long steps_ = 0;

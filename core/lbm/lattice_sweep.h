@@ -122,7 +122,7 @@ void Lattice<T>::sweep_with(const Kern& kern) {
   const T* __restrict cur = cur_;
   T* __restrict nxt = nxt_;
   const std::size_t stride = stride_;
-  const bool planned = plan_.between != nullptr;
+  const bool planned = !plan_.empty();
 #pragma omp parallel if (ncell_ >= kParallelCells)
   {
     constexpr int K = kSweepChunk<T>;
@@ -178,18 +178,18 @@ void Lattice<T>::sweep_with(const Kern& kern) {
       for (int z = 0; z < nz; ++z)
         for (int y = 0; y < ny; ++y) row(z, y);
     } else {
-      // A sweep plan (set_sweep_plan): the first rows, then between() on the master thread, then the rest.
-      for (int part = 0; part < 2; ++part) {
-        for (const RowBox& b : part == 0 ? plan_.first : plan_.second) {
+      // A sweep plan (set_sweep_plan): each stage's rows, then its after() on the master thread.
+      for (const SweepStage& stage : plan_) {
+        for (const RowBox& b : stage.rows) {
 #pragma omp for collapse(2) schedule(static)
           for (int z = b.z0; z < b.z1; ++z)
             for (int y = b.y0; y < b.y1; ++y) row(z, y);
         }
-        if (part == 0) {
-          detail::store_fence();  // this thread's streamed rows are visible before between() reads them
+        if (stage.after) {
+          detail::store_fence();  // this thread's streamed rows are visible before after() reads them
 #pragma omp barrier
 #pragma omp master
-          plan_.between();
+          stage.after();
         }
       }
     }

@@ -150,8 +150,9 @@ TEST(MpiLbm, FluidOnlyEqualsOneRankBitwise) {
 }
 
 // The same on a lattice large enough for the threaded sweep (Lattice's kParallelCells), 2 OpenMP
-// threads per rank: the overlapped halo (posted by the master thread between the boundary and the
-// interior rows) and the sequential one.
+// threads per rank: the overlapped halo (posted by the master thread inside the sweep: between the
+// boundary and the interior rows of a y or z cut, after each of the 4 z slabs of an x cut) and,
+// with two cut axes, the one after the sweep.
 TEST(MpiLbm, ThreadedSweepWithTheOverlappedHaloEqualsOneRankBitwise) {
   ASSERT_GE(parallel::size(), 2);
   omp_set_num_threads(2);
@@ -184,8 +185,13 @@ TEST(MpiLbm, ThreadedSweepWithTheOverlappedHaloEqualsOneRankBitwise) {
       for (std::size_t k = 0; differ >= 0 && k < a.size(); ++k) differ += a[k] != b[k];
     }
     differ = from_root(differ);
-    if (parallel::is_root()) std::printf("threaded column on %s: %lld populations differ\n", grid_name(grid).c_str(), differ);
+    const int parts = many->comm_stats().halo_parts_in_sweep;
+    if (parallel::is_root())
+      std::printf("threaded column on %s: %lld populations differ, halo in %d parts inside the sweep\n",
+                  grid_name(grid).c_str(), differ, parts);
     EXPECT_EQ(differ, 0) << grid_name(grid);
+    const int cut_axes = (grid[0] > 1) + (grid[1] > 1) + (grid[2] > 1);
+    EXPECT_EQ(parts, cut_axes == 1 ? (grid[0] > 1 ? 4 : 1) : 0) << grid_name(grid);
   }
   omp_set_num_threads(1);
   parallel::set_requested_grid({0, 0, 0});
