@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "cfd/face_interp.h"
+#include "model/parallel_threshold.h"
 
 namespace bedlab::cfd {
 
@@ -59,14 +60,23 @@ void Coupling::drag_sources(const DragLaw& law, const Particles& p, GasState& s)
   s.drag_coef.assign(g.cells(), 0.0);
   for (int a = 0; a < 3; ++a) s.drag_src[a].assign(g.cells(), 0.0);
   superficial_velocity(s, flux_);
-  for (std::size_t i = 0; i < shares_.size(); ++i) {
-    const CellShare& sh = shares_[i];
-    if (sh.n == 0) continue;
-    const double b = beta(law, p, i, s, gas_velocity(i, p, s));
+  const std::size_t np = shares_.size();
+  beta_.resize(np);
+  ratio_.resize(np);
+  // Per particle (in parallel for large beds), then summed into the cells in particle order.
+#pragma omp parallel for if (loops::parallel(long(np))) schedule(static)
+  for (std::size_t i = 0; i < np; ++i) {
+    if (shares_[i].n == 0) continue;
+    beta_[i] = beta(law, p, i, s, gas_velocity(i, p, s));
     // paired_box: the particle sees u_i = U_s / eps_drag (gas_velocity), the gas solves for
     // u = U_s / eps_cell: B gets r = eps_cell / eps_drag so that the gas loses b (r u - v) =
     // b (u_i - v), the force the particle gains (Newton's third law, both still implicit in u).
-    const double r = peps_mode_ == ParticleVoidFraction::paired_box ? particle_eps(i, s) / drag_eps(i, s) : 1.0;
+    ratio_[i] = peps_mode_ == ParticleVoidFraction::paired_box ? particle_eps(i, s) / drag_eps(i, s) : 1.0;
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    const CellShare& sh = shares_[i];
+    if (sh.n == 0) continue;
+    const double b = beta_[i], r = ratio_[i];
     for (int k = 0; k < sh.n; ++k) {
       const double wb = sh.w[k] * b * inv_v;
       s.drag_coef[sh.cell[k]] += wb * r;
@@ -81,16 +91,27 @@ CouplingSums Coupling::particle_forces(const DragLaw& law, const Particles& p, c
   superficial_velocity(s, flux_);
   cell_pressure_gradient(s, grad_);
   force.assign(p.n_local, Vec3{});
-  for (std::size_t i = 0; i < shares_.size(); ++i) {
+  const std::size_t np = shares_.size();
+  drag_.resize(np);
+  pressure_.resize(np);
+  // Per particle (in parallel for large beds), then summed in particle order.
+#pragma omp parallel for if (loops::parallel(long(np))) schedule(static)
+  for (std::size_t i = 0; i < np; ++i) {
     const CellShare& sh = shares_[i];
     if (sh.n == 0) continue;
     const double r = p.radius[i];
     const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
     const Vec3 u = gas_velocity(i, p, s);
-    const Vec3 fd = beta(law, p, i, s, u) * (u - p.vel[i]);
+    drag_[i] = beta(law, p, i, s, u) * (u - p.vel[i]);
     Vec3 gp;
     for (int k = 0; k < sh.n; ++k) gp += sh.w[k] * grad_[sh.cell[k]];
-    const Vec3 fp = -vp * gp;
+    pressure_[i] = -vp * gp;
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    if (shares_[i].n == 0) continue;
+    const double r = p.radius[i];
+    const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    const Vec3 fd = drag_[i], fp = pressure_[i];
     const Vec3 fb = buoyancy_ ? -rho_ * vp * g_ : Vec3{};
     force[i] = fd + fp + fb;
     sums.drag += fd;

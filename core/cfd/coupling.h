@@ -68,6 +68,8 @@ class Coupling {
   std::vector<double> vs_;
   std::array<std::vector<double>, 3> flux_;  // superficial face velocity
   std::vector<Vec3> grad_;                   // cell pressure gradient
+  std::vector<double> beta_, ratio_;         // drag_sources: per particle
+  std::vector<Vec3> drag_, pressure_;        // particle_forces: per particle
 };
 
 }  // namespace bedlab::cfd

@@ -6,6 +6,7 @@
 
 #include "cfd/void_fraction.h"
 #include "common/errors.h"
+#include "model/parallel_threshold.h"
 
 namespace bedlab::cfd {
 
@@ -102,11 +103,11 @@ void BoxVoidFraction::compute(const Particles& p, double eps_min, std::vector<do
         *T = bins_[k * nxy + j * nx + i] + T[-1] + T[-sy] + T[-sz] - T[-1 - sy] - T[-1 - sz] - T[-sy - sz] + T[-1 - sy - sz];
       }
   eps.assign(np, 1.0);
-  double lo[3], hi[3];
+#pragma omp parallel for if (loops::parallel(long(np))) schedule(static)
   for (std::size_t i = 0; i < np; ++i) {
     const Vec3& x = p.pos[i];
     if (!inside(x)) continue;
-    double vol = 1;
+    double lo[3], hi[3], vol = 1;
     for (int a = 0; a < 3; ++a) {
       const double L = g_.length(a), e = std::min(g_.h[a], L);
       lo[a] = std::clamp(x[a] - 0.5 * e, 0.0, L - e);

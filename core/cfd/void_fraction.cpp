@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "common/errors.h"
+#include "model/parallel_threshold.h"
 
 namespace bedlab::cfd {
 
@@ -59,6 +60,7 @@ void map_particles(const Grid& g, Mapping mapping, const Particles& p, std::vect
   const std::size_t np = p.n_local;
   shares.assign(np, CellShare{});
   const bool divided = mapping == Mapping::divided;
+#pragma omp parallel for if (loops::parallel(long(np))) schedule(static)
   for (std::size_t i = 0; i < np; ++i) {
     const Vec3& x = p.pos[i];
     bool inside = true;

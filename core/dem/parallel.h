@@ -1,13 +1,11 @@
-// When the DEM loops go parallel: below kMinParallel particles one thread is faster (a fork/join
-// costs microseconds, far more when the cores are shared), so loops use `if (parallel(n))`.
+// The DEM's name for the shared parallel threshold (model/parallel_threshold.h).
 #pragma once
-#include <omp.h>
+#include "model/parallel_threshold.h"
 
 namespace bedlab::dem {
 
-constexpr long kMinParallel = 2048;
-inline bool parallel(long n) { return n >= kMinParallel; }
-// Threads the particle kernels use for n particles (1 for small systems).
-inline int kernel_threads(long n) { return parallel(n) ? omp_get_max_threads() : 1; }
+using bedlab::loops::kMinParallel;
+using bedlab::loops::kernel_threads;
+using bedlab::loops::parallel;
 
 }  // namespace bedlab::dem
