@@ -27,11 +27,12 @@ bedlab_module(dem DEPS scene model)           # soft-sphere DEM and its effects
 # sqrt in the contact kernels inlines to one instruction without errno (the DEM never reads errno);
 # trajectories are bitwise the same.
 target_compile_options(bedlab_dem PRIVATE -fno-math-errno)
+bedlab_module(dem_mpi DEPS dem parallel)     # the DEM decomposed into slabs over MPI ranks
 bedlab_module(cfd DEPS scene model LIBS Eigen3::Eigen)  # CFD-DEM gas model
 bedlab_module(lbm DEPS scene model parallel)           # LBM-DEM gas model
 bedlab_module(io DEPS scene model LIBS bedlab_hdf5)     # HDF5 / XDMF / summary writers and readers
 bedlab_module(metrics DEPS scene model)       # particle diagnostics: bed height, bubbles, convection
-bedlab_module(engine DEPS dem cfd lbm io metrics)  # Simulation, the step loop, the list of modules' effects
+bedlab_module(engine DEPS dem dem_mpi cfd lbm io metrics)  # Simulation, the step loop, the list of modules' effects
 bedlab_module(runner DEPS engine)             # solver thread, frame handoff, command queue
 bedlab_module_graph_rules()
 

@@ -9,6 +9,7 @@
 #include "args.h"
 #include "commands.h"
 #include "common/errors.h"
+#include "dem_mpi/slab_layout.h"
 #include "engine/simulation.h"
 #include "io/checkpoint.h"
 #include "parallel/comm.h"
@@ -25,11 +26,16 @@ const char* kRunHelp =
     "--set overrides any scene field, e.g. --set gas.inlet.velocity_m_per_s=0.25\n"
     "--movie: afterwards render every snapshot into DIR/movie.mp4 (bedlab-cli movie DIR [--fps F]).\n"
     "Under mpirun -np P the LBM gas lattice is cut into P blocks (--mpi-grid PXxPYxPZ fixes the rank\n"
-    "grid; 1x1x1 keeps the whole lattice on every rank); rank 0 writes every output.\n";
+    "grid; 1x1x1 keeps the whole lattice on every rank); rank 0 writes every output.\n"
+    "--dem-decomposition replicated|slab|slab:x|slab:y|slab:z: under mpirun a DEM-only scene (gas.model\n"
+    "\"none\") is cut into P slabs, by default along the longest horizontal axis, each rank stepping\n"
+    "its own particles; replicated steps every particle on every rank (as scenes with a gas model do).\n";
 const char* kResumeHelp =
-    "usage: bedlab-cli resume DIR [--threads N] [--mpi-grid PXxPYxPZ] [--png-every DT] [--png-size WxH] [--quiet]\n"
+    "usage: bedlab-cli resume DIR [--threads N] [--mpi-grid PXxPYxPZ] [--dem-decomposition MODE] [--png-every DT]\n"
+    "                         [--png-size WxH] [--quiet]\n"
     "Continues the run whose outputs are in DIR from DIR/checkpoint.h5 to the scene's end.\n"
-    "With the same thread count the result equals an uninterrupted run bitwise.\n";
+    "With the same thread count (and under mpirun the same P and --dem-decomposition) the result\n"
+    "equals an uninterrupted run bitwise.\n";
 
 void set_threads(int threads) {
   if (threads > 0) omp_set_num_threads(threads);
@@ -52,16 +58,21 @@ void set_mpi_grid(const Args& a) {
                                        std::to_string(parallel::size()));
   parallel::set_requested_grid(g);
 }
+
+void set_dem_decomposition(const Args& a) {
+  if (const auto v = a.value("--dem-decomposition")) dem_mpi::set_requested_mode(dem_mpi::parse_mode(*v));
+}
 }  // namespace
 
 int cmd_run(const ArgList& argv) {
-  Args a(argv, {"--set", "--out", "--threads", "--png-every", "--png-size", "--fps", "--mpi-grid"},
+  Args a(argv, {"--set", "--out", "--threads", "--png-every", "--png-size", "--fps", "--mpi-grid", "--dem-decomposition"},
          {"--help", "--quiet", "--movie"});
   if (a.has("--help")) { std::fputs(kRunHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1) throw InputError("run", std::string("expects one SCENE file\n") + kRunHelp);
   Scene scene = load_scene_file(a.positional()[0], a.values("--set"));
   set_threads(static_cast<int>(a.integer("--threads", scene.run.threads, 0, 1024)));
   set_mpi_grid(a);
+  set_dem_decomposition(a);
   DriveOptions o;
   o.png_every_s = a.number("--png-every", scene.output.png_every_s, 0, 1e6);
   o.png = parse_png_size(a.value("--png-size"));
@@ -78,7 +89,7 @@ int cmd_run(const ArgList& argv) {
 }
 
 int cmd_resume(const ArgList& argv) {
-  Args a(argv, {"--threads", "--png-every", "--png-size", "--mpi-grid"}, {"--help", "--quiet"});
+  Args a(argv, {"--threads", "--png-every", "--png-size", "--mpi-grid", "--dem-decomposition"}, {"--help", "--quiet"});
   if (a.has("--help")) { std::fputs(kResumeHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1) throw InputError("resume", std::string("expects one run DIR\n") + kResumeHelp);
   DriveOptions o;
@@ -87,6 +98,7 @@ int cmd_resume(const ArgList& argv) {
   Scene scene = parse_scene(ck.scene);
   set_threads(static_cast<int>(a.integer("--threads", scene.run.threads, 0, 1024)));
   set_mpi_grid(a);
+  set_dem_decomposition(a);
   o.png_every_s = a.number("--png-every", scene.output.png_every_s, 0, 1e6);
   o.png = parse_png_size(a.value("--png-size"));
   o.quiet = a.has("--quiet");

@@ -13,6 +13,7 @@
 #include "io/csv_writer.h"
 #include "io/hdf5_snapshots.h"
 #include "io/summary_json.h"
+#include "dem_mpi/decomposed_dem.h"
 #include "parallel/comm.h"
 #include "progress.h"
 #include "run_summary.h"
@@ -112,6 +113,7 @@ int drive(Simulation& sim, const DriveOptions& o) {
 
   Json meta = {{"dt_s", dt}, {"threads", omp_get_max_threads()}};
   if (parallel::size() > 1) meta["mpi_ranks"] = parallel::size();
+  if (parallel::size() > 1) meta["dem_decomposition"] = sim.decomposed_dem() ? "slab" : "replicated";
   std::unique_ptr<SnapshotWriter> h5;
   if (scene.output.hdf5 && writer) {
     SnapshotWriter::Options opt;
@@ -148,7 +150,8 @@ int drive(Simulation& sim, const DriveOptions& o) {
         next_sample = next_after(t, t_sample, eps);
       }
       if (snap) {
-        if (h5) h5->write(sim.particles(), f.time_s, f.step, f);  // double-precision state
+        const Particles& all = sim.output_particles();  // (collective with a decomposed DEM)
+        if (h5) h5->write(all, f.time_s, f.step, f);  // double-precision state
         next_snap = next_after(t, t_snap, eps);
       }
       if (shot) {
@@ -158,7 +161,8 @@ int drive(Simulation& sim, const DriveOptions& o) {
     }
     if (ckpt) {
       EffectState state = sim.save_state();
-      if (writer) write_checkpoint(checkpoint_path(o.out).string(), sim.particles(), t, sim.step_count(), scene.source, state);
+      const Particles& all = sim.output_particles();
+      if (writer) write_checkpoint(checkpoint_path(o.out).string(), all, t, sim.step_count(), scene.source, state);
       next_ckpt = next_after(t, t_ckpt, eps);
     }
   };

@@ -47,7 +47,7 @@ Json run_summary(const Simulation& sim, const RunRecorder& rec, double wall_s, c
   j["dt_s"] = sim.dt_s();
   j["threads"] = omp_get_max_threads();
   j["sim_s_per_wall_s"] = wall_s > 0 ? sim.time_s() / wall_s : 0.0;
-  j["particle_steps_per_s"] = wall_s > 0 ? steps * double(sim.particles().n_local) / wall_s : 0.0;
+  j["particle_steps_per_s"] = wall_s > 0 ? steps * double(sim.particle_count()) / wall_s : 0.0;
   Json fig = rec.summary();
   // Final-state figures (bed height and void fraction at the end of the run).
   if (!rec.samples().empty())

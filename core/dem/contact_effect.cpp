@@ -38,6 +38,19 @@ void ContactEffect::rebuild(const Particles& p, int threads) {
   after_build(p, threads);
 }
 
+void ContactEffect::rebuild_with(const Particles& p, const std::vector<double>& extra) {
+  const int threads = kernel_threads(static_cast<long>(p.size()));
+  nl_.build(p, threads, extra);
+  after_build(p, threads);
+}
+
+void ContactEffect::restore_at(const Particles& p, const std::vector<double>& records) {
+  restore_pending_ = false;
+  const int threads = kernel_threads(static_cast<long>(p.size()));
+  nl_.restore(p, p.pos, records, threads);
+  after_build(p, threads);
+}
+
 void ContactEffect::after_build(const Particles& p, int threads) {
   setup_buffers(p, threads);
   if (fused_on_ && fused_.walls) fused_.walls->list_sorted(p, nl_.perm, nl_.chunk, threads);
@@ -267,6 +280,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   // passes are fused.
   const bool split = threads_ > 1;
   const int n = static_cast<int>(nl_.size());
+  const int n_owned = static_cast<int>(p.n_local);  // ghosts (a decomposed DEM) are not kicked
   const int* slot = slot_.data();
   const double* im_i = p.inv_mass.data();
   const double* ii_i = p.inv_inertia.data();
@@ -365,7 +379,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
         if (extra) f += extra[i];
         force[i] = f;
         torque[i] = tq;
-        if (kick) kick_one(i, f, tq);
+        if (kick && i < n_owned) kick_one(i, f, tq);
       }
       if (split) {
 #pragma omp barrier
@@ -375,7 +389,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
           if (extra) f += extra[i];
           force[i] = f;
           torque[i] = tq;
-          if (kick) kick_one(i, f, tq);
+          if (kick && i < n_owned) kick_one(i, f, tq);
         }
       }
       part_sum_[t * 8] = s;

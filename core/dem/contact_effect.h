@@ -60,7 +60,7 @@ class ContactEffect : public Effect {
   bool fused() const { return fused_on_; }
   // One step's DEM part: when `drift`, the first half kick with F(t) and the drift; then
   // p.force and p.torque are SET to gravity + contacts + walls at the new positions; when
-  // `kick`, the second half kick with them. Returns the sum of the x, y, z of every position,
+  // `kick`, the second half kick with them (of the owned particles [0, p.n_local)). Returns the sum of the x, y, z of every position,
   // velocity (and angular velocity) after the step for the engine's finite check (0 when not
   // `kick`).
   // `extra` (or nullptr): per-particle forces (index space) added before the kick, as the
@@ -68,6 +68,15 @@ class ContactEffect : public Effect {
   double fused_step(World& w, bool drift, bool kick, const Vec3* extra = nullptr);
   // The second half kick alone (after other effects added their forces); returns that sum.
   double fused_kick(Particles& p, double dt);
+
+  // Decomposed DEM (core/dem_mpi): particles [p.n_local, size) are ghosts and the caller decides
+  // every rebuild, for all ranks at once (a ghost set is valid as long as the list is), so
+  // fused_step then only rebuilds a list that does not fit the particles. rebuild_with() lists
+  // the pairs at the current positions, carrying this list's history and `extra` records (those
+  // that migrating particles brought); restore_at() lists them at the current positions with
+  // exactly the history in `records` (a checkpoint's). Both as history_records() formats them.
+  void rebuild_with(const Particles& p, const std::vector<double>& extra);
+  void restore_at(const Particles& p, const std::vector<double>& records);
 
  private:
   void rebuild(const Particles& p, int threads);

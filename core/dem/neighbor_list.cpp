@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <tuple>
 
 #include "common/errors.h"
@@ -59,13 +60,21 @@ bool NeighborList::needs_rebuild(const Particles& p) const {
   return moved != 0;
 }
 
-void NeighborList::build(const Particles& p, int threads) { build_from(p, p.pos, threads, history_entries()); }
+void NeighborList::build(const Particles& p, int threads, const std::vector<double>& extra) {
+  std::vector<HistoryEntry> old = history_entries();
+  if (!extra.empty()) {  // merge: the list's own entry first, so it wins over a carried one
+    std::vector<HistoryEntry> add = parse_records(extra), merged;
+    merged.reserve(old.size() + add.size());
+    auto less = [](const HistoryEntry& u, const HistoryEntry& v) { return std::tie(u.lo, u.hi) < std::tie(v.lo, v.hi); };
+    std::merge(old.begin(), old.end(), add.begin(), add.end(), std::back_inserter(merged), less);
+    auto same = [](const HistoryEntry& u, const HistoryEntry& v) { return u.lo == v.lo && u.hi == v.hi; };
+    merged.erase(std::unique(merged.begin(), merged.end(), same), merged.end());
+    old = std::move(merged);
+  }
+  build_from(p, p.pos, threads, std::move(old));
+}
 
-void NeighborList::restore(const Particles& p, const std::vector<Vec3>& build_pos, const std::vector<double>& r,
-                           int threads) {
-  if (build_pos.size() != p.size())
-    throw NumericalError("neighbour list: " + std::to_string(build_pos.size()) + " build positions for " +
-                         std::to_string(p.size()) + " particles");
+std::vector<NeighborList::HistoryEntry> NeighborList::parse_records(const std::vector<double>& r) {
   if (r.size() % 5 != 0) throw NumericalError("contact history: " + std::to_string(r.size()) + " values is not a multiple of 5");
   std::vector<HistoryEntry> in;
   in.reserve(r.size() / 5);
@@ -79,7 +88,15 @@ void NeighborList::restore(const Particles& p, const std::vector<Vec3>& build_po
       throw NumericalError("contact history records are not sorted by particle ids");
     in.push_back(e);
   }
-  build_from(p, build_pos, threads, std::move(in));
+  return in;
+}
+
+void NeighborList::restore(const Particles& p, const std::vector<Vec3>& build_pos, const std::vector<double>& r,
+                           int threads) {
+  if (build_pos.size() != p.size())
+    throw NumericalError("neighbour list: " + std::to_string(build_pos.size()) + " build positions for " +
+                         std::to_string(p.size()) + " particles");
+  build_from(p, build_pos, threads, parse_records(r));
 }
 
 void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, int threads, std::vector<HistoryEntry> old) {
@@ -158,6 +175,7 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   }
   const Vec3* xs = xs_.data();
   const double* rs = rs_.data();
+  const int n_owned = static_cast<int>(p.n_local);
 
   // Pairs b > a within r_a + r_b + skin, over the 27-cell stencil walked in slot order (so
   // each row's partners ascend). Rows are split into `threads` static pieces built in parallel
@@ -177,6 +195,7 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
     int c[3];
     for (int a = a0; a < a1; ++a) {
       key_of(xs[a], c);
+      const bool ghost_a = perm[a] >= n_owned;  // then only owned partners b
       const std::size_t before = out.size();
       const Vec3 xa = xs[a];
       const double ra = rs[a];
@@ -186,6 +205,7 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
           const int b0 = std::max(a + 1, cell_start_[row + std::max(0, c[2] - 1)]);
           const int b1 = cell_start_[row + std::min(nf - 1, c[2] + 1) + 1];
           for (int b = b0; b < b1; ++b) {
+            if (ghost_a && perm[b] >= n_owned) continue;
             const Vec3 d = xa - xs[b];
             const double cut = ra + rs[b] + skin_, touch = ra + rs[b];
             const double r2 = dot(d, d);

@@ -26,8 +26,11 @@ class NeighborList {
   // Never built, particle count changed, or some particle moved > skin/2 since the build.
   bool needs_rebuild(const Particles& p) const;
   // Sort, bin, find pairs; carry the history of pairs that existed before (by particle id).
-  // `threads`: number of row chunks for the kernels (balanced by pair count).
-  void build(const Particles& p, int threads);
+  // `threads`: number of row chunks for the kernels (balanced by pair count). Particles from
+  // p.n_local on are ghosts (a decomposed DEM): no pair of two ghosts is listed.
+  // `extra`: history records (as history_records()) for pairs this list did not hold, e.g.
+  // carried by particles that migrated from another rank; the list's own records win.
+  void build(const Particles& p, int threads, const std::vector<double>& extra = {});
 
   std::size_t size() const { return perm.size(); }
   std::size_t pair_count() const { return nbr.size(); }
@@ -57,6 +60,8 @@ class NeighborList {
   };
   // History of the current list, sorted by (lo, hi).
   std::vector<HistoryEntry> history_entries() const;
+  // Records -> entries (sorted by (lo, hi), validated; see restore).
+  static std::vector<HistoryEntry> parse_records(const std::vector<double>& r);
   void build_from(const Particles& p, const std::vector<Vec3>& X, int threads, std::vector<HistoryEntry> old);
   void carry_history(std::vector<HistoryEntry> old, const std::vector<std::int64_t>& ids);
   Vec3 box_;

@@ -57,6 +57,7 @@ void WallEffect::load_state(const EffectState& s) {
   if (it == s.end()) return;  // an older checkpoint: no history
   const std::vector<double>& r = it->second;
   if (r.size() % 4 != 0) throw NumericalError("walls/history: " + std::to_string(r.size()) + " values is not a multiple of 4");
+  shear_.assign(cand_i_.size(), Vec3{});  // the state is the checkpoint's: a record absent is no history
   std::vector<std::pair<std::int64_t, std::size_t>> keys;  // candidate key -> candidate
   for (std::size_t c = 0; c < cand_i_.size(); ++c) keys.emplace_back(ids_at_build_[cand_i_[c]] * 8 + cand_face_[c], c);
   std::sort(keys.begin(), keys.end());

@@ -11,9 +11,11 @@
 #include "dem/integrator.h"
 #include "dem/wall_effect.h"
 #include "dem/time_step.h"
+#include "dem_mpi/decomposed_dem.h"
 #include "engine/effect_list.h"
 #include "engine/initial_state.h"
 #include "metrics/particle_diagnostics.h"
+#include "parallel/comm.h"
 
 namespace bedlab {
 
@@ -64,9 +66,10 @@ void Simulation::init() {
     }
   // Fused DEM step when the list starts with the DEM effects (gravity, contacts, walls) and
   // holds contacts: they are then stepped together in the contacts' region, others after.
+  dem::ContactEffect* contacts = nullptr;
+  dem::WallEffect* walls = nullptr;
   {
     dem::FusedDem f;
-    dem::ContactEffect* contacts = nullptr;
     std::size_t k = 0;
     for (; k < effects_.size(); ++k) {
       Effect* e = effects_[k].get();
@@ -76,6 +79,7 @@ void Simulation::init() {
       else break;
     }
     if (contacts) {
+      walls = f.walls;
       f.rotation = rotation_;
       contacts->attach_fused(f);
       fused_ = contacts;
@@ -87,6 +91,8 @@ void Simulation::init() {
   world_->dt_s = dt_;
   world_->inlet_velocity_m_per_s = inlet_velocity_m_per_s();
   for (auto& e : effects_) e->setup(*world_);
+  ddem_ = dem_mpi::DecomposedDem::make(scene_, particles_, contacts, walls, !others_.empty());
+  if (ddem_) ddem_->start(particles_);
 }
 
 Simulation::~Simulation() = default;
@@ -169,7 +175,8 @@ void Simulation::step() {
     w.step = step_;
     w.dt_s = dt_;
     w.inlet_velocity_m_per_s = inlet_velocity_m_per_s();
-    step_fused();
+    if (ddem_) step_decomposed();
+    else step_fused();
     return;
   }
   w.time_s = time_;
@@ -225,7 +232,9 @@ void Simulation::restore(const Particles& p, double time_s, long long step) {
   time_ = time_s;
   step_ = step;
   for (auto& e : effects_) e->setup(*world_);
+  if (ddem_) ddem_->start(particles_);
   forces_valid_ = false;
+  gathered_step_ = -1;
 }
 
 void Simulation::restore_checkpoint(const Particles& p, double time_s, long long step, const EffectState& state) {
@@ -234,8 +243,11 @@ void Simulation::restore_checkpoint(const Particles& p, double time_s, long long
   step_ = step;
   for (auto& e : effects_) {
     e->setup(*world_);
-    e->load_state(state);
+    // A decomposed DEM restores the contacts' and walls' state on its ranks (below).
+    if (!ddem_ || (e.get() != fused_ && !dynamic_cast<dem::WallEffect*>(e.get()))) e->load_state(state);
   }
+  if (ddem_) ddem_->restore(particles_, p, state);
+  gathered_step_ = -1;
   // The diagnostics the effects last reported (a gas model updates some only when it advances).
   world_->diagnostics.clear();
   for (auto it = state.lower_bound(kDiagnosticsPrefix); it != state.end() && it->first.rfind(kDiagnosticsPrefix, 0) == 0; ++it)
@@ -246,6 +258,11 @@ void Simulation::restore_checkpoint(const Particles& p, double time_s, long long
 EffectState Simulation::save_state() {
   EffectState s;
   for (auto& e : effects_) e->save_state(s);
+  if (ddem_) {  // the one-rank layout; the ranks then go on from it as a resumed run would
+    gathered_ = ddem_->save_state(particles_, s);
+    if (!parallel::is_root()) gathered_ = Particles{};
+    gathered_step_ = step_;
+  }
   for (const auto& [k, v] : world_->diagnostics) s[kDiagnosticsPrefix + k] = {v};
   return s;
 }
@@ -257,7 +274,7 @@ Frame Simulation::make_frame(bool gas_fields) const {
   f.inlet_velocity_m_per_s = inlet_velocity_m_per_s();
   f.method = gas_method_name(scene_.gas.model);
   f.box = scene_.box_m;
-  const auto& p = particles_;
+  const auto& p = output_particles();
   std::size_t n = p.n_local;
   f.pos.resize(3 * n);
   f.vel.resize(3 * n);
@@ -274,7 +291,7 @@ Frame Simulation::make_frame(bool gas_fields) const {
     f.id[i] = p.id[i];
   }
   f.diagnostics = world_->diagnostics;
-  for (const auto& [k, v] : particle_diagnostics(scene_, particles_)) f.diagnostics[k] = v;
+  for (const auto& [k, v] : particle_diagnostics(scene_, p)) f.diagnostics[k] = v;
   if (gas_fields)
     for (const auto& e : effects_) e->fill_frame(f);
   return f;

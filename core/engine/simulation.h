@@ -16,6 +16,9 @@ namespace bedlab {
 namespace cfd {
 class CfdGasEffect;
 }
+namespace dem_mpi {
+class DecomposedDem;
+}
 
 class Simulation {
  public:
@@ -43,8 +46,17 @@ class Simulation {
   double inlet_velocity_m_per_s() const;
 
   const Scene& scene() const { return scene_; }
+  // This rank's particles: all of them, or with a decomposed DEM the owned ones [0, n_local)
+  // followed by ghosts.
   Particles& particles() { return particles_; }
   const Particles& particles() const { return particles_; }
+  // The particles the outputs write, the same as one rank's: particles(), or with a decomposed
+  // DEM every rank's owned particles by id on rank 0 (other ranks: none). Collective then.
+  const Particles& output_particles() const;
+  // Particles in the run over all ranks.
+  std::size_t particle_count() const;
+  // The decomposed DEM, or nullptr when every rank steps every particle (dem_mpi/decomposed_dem.h).
+  const dem_mpi::DecomposedDem* decomposed_dem() const { return ddem_.get(); }
   const EffectPlanList& plan() const { return plan_; }
   // Every built effect's warnings() (Effect::warnings): settings known to misbehave.
   std::vector<std::string> warnings() const;
@@ -63,6 +75,8 @@ class Simulation {
   void compute_forces();      // zero forces, then every effect's add_forces (timed)
   void check_finite() const;  // NaN/Inf watchdog: throws NumericalError naming field, particle, time
   void step_fused();          // step() when fused_ (gravity, contacts, walls in one region)
+  void step_decomposed();     // step() with a decomposed DEM (simulation_decomposed.cpp)
+  void check_finite_all() const;  // check_finite() over the ranks of a decomposed DEM
   Scene scene_;
   Particles particles_;
   EffectPlanList plan_;
@@ -79,6 +93,9 @@ class Simulation {
   Effect* fused_ = nullptr;  // the contacts effect (its wall_seconds holds the fused step's)
   std::vector<Effect*> others_;
   cfd::CfdGasEffect* cfd_ = nullptr;  // others_ is this gas alone: its held forces go in the region
+  std::unique_ptr<dem_mpi::DecomposedDem> ddem_;  // DEM-only scenes under mpirun (nullptr: replicated)
+  mutable Particles gathered_;         // output_particles() of step gathered_step_
+  mutable long long gathered_step_ = -1;
 };
 
 }  // namespace bedlab

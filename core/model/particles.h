@@ -1,10 +1,10 @@
 // Particle storage shared by the DEM and both gas models.
 //
 // Layout: one array per quantity (vectors stored as Vec3 = 3 contiguous doubles).
-// Local particles live in [0, n_local); indices [n_local, size()) are reserved for ghost
-// copies of a neighbouring subdomain's particles (MPI domain decomposition later: a halo
-// exchange appends ghosts, kernels loop over local i and all j, forces on ghosts are sent
-// back). Today n_local == size() always.
+// Local (owned) particles live in [0, n_local); indices [n_local, size()) hold ghost copies of
+// a neighbouring rank's particles in a decomposed DEM (core/dem_mpi: appended and refreshed by
+// its exchanges, never integrated; the pairs of two ghosts are not listed). Otherwise
+// n_local == size().
 #pragma once
 #include <cstdint>
 #include <numbers>

@@ -1,0 +1,122 @@
+#include "dem_mpi/decomposed_dem.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "common/errors.h"
+#include "dem/contact_effect.h"
+#include "dem/wall_effect.h"
+#include "parallel/comm.h"
+
+namespace bedlab::dem_mpi {
+
+namespace {
+double wall_clock() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+}  // namespace
+
+std::unique_ptr<DecomposedDem> DecomposedDem::make(const Scene& s, const Particles& all, dem::ContactEffect* contacts,
+                                                   dem::WallEffect* walls, bool gas) {
+  const Mode m = requested_mode();
+  if (parallel::size() == 1 || m == Mode::replicated) return nullptr;
+  const bool asked = m != Mode::automatic;
+  if (gas || !contacts) {
+    if (!asked) return nullptr;
+    throw InputError("--dem-decomposition",
+                     gas ? "slabs need a DEM-only scene (gas.model = \"none\"): with a gas model the DEM stays replicated; "
+                           "allowed here: replicated"
+                         : "slabs need particle contacts (effects.contacts, effects.dem and 2 or more particles); allowed "
+                           "here: replicated");
+  }
+  const int axis = m == Mode::slab_x ? 0 : m == Mode::slab_y ? 1 : m == Mode::slab_z ? 2 : auto_axis(s);
+  return std::make_unique<DecomposedDem>(make_layout(s, all, axis, parallel::size()), contacts, walls);
+}
+
+DecomposedDem::DecomposedDem(const SlabLayout& l, dem::ContactEffect* contacts, dem::WallEffect* walls)
+    : ex_(l), contacts_(contacts), walls_(walls) {}
+
+void DecomposedDem::start(Particles& p) {
+  n_global_ = p.size();
+  const Particles all = p;
+  ex_.distribute(all, p);
+  ex_.borders(p);
+  contacts_->restore_at(p, {});
+}
+
+bool DecomposedDem::after_drift(Particles& p) {
+  const double t0 = wall_clock();
+  const double mine = (std::isfinite(last_sum_) ? 0.0 : 2.0) + (contacts_->neighbors().needs_rebuild(p) ? 1.0 : 0.0);
+  const double vote = parallel::allreduce_max(mine);
+  if (vote >= 2) return false;
+  if (vote > 0) {
+    const std::vector<double> carried = ex_.migrate(p, contacts_->neighbors().history_records());
+    ex_.borders(p);
+    contacts_->rebuild_with(p, carried);
+    ++rebuilds_;
+  } else {
+    ex_.forward(p);
+  }
+  exchange_s_ += wall_clock() - t0;
+  return true;
+}
+
+bool DecomposedDem::all_finite() const { return parallel::allreduce_max(std::isfinite(last_sum_) ? 0.0 : 1.0) == 0; }
+
+namespace {
+// Records of `r` (width w) whose ids (the first `ids` values, each key / div) are all or any in `set`.
+std::vector<double> pick(const std::vector<double>& r, int w, bool lower_only, double div,
+                         const std::vector<std::int64_t>& set) {
+  std::vector<double> out;
+  auto in = [&](double key) {
+    return std::binary_search(set.begin(), set.end(), static_cast<std::int64_t>(std::floor(key / div)));
+  };
+  for (std::size_t k = 0; k + w <= r.size(); k += static_cast<std::size_t>(w))
+    if (in(r[k]) || (!lower_only && w == 5 && in(r[k + 1]))) out.insert(out.end(), &r[k], &r[k] + w);
+  return out;
+}
+
+std::vector<std::int64_t> sorted_ids(const Particles& p, std::size_t n) {
+  std::vector<std::int64_t> ids(p.id.begin(), p.id.begin() + static_cast<std::ptrdiff_t>(n));
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+}  // namespace
+
+Particles DecomposedDem::save_state(Particles& p, EffectState& s) {
+  // Each pair record once: from the rank owning its lower id; each wall record from its owner.
+  const std::vector<std::int64_t> owned = sorted_ids(p, p.n_local);
+  const std::vector<double> pairs =
+      SlabExchange::gather_records(pick(contacts_->neighbors().history_records(), 5, true, 1, owned), 5, 2);
+  std::vector<double> wall;
+  if (walls_) {
+    EffectState ws;
+    walls_->save_state(ws);
+    wall = SlabExchange::gather_records(pick(ws["walls/history"], 4, true, 8, owned), 4, 1);
+  }
+  Particles all = ex_.gather(p, true);
+  std::vector<double> at(3 * all.size());
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (int c = 0; c < 3; ++c) at[3 * i + c] = all.pos[i][c];
+  s["contacts/build_positions"] = std::move(at);
+  s["contacts/history"] = pairs;
+  if (walls_) s["walls/history"] = wall;
+  restore(p, all, s);
+  return all;
+}
+
+void DecomposedDem::restore(Particles& p, const Particles& all, const EffectState& s) {
+  n_global_ = all.size();
+  ex_.distribute(all, p);
+  ex_.borders(p);
+  auto get = [&](const char* k) {
+    auto it = s.find(k);
+    return it == s.end() ? std::vector<double>{} : it->second;
+  };
+  // Every rank takes the records of the pairs it lists (owned-ghost pairs on both ranks alike)
+  // and the wall records of the particles it holds, ghosts included.
+  const std::vector<std::int64_t> held = sorted_ids(p, p.size());
+  contacts_->restore_at(p, pick(get("contacts/history"), 5, false, 1, held));
+  if (walls_) walls_->load_state({{"walls/history", pick(get("walls/history"), 4, true, 8, held)}});
+}
+
+}  // namespace bedlab::dem_mpi

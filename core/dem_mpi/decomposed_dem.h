@@ -1,0 +1,85 @@
+// A spatially decomposed DEM (LAMMPS style) for DEM-only scenes under mpirun: the box is cut
+// into slabs along one axis (slab_layout.h), each rank owns and integrates the particles of its
+// slab and holds ghost copies of its neighbours' particles near the shared faces (after the
+// owned ones, Particles::n_local).
+//
+// Per step (Simulation): kick + drift of the owned particles; then after_drift(): the rebuild
+// test (some particle of ANY rank moved more than skin / 2 since the last build: one decision
+// for all), and either migrate + borders + a new neighbour list, or the forward exchange of the
+// ghosts' drifted positions and half-kicked velocities; then the fused force pass and kick.
+// Newton off: a pair of an owned particle and a ghost is evaluated on both ranks (its force is
+// kept only for the owned one), so no force is sent back; a pair costs twice on the cut, but the
+// step needs one message per neighbour instead of two, and each owner sums its own pair forces.
+//
+// Contact history: the tangential springs are keyed by particle ids in each rank's list. A
+// migrating particle carries the nonzero records of its pairs; the receiver keeps its own
+// record of a pair it already listed (an owned-ghost pair it evaluated too) and takes the
+// carried one otherwise. Wall contacts need nothing sent: a ghost is a wall candidate on the
+// receiver too and its wall history evolves there bitwise as on its owner (the same inputs),
+// so the receiver already holds it.
+//
+// Checkpoints are written in the one-rank layout (particles by id, history records by ids), and
+// after writing one the running ranks rebuild their state from it exactly as a resumed run does
+// (restore()), so a resumed run on the same P continues bitwise.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "dem_mpi/slab_exchange.h"
+#include "model/effect.h"
+
+namespace bedlab::dem {
+class ContactEffect;
+class WallEffect;
+}  // namespace bedlab::dem
+
+namespace bedlab::dem_mpi {
+
+class DecomposedDem {
+ public:
+  // nullptr when the DEM stays replicated: one rank, requested_mode() replicated, or automatic
+  // with a gas model or without particle contacts. Throws InputError ("--dem-decomposition")
+  // for slabs asked with a gas model or no contacts, and for slabs thinner than the cut-off.
+  // `all`: every particle (the same on every rank).
+  static std::unique_ptr<DecomposedDem> make(const Scene& s, const Particles& all, dem::ContactEffect* contacts,
+                                             dem::WallEffect* walls, bool gas);
+  DecomposedDem(const SlabLayout& l, dem::ContactEffect* contacts, dem::WallEffect* walls);
+
+  // p holds every particle: keep this rank's, add the ghosts, build the lists (no history).
+  void start(Particles& p);
+  // See above. One vote (allreduce) carries the rebuild test and the finite test of the last
+  // step (end_step). Returns false, on every rank and having done nothing, when some rank's
+  // state is not finite. Collective.
+  bool after_drift(Particles& p);
+  // This rank's sum of the step's positions and velocities (ContactEffect::fused_step).
+  void end_step(double local_sum) { last_sum_ = local_sum; }
+  // The finite test of the last step alone (before an output). Collective.
+  bool all_finite() const;
+
+  // Every rank's owned particles by id, on rank 0 (others: empty) or on all ranks. Collective.
+  Particles gather(const Particles& p, bool to_all) const { return ex_.gather(p, to_all); }
+  // Checkpoint: writes "contacts/build_positions" (the current positions: the lists are rebuilt
+  // there), "contacts/history" and "walls/history" in the one-rank format into `s`, returns
+  // every particle by id, and restarts this rank from them (restore()). Collective.
+  Particles save_state(Particles& p, EffectState& s);
+  // From a checkpoint: `all` every particle, `s` as save_state() wrote it.
+  void restore(Particles& p, const Particles& all, const EffectState& s);
+
+  const SlabExchange& exchange() const { return ex_; }
+  std::size_t global_count() const { return n_global_; }
+  long long rebuilds() const { return rebuilds_; }
+  // Wall seconds of this rank in after_drift(): the vote (which also waits for the slowest
+  // rank), the exchanges and the new lists.
+  double exchange_s() const { return exchange_s_; }
+
+ private:
+  SlabExchange ex_;
+  dem::ContactEffect* contacts_;
+  dem::WallEffect* walls_;
+  std::size_t n_global_ = 0;
+  long long rebuilds_ = 0;
+  mutable double exchange_s_ = 0;
+  double last_sum_ = 0;
+};
+
+}  // namespace bedlab::dem_mpi
