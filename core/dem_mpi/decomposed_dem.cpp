@@ -7,6 +7,7 @@
 #include "common/errors.h"
 #include "dem/contact_effect.h"
 #include "dem/wall_effect.h"
+#include "dem_mpi/particle_pack.h"
 #include "parallel/comm.h"
 
 namespace bedlab::dem_mpi {
@@ -35,8 +36,22 @@ std::unique_ptr<DecomposedDem> DecomposedDem::make(const Scene& s, const Particl
 DecomposedDem::DecomposedDem(const SlabLayout& l, dem::ContactEffect* contacts, dem::WallEffect* walls)
     : ex_(l), contacts_(contacts), walls_(walls) {}
 
+void DecomposedDem::set_order(const Particles& all) {
+  n_global_ = all.size();
+  index_by_id_ = id_order(all, all.size());
+}
+
+Particles DecomposedDem::gather(const Particles& p, bool to_all) const {
+  Particles by_id = ex_.gather(p, to_all);  // sorted by id: the k-th goes to index_by_id_[k]
+  if (by_id.size() != index_by_id_.size()) return by_id;  // (a rank without the whole set)
+  std::vector<std::size_t> pick(by_id.size());
+  for (std::size_t k = 0; k < by_id.size(); ++k) pick[index_by_id_[k]] = k;
+  select(by_id, pick);
+  return by_id;
+}
+
 void DecomposedDem::start(Particles& p) {
-  n_global_ = p.size();
+  set_order(p);
   const Particles all = p;
   ex_.distribute(all, p);
   ex_.borders(p);
@@ -52,6 +67,7 @@ bool DecomposedDem::after_drift(Particles& p) {
     const std::vector<double> carried = ex_.migrate(p, contacts_->neighbors().history_records());
     ex_.borders(p);
     contacts_->rebuild_with(p, carried);
+    carried_ += static_cast<long long>(carried.size() / 5);
     ++rebuilds_;
   } else {
     ex_.forward(p);
@@ -93,7 +109,7 @@ Particles DecomposedDem::save_state(Particles& p, EffectState& s) {
     walls_->save_state(ws);
     wall = SlabExchange::gather_records(pick(ws["walls/history"], 4, true, 8, owned), 4, 1);
   }
-  Particles all = ex_.gather(p, true);
+  Particles all = gather(p, true);
   std::vector<double> at(3 * all.size());
   for (std::size_t i = 0; i < all.size(); ++i)
     for (int c = 0; c < 3; ++c) at[3 * i + c] = all.pos[i][c];
@@ -105,7 +121,7 @@ Particles DecomposedDem::save_state(Particles& p, EffectState& s) {
 }
 
 void DecomposedDem::restore(Particles& p, const Particles& all, const EffectState& s) {
-  n_global_ = all.size();
+  set_order(all);
   ex_.distribute(all, p);
   ex_.borders(p);
   auto get = [&](const char* k) {

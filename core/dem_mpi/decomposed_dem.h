@@ -56,16 +56,21 @@ class DecomposedDem {
   // The finite test of the last step alone (before an output). Collective.
   bool all_finite() const;
 
-  // Every rank's owned particles by id, on rank 0 (others: empty) or on all ranks. Collective.
-  Particles gather(const Particles& p, bool to_all) const { return ex_.gather(p, to_all); }
+  // Every rank's owned particles in the order of the particles start() or restore() was given
+  // (the one-rank run's order), on rank 0 (others: empty) or on all ranks. Collective.
+  Particles gather(const Particles& p, bool to_all) const;
   // Checkpoint: writes "contacts/build_positions" (the current positions: the lists are rebuilt
   // there), "contacts/history" and "walls/history" in the one-rank format into `s`, returns
-  // every particle by id, and restarts this rank from them (restore()). Collective.
+  // every particle (gather()), and restarts this rank from them (restore()). Collective.
   Particles save_state(Particles& p, EffectState& s);
   // From a checkpoint: `all` every particle, `s` as save_state() wrote it.
   void restore(Particles& p, const Particles& all, const EffectState& s);
 
+  // Ghosts take their owners' state now (forward exchange; a step does it after the drift).
+  void refresh_ghosts(Particles& p) { ex_.forward(p); }
   const SlabExchange& exchange() const { return ex_; }
+  // Contact history records received with migrating particles, in all (this rank).
+  long long carried_records() const { return carried_; }
   std::size_t global_count() const { return n_global_; }
   long long rebuilds() const { return rebuilds_; }
   // Wall seconds of this rank in after_drift(): the vote (which also waits for the slowest
@@ -76,8 +81,11 @@ class DecomposedDem {
   SlabExchange ex_;
   dem::ContactEffect* contacts_;
   dem::WallEffect* walls_;
+  void set_order(const Particles& all);
   std::size_t n_global_ = 0;
+  std::vector<std::size_t> index_by_id_;  // the index in that order of the k-th particle by id
   long long rebuilds_ = 0;
+  long long carried_ = 0;
   mutable double exchange_s_ = 0;
   double last_sum_ = 0;
 };

@@ -57,6 +57,7 @@ class Simulation {
   std::size_t particle_count() const;
   // The decomposed DEM, or nullptr when every rank steps every particle (dem_mpi/decomposed_dem.h).
   const dem_mpi::DecomposedDem* decomposed_dem() const { return ddem_.get(); }
+  dem_mpi::DecomposedDem* decomposed_dem() { return ddem_.get(); }
   const EffectPlanList& plan() const { return plan_; }
   // Every built effect's warnings() (Effect::warnings): settings known to misbehave.
   std::vector<std::string> warnings() const;

@@ -16,6 +16,11 @@ foreach(np 2 4)
   add_test(NAME mpi.lbm_np${np} COMMAND ${BEDLAB_MPI_RUN} -n ${np} $<TARGET_FILE:test_mpi_lbm>)
   set_tests_properties(mpi.lbm_np${np} PROPERTIES LABELS "mpi" ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none" TIMEOUT 900)
 endforeach()
+# The DEM in slabs against the replicated DEM on 2 ranks.
+add_executable(test_mpi_dem test_mpi_dem.cpp)
+target_link_libraries(test_mpi_dem PRIVATE bedlab_core GTest::gtest)
+add_test(NAME mpi.dem_np2 COMMAND ${BEDLAB_MPI_RUN} -n 2 $<TARGET_FILE:test_mpi_dem>)
+set_tests_properties(mpi.dem_np2 PROPERTIES LABELS "mpi" ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none" TIMEOUT 900)
 # bedlab-cli under mpiexec (the test starts mpiexec itself).
 add_executable(test_mpi_cli test_mpi_cli.cpp)
 target_link_libraries(test_mpi_cli PRIVATE bedlab_core GTest::gtest_main)
