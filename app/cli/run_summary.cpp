@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "metrics/first_void.h"
+#include "parallel/comm.h"
 
 namespace bedlab::cli {
 
@@ -46,6 +47,10 @@ Json run_summary(const Simulation& sim, const RunRecorder& rec, double wall_s, c
   j["steps"] = steps;
   j["dt_s"] = sim.dt_s();
   j["threads"] = omp_get_max_threads();
+  if (parallel::size() > 1) {
+    j["mpi_ranks"] = parallel::size();
+    j["dem_decomposition"] = sim.decomposed_dem() ? "slab" : "replicated";
+  }
   j["sim_s_per_wall_s"] = wall_s > 0 ? sim.time_s() / wall_s : 0.0;
   j["particle_steps_per_s"] = wall_s > 0 ? steps * double(sim.particle_count()) / wall_s : 0.0;
   Json fig = rec.summary();

@@ -13,13 +13,23 @@ Per LBM step on P ranks (one core each):
   reduce   = 2 ceil(log2 P) (latency + 48 n / bandwidth)  (force + torque of every particle: reduce to
                                                           rank 0 and broadcast, binomial trees)
   dem      = k n / R_dem                                  (replicated DEM: every rank steps every particle)
-  dem_dec  = k (n / P / R_dem + ghosts)                   (decomposed DEM: its share, plus per DEM step a
-                                                          ghost exchange of the particles within d + skin
-                                                          of each cut face, 104 B each, and its messages)
+  dem_dec  = k ((n / P + g) / R_dem + vote + forward)     (the DEM in slabs as core/dem_mpi builds it, here
+                                                          cut like the lattice blocks: per DEM step its share
+                                                          of the particles plus its g ghosts (those within
+                                                          1.05 d + skin = 1.08 mm of each cut face), whose pairs
+                                                          with owned particles are evaluated again (newton
+                                                          off); the rebuild vote, an allreduce of 2 ceil(log2 P)
+                                                          latencies; the forward exchange, one message per cut
+                                                          face and direction, 72 B per ghost (x, v, omega).
+                                                          Built for DEM-only scenes; a gas scene's DEM is
+                                                          replicated, so for LBM-DEM this column is a forecast)
   step     = max(compute, halo) + reduce + dem            (halo overlapped with the interior sweep)
   step_dec = max(compute, halo) + dem_dec
 Efficiency E(P) = step(1) / (P step(P)).
+--dem-only: the DEM in slabs of a DEM-only bed (one cut axis, x; at most L / 1.08 mm slabs) per DEM
+step, dem_dec alone, for the Table 1 bed and the bed ten times wider.
 usage: model.py [--coupled-mlups 67] [--dem-rate 12e6] [--bandwidth-gbit 100] [--latency-us 2] [--x-cut-factor 1.6]
+                [--dem-only]
 """
 import argparse
 import math
@@ -36,6 +46,36 @@ def grids(p, n):
             d = (px, py, pz)
             if py == 1 and all(n[a] // d[a] >= 3 for a in range(3)):
                 yield d
+
+
+GHOST_CUT_M = 1.08e-3  # 1.05 d + skin (0.15 d) for d = 0.9 mm
+
+
+def slab_dem_step(p, n, ghosts, msgs, a):
+    """One DEM step of the DEM in slabs: owned + ghost particles at R_dem, the vote, the forward exchange."""
+    if p == 1:
+        return n / a.dem_rate
+    vote = 2 * math.ceil(math.log2(p)) * a.latency_us * 1e-6
+    forward = msgs * a.latency_us * 1e-6 + 72 * ghosts / (a.bandwidth_gbit * 1e9 / 8)
+    return (n / p + ghosts) / a.dem_rate + vote + forward
+
+
+def dem_only(a):
+    """Slabs along x of a DEM-only bed (the bed's particles fill the lower 26 mm, 5.4 mm deep)."""
+    print("| bed | particles | P | slab [mm] | ghosts per rank | DEM step [us] | of which vote + forward [us] | E |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, n, lx in (("Table 1", 6144, 28.8e-3), ("10x wider", 61440, 288e-3)):
+        t1 = slab_dem_step(1, n, 0, 0, a)
+        for p in (2, 8, 16, 64, 256):
+            if lx / p < GHOST_CUT_M:
+                print(f"| {name} | {n} | {p} | {1e3 * lx / p:.3g} | slabs thinner than the cut-off: refused | | | |")
+                continue
+            faces = 1 if p == 2 else 2  # the busiest rank: an interior slab has two cut faces
+            ghosts = faces * GHOST_CUT_M / lx * n
+            t = slab_dem_step(p, n, ghosts, 2 * faces, a)
+            comm = t - (n / p + ghosts) / a.dem_rate
+            print(f"| {name} | {n} | {p} | {1e3 * lx / p:.3g} | {ghosts:.0f} | {1e6 * t:.3g} | {1e6 * comm:.3g} "
+                  f"| {t1 / (p * t):.2f} |")
 
 
 def step_time(p, case, a):
@@ -63,9 +103,8 @@ def step_time(p, case, a):
     density = case["particles"] / (box[0] * box[1] * box[2])
     bm = [box[i] / d[i] for i in range(3)]
     face_m2 = [bm[1] * bm[2], bm[0] * bm[2], bm[0] * bm[1]]
-    ghosts = sum(2 * face_m2[i] * 1.05e-3 * density for i in range(3) if d[i] > 1)
-    ghost_t = msgs * a.latency_us * 1e-6 + 104 * ghosts / (a.bandwidth_gbit * 1e9 / 8)
-    dem_dec = case["k"] * (case["particles"] / p / a.dem_rate + (ghost_t if p > 1 else 0))
+    ghosts = sum(2 * face_m2[i] * GHOST_CUT_M * density for i in range(3) if d[i] > 1)
+    dem_dec = case["k"] * slab_dem_step(p, case["particles"], ghosts, msgs, a)
     return {"grid": d, "compute": compute, "halo": halo, "bytes": byts, "reduce": reduce, "dem": dem,
             "dem_dec": dem_dec, "replicated": max(compute, halo) + reduce + dem,
             "decomposed": max(compute, halo) + dem_dec}
@@ -79,7 +118,13 @@ def main():
     ap.add_argument("--latency-us", type=float, default=2.0)
     # core/lbm/block_decomposition.h: an x cut's rows are no longer whole 64-byte lines (measured 1.6)
     ap.add_argument("--x-cut-factor", type=float, default=1.6)
+    ap.add_argument("--dem-only", action="store_true")
     a = ap.parse_args()
+    if a.dem_only:
+        print(f"DEM {a.dem_rate:.3g} particle-steps/s per core, network {a.bandwidth_gbit} Gb/s, {a.latency_us} us")
+        print()
+        dem_only(a)
+        return
     cases = [
         {"name": "Table 1 bed, N = 16", "nodes": (512, 1024, 96), "particles": 6144, "k": 1, "N": 16},
         {"name": "bed 10x wider, N = 8", "nodes": (2560, 512, 48), "particles": 61440, "k": 2, "N": 8},

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Strong scaling of the LBM gas on this machine, one sequence: the Table 1 box at N cells per
 # diameter, fluid only and coupled to the moving bed, on 1 rank x 1 thread, 1 rank x 2 threads
-# (OpenMP) and 2 ranks x 1 thread cut along x, y and z, in rounds; then the
-# replicated DEM (bedlab-bench-dem, settled Table 1 bed) on 1 rank and on each of 2 ranks.
+# (OpenMP) and 2 ranks x 1 thread cut along x, y and z, in rounds; then the DEM alone
+# (dem_scaling.sh: 1 x 1, 1 x 2 OpenMP, 2 x 1 replicated and in slabs).
 # usage: bench/mpi/scaling.sh BUILD [N] [STEPS] [ROUNDS]   (BUILD holds bench/mpi/bedlab-bench-mpi)
 set -euo pipefail
 build=$1 n=${2:-8} steps=${3:-20} rounds=${4:-2}
@@ -16,9 +16,6 @@ for r in $(seq "$rounds"); do
   OMP_NUM_THREADS=2 $b --n "$n" --steps "$steps"
   for g in 2x1x1 1x2x1 1x1x2; do $mpi -x OMP_NUM_THREADS=1 -n 2 $b --n "$n" --steps "$steps" --grid $g; done
 done
-if [ -x "$build/bench/dem/bedlab-bench-dem" ]; then
-  echo "# replicated DEM: every rank integrates every particle"
-  OMP_NUM_THREADS=1 "$build/bench/dem/bedlab-bench-dem" --threads 1 --steps 4000
-  $mpi -x OMP_NUM_THREADS=1 -n 2 "$build/bench/dem/bedlab-bench-dem" --threads 1 --steps 4000
-fi
 echo "# load after: $(cut -d' ' -f1-3 /proc/loadavg)"
+# The DEM alone: replicated and in slabs (dem_scaling.sh).
+if [ -x "$build/bench/mpi/bedlab-bench-dem-mpi" ]; then "$(dirname "$0")/dem_scaling.sh" "$build" 4000 "$rounds"; fi

@@ -28,6 +28,13 @@ target_compile_definitions(test_mpi_cli PRIVATE BEDLAB_CLI="$<TARGET_FILE:bedlab
 add_dependencies(test_mpi_cli bedlab-cli)
 add_test(NAME mpi.cli COMMAND test_mpi_cli)
 set_tests_properties(mpi.cli PROPERTIES LABELS "mpi" TIMEOUT 900 ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")
+# bedlab-cli with the DEM in slabs (the test starts mpiexec itself).
+add_executable(test_mpi_dem_cli test_mpi_dem_cli.cpp)
+target_link_libraries(test_mpi_dem_cli PRIVATE bedlab_core GTest::gtest_main)
+target_compile_definitions(test_mpi_dem_cli PRIVATE BEDLAB_CLI="$<TARGET_FILE:bedlab-cli>" BEDLAB_MPIEXEC="${BEDLAB_MPIEXEC}")
+add_dependencies(test_mpi_dem_cli bedlab-cli)
+add_test(NAME mpi.dem_cli COMMAND test_mpi_dem_cli)
+set_tests_properties(mpi.dem_cli PROPERTIES LABELS "mpi" TIMEOUT 900 ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")
 # Every shipped gas scene runs on 2 ranks (a few steps each).
 add_test(NAME mpi.shipped_scenes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_scenes.sh $<TARGET_FILE:bedlab-cli>
                                          ${BEDLAB_MPIEXEC} ${PROJECT_SOURCE_DIR}/resources/scenes)
