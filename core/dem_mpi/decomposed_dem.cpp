@@ -79,7 +79,9 @@ bool DecomposedDem::after_drift(Particles& p) {
 bool DecomposedDem::all_finite() const { return parallel::allreduce_max(std::isfinite(last_sum_) ? 0.0 : 1.0) == 0; }
 
 namespace {
-// Records of `r` (width w) whose ids (the first `ids` values, each key / div) are all or any in `set`.
+// The records of `r` (w values each) of particles in `set` (sorted ids): a pair record (w = 5:
+// lo, hi, delta_t) by its lower id alone or by either, a wall record (w = 4: id * 8 + face, delta_t)
+// by floor(key / div).
 std::vector<double> pick(const std::vector<double>& r, int w, bool lower_only, double div,
                          const std::vector<std::int64_t>& set) {
   std::vector<double> out;
