@@ -60,8 +60,15 @@ void DecomposedDem::start(Particles& p) {
 
 bool DecomposedDem::after_drift(Particles& p) {
   const double t0 = wall_clock();
-  const double mine = (std::isfinite(last_sum_) ? 0.0 : 2.0) + (contacts_->neighbors().needs_rebuild(p) ? 1.0 : 0.0);
-  const double vote = parallel::allreduce_max(mine);
+  double vote = (std::isfinite(last_sum_) ? 0.0 : 2.0) + (contacts_->neighbors().needs_rebuild(p) ? 1.0 : 0.0);
+  // The vote travels with the forward exchange (one wait for both); on a rebuild the ghosts'
+  // new state comes with the new ghost lists instead.
+  {
+    parallel::Exchange x;
+    x.reduce_max(&vote);
+    ex_.forward_start(p, x);
+    x.wait();
+  }
   if (vote >= 2) return false;
   if (vote > 0) {
     const std::vector<double> carried = ex_.migrate(p, contacts_->neighbors().history_records());
@@ -70,7 +77,7 @@ bool DecomposedDem::after_drift(Particles& p) {
     carried_ += static_cast<long long>(carried.size() / 5);
     ++rebuilds_;
   } else {
-    ex_.forward(p);
+    ex_.forward_finish(p);
   }
   exchange_s_ += wall_clock() - t0;
   return true;

@@ -4,9 +4,10 @@
 // owned ones, Particles::n_local).
 //
 // Per step (Simulation): kick + drift of the owned particles; then after_drift(): the rebuild
-// test (some particle of ANY rank moved more than skin / 2 since the last build: one decision
-// for all), and either migrate + borders + a new neighbour list, or the forward exchange of the
-// ghosts' drifted positions and half-kicked velocities; then the fused force pass and kick.
+// vote (some particle of ANY rank moved more than skin / 2 since the last build: one decision
+// for all, a non-blocking allreduce completed together with the forward exchange of the
+// ghosts' drifted positions and half-kicked velocities), and on a rebuild migrate + borders + a
+// new neighbour list; then the fused force pass and kick.
 // Newton off: a pair of an owned particle and a ghost is evaluated on both ranks (its force is
 // kept only for the owned one), so no force is sent back; a pair costs twice on the cut, but the
 // step needs one message per neighbour instead of two, and each owner sums its own pair forces.
@@ -47,8 +48,8 @@ class DecomposedDem {
 
   // p holds every particle: keep this rank's, add the ghosts, build the lists (no history).
   void start(Particles& p);
-  // See above. One vote (allreduce) carries the rebuild test and the finite test of the last
-  // step (end_step). Returns false, on every rank and having done nothing, when some rank's
+  // See above. The vote carries the rebuild test and the finite test of the last step
+  // (end_step). Returns false, on every rank and having done nothing, when some rank's
   // state is not finite. Collective.
   bool after_drift(Particles& p);
   // This rank's sum of the step's positions and velocities (ContactEffect::fused_step).

@@ -130,9 +130,14 @@ void SlabExchange::borders(Particles& p) {
 }
 
 void SlabExchange::forward(Particles& p) {
-  // Both neighbours at once (one message each way per face); ghosts in borders() order.
   parallel::Exchange x;
-  std::size_t at = p.n_local;
+  forward_start(p, x);
+  x.wait();
+  forward_finish(p);
+}
+
+void SlabExchange::forward_start(const Particles& p, parallel::Exchange& x) {
+  // Both neighbours at once (one message each way per face); ghosts in borders() order.
   for (int side : {0, 1}) {
     rbuf_[side].resize(recv_[side] * kMotion);
     x.receive(rbuf_[side].data(), rbuf_[side].size() * sizeof(double), nb_[side], kTagData);
@@ -142,7 +147,10 @@ void SlabExchange::forward(Particles& p) {
     for (std::size_t j = 0; j < send_[side].size(); ++j) pack_motion(p, send_[side][j], &sbuf_[side][j * kMotion]);
     x.send(sbuf_[side].data(), sbuf_[side].size() * sizeof(double), nb_[side], kTagData);
   }
-  x.wait();
+}
+
+void SlabExchange::forward_finish(Particles& p) const {
+  std::size_t at = p.n_local;
   for (int side : {0, 1}) {
     for (std::size_t j = 0; j < recv_[side]; ++j) unpack_motion(p, at + j, &rbuf_[side][j * kMotion]);
     at += recv_[side];

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dem_mpi/slab_layout.h"
+#include "parallel/comm.h"
 #include "model/particles.h"
 
 namespace bedlab::dem_mpi {
@@ -29,6 +30,11 @@ class SlabExchange {
   void borders(Particles& p);
   // Ghosts take their owners' position, velocity and angular velocity.
   void forward(Particles& p);
+  // forward() in two halves around other work: start() sends this rank's and posts the
+  // receives into `x`; after x.wait(), finish() unpacks (or nothing, when the ghosts are
+  // rebuilt instead).
+  void forward_start(const Particles& p, parallel::Exchange& x);
+  void forward_finish(Particles& p) const;
   // Every rank's owned particles in id order: on rank 0 only (to_all false; other ranks get an
   // empty set) or on every rank.
   Particles gather(const Particles& p, bool to_all) const;

@@ -130,6 +130,11 @@ void Exchange::receive(void* buf, std::size_t bytes, int src, int tag) {
   impl_->req.emplace_back();
   MPI_Irecv(buf, int(bytes), MPI_BYTE, src, tag, MPI_COMM_WORLD, &impl_->req.back());
 }
+void Exchange::reduce_max(double* v) {
+  if (g_size == 1) return;
+  impl_->req.emplace_back();
+  MPI_Iallreduce(MPI_IN_PLACE, v, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD, &impl_->req.back());
+}
 void Exchange::wait() {
   if (impl_->req.empty()) return;
   MPI_Waitall(int(impl_->req.size()), impl_->req.data(), MPI_STATUSES_IGNORE);
@@ -142,6 +147,7 @@ Exchange::Exchange() : impl_(new Impl) {}
 Exchange::~Exchange() { delete impl_; }
 void Exchange::send(const void*, std::size_t, int, int) {}
 void Exchange::receive(void*, std::size_t, int, int) {}
+void Exchange::reduce_max(double*) {}
 void Exchange::wait() {}
 bool Exchange::pending() const { return false; }
 bool compiled_with_mpi() { return false; }
