@@ -60,9 +60,9 @@ class ContactEffect : public Effect {
   bool fused() const { return fused_on_; }
   // One step's DEM part: when `drift`, the first half kick with F(t) and the drift; then
   // p.force and p.torque are SET to gravity + contacts + walls at the new positions; when
-  // `kick`, the second half kick with them (of the owned particles [0, p.n_local)). Returns the sum of the x, y, z of every position,
-  // velocity (and angular velocity) after the step for the engine's finite check (0 when not
-  // `kick`).
+  // `kick`, the second half kick with them (of the owned particles [0, p.n_local)). Returns
+  // the sum of the x, y, z of every position, velocity (and angular velocity) after the step
+  // for the engine's finite check (0 when not `kick`).
   // `extra` (or nullptr): per-particle forces (index space) added before the kick, as the
   // effect that holds them would add them after this step's (gas models' held forces).
   double fused_step(World& w, bool drift, bool kick, const Vec3* extra = nullptr);
