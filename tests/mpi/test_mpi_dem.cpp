@@ -225,14 +225,3 @@ TEST(MpiDem, ContactHistoryCrossesTheCutWithItsParticles) {
   EXPECT_LT(worst_rel, 1e-9);
   EXPECT_LT(worst, 1e-12);
 }
-
-int main(int argc, char** argv) {
-  parallel::init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  // Rank 0 prints; the others report only through the exit status.
-  if (!parallel::is_root()) delete ::testing::UnitTest::GetInstance()->listeners().Release(
-      ::testing::UnitTest::GetInstance()->listeners().default_result_printer());
-  const int rc = RUN_ALL_TESTS();
-  parallel::finalize();
-  return rc;
-}

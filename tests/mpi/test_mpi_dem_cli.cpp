@@ -12,7 +12,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "../engine/cli_runner.h"
+#include "mpi_cli_util.h"
 #include "io/hdf5_snapshots.h"
 #include "scene/scene.h"
 
@@ -21,29 +21,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kMpi = std::string(BEDLAB_MPIEXEC) +
-                         " --oversubscribe --allow-run-as-root -x OMP_NUM_THREADS=1 -x OMPI_ALLOW_RUN_AS_ROOT=1 "
-                         "-x OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 -n ";
-const std::string kEnv =
-    "OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none ";
 const std::string kSettle = std::string(BEDLAB_SOURCE_DIR) + "/resources/scenes/paper-table1-settle.json";
-
-test::CliResult mpi_cli(int np, const std::string& args) { return test::run_cli(args, kEnv + kMpi + std::to_string(np) + " "); }
-test::CliResult cli(const std::string& args) { return test::run_cli(args, kEnv); }
-
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("bedlab-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::cli;
+using test::mpi_cli;
+using test::slurp;
+using test::temp_dir;
 
 Json summary(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");

@@ -349,14 +349,3 @@ TEST(MpiLbm, ResumeOnTheSameRanksIsBitwise) {
   }
   parallel::set_requested_grid({0, 0, 0});
 }
-
-int main(int argc, char** argv) {
-  parallel::init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  // Rank 0 prints; the others report only through the exit status.
-  if (!parallel::is_root()) delete ::testing::UnitTest::GetInstance()->listeners().Release(
-      ::testing::UnitTest::GetInstance()->listeners().default_result_printer());
-  const int rc = RUN_ALL_TESTS();
-  parallel::finalize();
-  return rc;
-}
