@@ -22,11 +22,6 @@ class DecomposedGasSolverT final : public GasSolver {
       : gspec_(g), dec_(d), grid_(make_grid(g, d)), lat_(local_spec(g)), fraction_(fr), psm_(psm) {
     lat_.fill_equilibrium(0, {});
     if (split) split_.emplace(g.ny);
-    for (int a = 0; a < 3; ++a)
-      for (int i = 0; i < Q; ++i) {
-        if (component(i, a) == 1) plus_[a].push_back(i);
-        if (component(i, a) == -1) minus_[a].push_back(i);
-      }
     plan_sweep();
     for (int a = 0; a < 3; ++a) stats_.grid[a] = d.dims[a];
   }
@@ -271,151 +266,160 @@ class DecomposedGasSolverT final : public GasSolver {
     lat_.set_reference_density(local_layers(split_->reference_density()));
   }
 
-  // The sweep's row plan (Lattice::set_sweep_plan): ghost rows are never swept (only their
-  // crossing populations are read, and those come from the neighbours). With one cut axis the
-  // outgoing populations are posted to the neighbours (post_halo) while the rest of the sweep runs:
-  //  - a cut across the rows (y or z): the block's two boundary layers go first, then the interior;
-  //  - a cut along x, whose boundary cells lie in every row: the rows go in kXSlabs slabs along z
-  //    (or y), and each slab's x-face populations are posted as soon as the slab is swept.
-  // With several cut axes the edge ghosts need the axes one after the other, so the exchange
-  // follows the sweep (exchange_halo).
+  // The halo: one message per neighbour in each direction D (a face: one cut axis, the 5
+  // populations crossing it; an edge: two cut axes, the one population crossing both), with the
+  // populations of the owned cells next to that face or edge, into the ghost cells on the other
+  // side. Edge messages go straight to the diagonal neighbour, so every message can be posted
+  // as soon as its cells are swept. The sweep runs in stages (Lattice::set_sweep_plan), ghost
+  // rows never swept: first the boundary rows of the cut row axes (y, z), after which every
+  // message but the x faces is posted; then the interior rows, in kXSlabs slabs along z (or y)
+  // when x is cut, each slab's part of the x faces posted once it is swept. Everything is
+  // received after the sweep (complete_halo). A block thinner than 3 layers along a cut row axis
+  // sweeps all rows first and posts everything then.
   static constexpr int kXSlabs = 4;
+  struct Message {
+    int peer = -1, tag = 0, stage = 0;
+    std::vector<int> pops;
+    std::vector<std::size_t> cells;  // in the order both sides walk them
+    std::vector<T> buf;
+  };
+  std::vector<Message> sends_, recvs_;
+  int posting_stages_ = 0;  // stages after which messages are posted
+  // Rank at this block's coordinates + d, or -1 (a non-periodic edge of the grid).
+  int rank_at(const std::array<int, 3>& d) const {
+    std::array<int, 3> c = grid_.coords;
+    const bool periodic[3] = {gspec_.bc[0] == Bc::Periodic, gspec_.bc[2] == Bc::Periodic, gspec_.bc[4] == Bc::Periodic};
+    for (int a = 0; a < 3; ++a) {
+      c[a] += d[a];
+      if (c[a] < 0 || c[a] >= dec_.dims[a]) {
+        if (!periodic[a]) return -1;
+        c[a] = (c[a] + dec_.dims[a]) % dec_.dims[a];
+      }
+    }
+    return parallel::rank_of(dec_.dims, c);
+  }
+  // Cells of the block next to direction d: along an axis with d_a = +1 the last owned layer
+  // (send) or the low ghost layer (receive), d_a = -1 the first owned / the high ghost layer,
+  // d_a = 0 the owned range; z outer, x inner. `keep(y, z)` picks rows.
+  template <class Keep>
+  std::vector<std::size_t> cells_toward(const std::array<int, 3>& d, bool send, Keep&& keep) const {
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      const int first = ghost_lo_[a], last = ghost_lo_[a] + own_[a] - 1;
+      if (d[a] == 0) { lo[a] = first; hi[a] = last; }
+      else if (send) lo[a] = hi[a] = d[a] > 0 ? last : first;
+      else lo[a] = hi[a] = d[a] > 0 ? 0 : last + 1;
+    }
+    std::vector<std::size_t> out;
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        if (keep(y, z))
+          for (int x = lo[0]; x <= hi[0]; ++x) out.push_back(lat_.cell(x, y, z));
+    return out;
+  }
   void plan_sweep() {
-    int cut = 0, axis = -1;
-    for (int a = 0; a < 3; ++a)
-      if (dec_.dims[a] > 1) { ++cut; axis = a; }
-    const int y0 = ghost_lo_[1], y1 = y0 + own_[1], z0 = ghost_lo_[2], z1 = z0 + own_[2];
     using Box = typename Lattice<T>::RowBox;
     using Stage = typename Lattice<T>::SweepStage;
-    chunks_.clear();
-    if (cut == 1 && axis > 0 && own_[axis] >= 3) {
-      const bool lo = grid_.neighbour[axis][0] >= 0, hi = grid_.neighbour[axis][1] >= 0;
-      const int a0 = axis == 1 ? y0 : z0, a1 = axis == 1 ? y1 : z1;
-      auto layers = [&](int b0, int b1) { return axis == 1 ? Box{b0, b1, z0, z1} : Box{y0, y1, b0, b1}; };
-      std::vector<Box> first;
-      if (lo) first.push_back(layers(a0, a0 + 1));
-      if (hi) first.push_back(layers(a1 - 1, a1));
-      const int other = axis == 1 ? 2 : 1;  // walk_layer's outer axis for this cut
-      chunks_.push_back({axis, 0, other == 2 ? lat_.nz() : lat_.ny()});
-      lat_.set_sweep_plan({Stage{first, [this] { post_halo(0); }},
-                           Stage{{layers(a0 + (lo ? 1 : 0), a1 - (hi ? 1 : 0))}, {}}});
-    } else if (cut == 1 && axis == 0) {
-      const bool by_z = own_[2] >= own_[1] || own_[2] >= kXSlabs;  // walk_layer(0, ...) runs z outer
-      const int n = by_z ? own_[2] : own_[1], k = std::min(kXSlabs, n);
-      std::vector<Stage> stages;
+    const int y0 = ghost_lo_[1], y1 = y0 + own_[1], z0 = ghost_lo_[2], z1 = z0 + own_[2];
+    const bool cut[3] = {dec_.dims[0] > 1, dec_.dims[1] > 1, dec_.dims[2] > 1};
+    // Row stages: the boundary rows of the cut row axes, then the interior (in slabs if x is cut).
+    const bool ylo = cut[1] && grid_.neighbour[1][0] >= 0, yhi = cut[1] && grid_.neighbour[1][1] >= 0;
+    const bool zlo = cut[2] && grid_.neighbour[2][0] >= 0, zhi = cut[2] && grid_.neighbour[2][1] >= 0;
+    const bool thin = (cut[1] && own_[1] < 3) || (cut[2] && own_[2] < 3);
+    std::vector<std::vector<Box>> rows;
+    if (thin) {
+      rows.push_back({Box{y0, y1, z0, z1}});
+    } else {
+      const int iy0 = y0 + ylo, iy1 = y1 - yhi, iz0 = z0 + zlo, iz1 = z1 - zhi;
+      std::vector<Box> edge;
+      if (ylo) edge.push_back(Box{y0, y0 + 1, z0, z1});
+      if (yhi) edge.push_back(Box{y1 - 1, y1, z0, z1});
+      if (zlo) edge.push_back(Box{iy0, iy1, z0, z0 + 1});
+      if (zhi) edge.push_back(Box{iy0, iy1, z1 - 1, z1});
+      if (!edge.empty()) rows.push_back(edge);
+      const bool by_z = (iz1 - iz0) >= (iy1 - iy0) || (iz1 - iz0) >= kXSlabs;
+      const int n = by_z ? iz1 - iz0 : iy1 - iy0, k = cut[0] ? std::min(kXSlabs, n) : 1;
       for (int c = 0; c < k; ++c) {
         const int s0 = n * c / k, s1 = n * (c + 1) / k;
-        // by z: walk_layer's outer range is the slab; by y: the whole z range, y restricted below.
-        chunks_.push_back(by_z ? Chunk{0, s0, s1, 0, lat_.ny()} : Chunk{0, 0, lat_.nz(), s0, s1});
-        stages.push_back({{by_z ? Box{y0, y1, s0, s1} : Box{s0, s1, z0, z1}}, [this, c] { post_halo(c); }});
+        rows.push_back({by_z ? Box{iy0, iy1, iz0 + s0, iz0 + s1} : Box{iy0 + s0, iy0 + s1, iz0, iz1}});
       }
-      lat_.set_sweep_plan(std::move(stages));
-    } else {
-      lat_.set_sweep_plan({Stage{{Box{y0, y1, z0, z1}}, {}}});
     }
-    stats_.halo_parts_in_sweep = int(chunks_.size());
-    osend_.assign(2 * chunks_.size(), {});
-    orecv_.assign(2 * chunks_.size(), {});
+    auto stage_of = [&](int y, int z) {
+      for (std::size_t k = 0; k < rows.size(); ++k)
+        for (const Box& b : rows[k])
+          if (y >= b.y0 && y < b.y1 && z >= b.z0 && z < b.z1) return int(k);
+      return -1;
+    };
+    // The messages: every direction over the cut axes with one or two nonzero components.
+    sends_.clear();
+    recvs_.clear();
+    int dir = 0;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz, ++dir) {
+          const std::array<int, 3> d{dx, dy, dz};
+          const int nonzero = (dx != 0) + (dy != 0) + (dz != 0);
+          if (nonzero == 0 || nonzero == 3 || (dx && !cut[0]) || (dy && !cut[1]) || (dz && !cut[2])) continue;
+          std::vector<int> pops;
+          for (int i = 0; i < Q; ++i) {
+            bool in = true;
+            for (int a = 0; a < 3; ++a)
+              if (d[a] != 0 && component(i, a) != d[a]) in = false;
+            if (in) pops.push_back(i);
+          }
+          const int dest = rank_at(d), src = rank_at({-dx, -dy, -dz});
+          // An x face spans every row: one part per stage. Any other message lies in the
+          // boundary rows (stage 0), or in every row of a thin block (stage 0 too).
+          const bool x_face = dx != 0 && dy == 0 && dz == 0;
+          const int parts = x_face ? int(rows.size()) : 1;
+          for (int part = 0; part < parts; ++part) {
+            auto keep = [&](int y, int z) { return !x_face || stage_of(y, z) == part; };
+            const int tag = 1000 + 64 * dir + part;
+            const int stage = x_face ? part : 0;
+            if (dest >= 0) sends_.push_back({dest, tag, stage, pops, cells_toward(d, true, keep), {}});
+            if (src >= 0) recvs_.push_back({src, tag, stage, pops, cells_toward(d, false, keep), {}});
+          }
+        }
+    for (std::vector<Message>* m : {&sends_, &recvs_})
+      for (Message& msg : *m) msg.buf.resize(msg.pops.size() * msg.cells.size());
+    std::vector<Stage> stages;
+    posting_stages_ = 0;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      bool posts = false;
+      for (const Message& m : sends_) posts = posts || m.stage == int(k);
+      posting_stages_ += posts;
+      stages.push_back({rows[k], [this, k] { post_halo(int(k)); }});
+    }
+    stats_.halo_parts_in_sweep = posting_stages_;
+    lat_.set_sweep_plan(std::move(stages));
   }
-  // A part of a face layer: axis a's layer, walk_layer's outer axis c in [c0, c1) and its inner
-  // axis b in [b0, b1) (the whole extents unless the rows go in slabs).
-  struct Chunk {
-    int a, c0, c1, b0 = 0, b1 = 1 << 30;
-  };
-  // The cells of layer l of axis a (the other two axes over the chunk) for populations `pops`, in
-  // the order both sides pack and unpack them: f(i, cell, k), k = 0, 1, ...
-  template <class F>
-  void walk_layer(int a, int l, const std::vector<int>& pops, F&& f, int c0 = 0, int c1 = 1 << 30, int b0 = 0,
-                  int b1 = 1 << 30) const {
-    const int n[3] = {lat_.nx(), lat_.ny(), lat_.nz()};
-    const int b = a == 0 ? 1 : 0, c = a == 2 ? 1 : 2;  // the other two axes
-    c1 = std::min(c1, n[c]);
-    b1 = std::min(b1, n[b]);
-    std::size_t k = 0;
-    int v[3];
-    v[a] = l;
-    for (int i : pops)
-      for (v[c] = c0; v[c] < c1; ++v[c])
-        for (v[b] = b0; v[b] < b1; ++v[b]) f(i, lat_.cell(v[0], v[1], v[2]), k++);
-  }
-  std::size_t layer_values(int a) const {
-    const int n[3] = {lat_.nx(), lat_.ny(), lat_.nz()};
-    return plus_[a].size() * std::size_t(n[a == 0 ? 1 : 0]) * std::size_t(n[a == 2 ? 1 : 2]);
-  }
-  std::size_t chunk_values(const Chunk& ch) const {
-    const int n[3] = {lat_.nx(), lat_.ny(), lat_.nz()};
-    const int b = ch.a == 0 ? 1 : 0, c = ch.a == 2 ? 1 : 2;
-    return plus_[ch.a].size() * std::size_t(std::min(ch.c1, n[c]) - ch.c0) * std::size_t(std::min(ch.b1, n[b]) - ch.b0);
-  }
-  // Overlapped halo, part 1 (inside the sweep, master thread): chunk `ci`'s outgoing boundary
-  // populations of this step from the next copy, sent; the receives posted.
-  void post_halo(std::size_t ci) {
+  // Part 1 (inside the sweep, master thread, after stage `k`): the receives are posted with the
+  // first stage, then stage k's messages packed from the next copy and sent.
+  void post_halo(int k) {
     const double t0 = omp_get_wtime();
-    const Chunk& ch = chunks_[ci];
-    const int a = ch.a;
-    const std::size_t count = chunk_values(ch);
-    for (int phase = 0; phase < 2; ++phase) {
-      const std::vector<int>& pops = phase == 0 ? plus_[a] : minus_[a];
-      const int send_layer = phase == 0 ? ghost_lo_[a] + own_[a] - 1 : ghost_lo_[a];
-      const int dest = grid_.neighbour[a][phase == 0 ? 1 : 0], src = grid_.neighbour[a][phase == 0 ? 0 : 1];
-      std::vector<T>& out = osend_[2 * ci + phase];
-      std::vector<T>& in = orecv_[2 * ci + phase];
-      out.resize(count);
-      in.resize(count);
-      const int tag = 10 * a + phase + 100 * int(ci);
-      if (src >= 0) ex_.receive(in.data(), count * sizeof(T), src, tag);
-      if (dest >= 0) {
-        walk_layer(a, send_layer, pops, [&](int i, std::size_t cell, std::size_t k) { out[k] = lat_.next(i)[cell]; },
-                   ch.c0, ch.c1, ch.b0, ch.b1);
-        ex_.send(out.data(), count * sizeof(T), dest, tag);
-        stats_.halo_bytes += double(count * sizeof(T));
+    if (k == 0)
+      for (Message& m : recvs_) ex_.receive(m.buf.data(), m.buf.size() * sizeof(T), m.peer, m.tag);
+    for (Message& m : sends_) {
+      if (m.stage != k) continue;
+      std::size_t n = 0;
+      for (int i : m.pops) {
+        const T* src = lat_.next(i);
+        for (std::size_t c : m.cells) m.buf[n++] = src[c];
       }
+      ex_.send(m.buf.data(), m.buf.size() * sizeof(T), m.peer, m.tag);
+      stats_.halo_bytes += double(m.buf.size() * sizeof(T));
     }
     stats_.halo_s += omp_get_wtime() - t0;
   }
-  // Part 2 (after the swap): wait, and the received populations into the ghost layers.
+  // Part 2 (after the swap): wait, and the received populations into the ghost cells.
   void complete_halo() {
-    if (chunks_.empty()) {
-      exchange_halo();
-      return;
-    }
     const double t0 = omp_get_wtime();
     ex_.wait();
-    for (std::size_t ci = 0; ci < chunks_.size(); ++ci) {
-      const Chunk& ch = chunks_[ci];
-      const int a = ch.a;
-      for (int phase = 0; phase < 2; ++phase) {
-        const int src = grid_.neighbour[a][phase == 0 ? 0 : 1];
-        if (src < 0) continue;
-        const int recv_layer = phase == 0 ? 0 : ghost_lo_[a] + own_[a];
-        const std::vector<T>& in = orecv_[2 * ci + phase];
-        walk_layer(a, recv_layer, phase == 0 ? plus_[a] : minus_[a],
-                   [&](int i, std::size_t cell, std::size_t k) { lat_.post(i)[cell] = in[k]; }, ch.c0, ch.c1, ch.b0, ch.b1);
-      }
-    }
-    stats_.halo_s += omp_get_wtime() - t0;
-  }
-
-  // Ghost layers from the neighbours (see decomposed_gas_solver.h): per cut axis, the populations
-  // heading +a from the last owned layer into the next block's low ghost layer, then those heading
-  // -a from the first owned layer into the previous block's high ghost layer.
-  void exchange_halo() {
-    const double t0 = omp_get_wtime();
-    for (int a = 0; a < 3; ++a) {
-      if (dec_.dims[a] == 1) continue;
-      const std::size_t count = layer_values(a);
-      for (int phase = 0; phase < 2; ++phase) {
-        const std::vector<int>& pops = phase == 0 ? plus_[a] : minus_[a];
-        const int send_layer = phase == 0 ? ghost_lo_[a] + own_[a] - 1 : ghost_lo_[a];
-        const int recv_layer = phase == 0 ? 0 : ghost_lo_[a] + own_[a];
-        const int dest = grid_.neighbour[a][phase == 0 ? 1 : 0], src = grid_.neighbour[a][phase == 0 ? 0 : 1];
-        sbuf_.resize(count);
-        rbuf_.resize(count);
-        if (dest >= 0) walk_layer(a, send_layer, pops, [&](int i, std::size_t cell, std::size_t k) { sbuf_[k] = lat_.post(i)[cell]; });
-        parallel::sendrecv(sbuf_.data(), dest >= 0 ? count * sizeof(T) : 0, dest, rbuf_.data(),
-                           src >= 0 ? count * sizeof(T) : 0, src, 10 * a + phase);
-        if (src >= 0) walk_layer(a, recv_layer, pops, [&](int i, std::size_t cell, std::size_t k) { lat_.post(i)[cell] = rbuf_[k]; });
-        if (dest >= 0) stats_.halo_bytes += double(count * sizeof(T));
+    for (const Message& m : recvs_) {
+      std::size_t n = 0;
+      for (int i : m.pops) {
+        T* dst = lat_.post(i);
+        for (std::size_t c : m.cells) dst[c] = m.buf[n++];
       }
     }
     stats_.halo_s += omp_get_wtime() - t0;
@@ -534,11 +538,7 @@ class DecomposedGasSolverT final : public GasSolver {
   std::vector<Vec3> fl_, tl_;
   std::vector<double> red_;
   std::optional<PressureSplit> split_;
-  std::vector<int> plus_[3], minus_[3];
-  std::vector<T> sbuf_, rbuf_;
-  std::vector<Chunk> chunks_;  // the overlapped halo's parts (plan_sweep); empty: exchange_halo
   parallel::Exchange ex_;
-  std::vector<std::vector<T>> osend_, orecv_;  // per chunk and direction
   CommStats stats_;
 };
 

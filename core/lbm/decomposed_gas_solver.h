@@ -1,10 +1,10 @@
 // The LBM gas on a lattice cut into Cartesian blocks, one per rank (parallel/comm.h,
 // block_decomposition.h). Each rank holds its block plus one ghost layer on every cut face and runs
 // the same sweep as the whole lattice (lattice.h) on it: a cut face is a stand-in bounce-back face
-// for the ghost nodes, whose own results are never used, and after every step the ghost layers are
+// for the ghost nodes, whose own results are never used, and every step the ghost layers are
 // refilled from the neighbours with exactly the populations that cross that face (5 of 19 per
-// face; axes in the order x, y, z, each layer spanning the ghosts of the axes before it, so the edge
-// ghosts get their diagonal populations). The owned nodes therefore pull exactly what they would
+// face) and, where two cut axes meet, the edge ghosts with the one population that crosses both,
+// straight from the diagonal neighbour; each message leaves as soon as its cells are swept. The owned nodes therefore pull exactly what they would
 // pull on the whole lattice, and a fluid-only run equals the one-rank run bitwise, with one
 // exception: across a cut periodic x axis the row ends x = 0 and nx - 1 (the whole lattice's scalar
 // edge nodes) lie inside a block and take the vector path, the same update to round-off.

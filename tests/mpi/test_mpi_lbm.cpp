@@ -150,9 +150,9 @@ TEST(MpiLbm, FluidOnlyEqualsOneRankBitwise) {
 }
 
 // The same on a lattice large enough for the threaded sweep (Lattice's kParallelCells), 2 OpenMP
-// threads per rank: the overlapped halo (posted by the master thread inside the sweep: between the
-// boundary and the interior rows of a y or z cut, after each of the 4 z slabs of an x cut) and,
-// with two cut axes, the one after the sweep.
+// threads per rank: the halo posted by the master thread inside the sweep (after the boundary
+// rows of a cut y or z axis, and after each of the 4 slabs of rows when x is cut), edges straight
+// to the diagonal neighbour.
 TEST(MpiLbm, ThreadedSweepWithTheOverlappedHaloEqualsOneRankBitwise) {
   ASSERT_GE(parallel::size(), 2);
   omp_set_num_threads(2);
@@ -190,8 +190,9 @@ TEST(MpiLbm, ThreadedSweepWithTheOverlappedHaloEqualsOneRankBitwise) {
       std::printf("threaded column on %s: %lld populations differ, halo in %d parts inside the sweep\n",
                   grid_name(grid).c_str(), differ, parts);
     EXPECT_EQ(differ, 0) << grid_name(grid);
-    const int cut_axes = (grid[0] > 1) + (grid[1] > 1) + (grid[2] > 1);
-    EXPECT_EQ(parts, cut_axes == 1 ? (grid[0] > 1 ? 4 : 1) : 0) << grid_name(grid);
+    // Messages go out after the boundary rows of a cut y or z axis, and after each of the 4
+    // slabs of rows when x is cut (its faces span every row).
+    EXPECT_EQ(parts, (grid[1] > 1 || grid[2] > 1 ? 1 : 0) + (grid[0] > 1 ? 4 : 0)) << grid_name(grid);
   }
   omp_set_num_threads(1);
   parallel::set_requested_grid({0, 0, 0});
