@@ -152,16 +152,20 @@ void ContactEffect::load_state(const EffectState& s) {
   restore_pending_ = true;
 }
 
+// The list the checkpointed run had, with its contact history (load_state), before the next step.
+void ContactEffect::restore_if_pending(const Particles& p, int threads) {
+  if (!restore_pending_) return;
+  restore_pending_ = false;
+  nl_.restore(p, restore_pos_, restore_history_, threads);
+  after_build(p, threads);
+  restore_pos_.clear();
+  restore_history_.clear();
+}
+
 void ContactEffect::add_forces(World& w) {
   Particles& p = w.particles;
   const int threads = kernel_threads(static_cast<long>(p.size()));
-  if (restore_pending_) {  // the list the checkpointed run had, with its contact history
-    restore_pending_ = false;
-    nl_.restore(p, restore_pos_, restore_history_, threads);
-    after_build(p, threads);
-    restore_pos_.clear();
-    restore_history_.clear();
-  }
+  restore_if_pending(p, threads);
   if (threads != threads_ || nl_.builds() == 0 || p.size() != nl_.size()) rebuild(p, threads);
   // One parallel region per step: gather into sorted space while testing the rebuild criterion
   // (NeighborList::needs_rebuild: some particle moved > skin/2 since the build), then the pair
@@ -222,13 +226,7 @@ double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* ex
   Particles& p = w.particles;
   const double dt = w.dt_s;
   const int threads = kernel_threads(static_cast<long>(p.size()));
-  if (restore_pending_) {  // the list the checkpointed run had, with its contact history
-    restore_pending_ = false;
-    nl_.restore(p, restore_pos_, restore_history_, threads);
-    after_build(p, threads);
-    restore_pos_.clear();
-    restore_history_.clear();
-  }
+  restore_if_pending(p, threads);
   if (threads != threads_ || nl_.builds() == 0 || p.size() != nl_.size()) {
     if (drift) {  // (a new list: drift in index order first, then build at the new positions)
       const double h = 0.5 * dt;

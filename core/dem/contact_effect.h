@@ -80,6 +80,7 @@ class ContactEffect : public Effect {
 
  private:
   void rebuild(const Particles& p, int threads);
+  void restore_if_pending(const Particles& p, int threads);
   void setup_buffers(const Particles& p, int threads);  // after nl_ was (re)built
   // Gather (+ rebuild test when `check`), kernel, reduction; returns true (and adds no force)
   // when the list is stale.
