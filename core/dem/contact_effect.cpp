@@ -62,6 +62,34 @@ void ContactEffect::attach_fused(const FusedDem& f) {
   if (f.walls) f.walls->set_fused(true);
 }
 
+namespace {
+// Whether one pass per step over the sorted slots may also write the particle arrays (index
+// space): only when few cache lines of those arrays would be written by two threads (false
+// sharing), i.e. when the index order nearly follows the sorted one (a bed built layer by
+// layer). Above this fraction the passes over particles and over slots are split.
+constexpr double kMaxSharedLines = 0.05;
+
+// Fraction of the 64-byte lines of a Vec3 particle array written by more than one thread when
+// thread t takes the slots [chunk[t], chunk[t+1]).
+double shared_line_fraction(const std::vector<int>& perm, const std::vector<int>& chunk, int threads) {
+  const std::size_t n = perm.size();
+  const std::size_t lines = (n * sizeof(Vec3) + 63) / 64;
+  if (lines == 0) return 0;
+  std::vector<int> owner(lines, -1);
+  std::size_t shared = 0;
+  for (int t = 0; t < threads; ++t)
+    for (int k = chunk[t]; k < chunk[t + 1]; ++k) {
+      const std::size_t line = static_cast<std::size_t>(perm[k]) * sizeof(Vec3) / 64;
+      if (owner[line] == -1) owner[line] = t;
+      else if (owner[line] != t && owner[line] != -2) {
+        owner[line] = -2;
+        ++shared;
+      }
+    }
+  return static_cast<double>(shared) / static_cast<double>(lines);
+}
+}  // namespace
+
 void ContactEffect::setup_buffers(const Particles& p, int threads) {
   threads_ = threads;
   const std::size_t n = nl_.size();
@@ -103,6 +131,9 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
     touch_[t].resize(3 * m);
     res_[t].resize(11 * m);
   }
+  split_passes_ = threads > 1 && (pass_layout_ == PassLayout::kAuto
+                                      ? shared_line_fraction(nl_.perm, nl_.chunk, threads) > kMaxSharedLines
+                                      : pass_layout_ == PassLayout::kSplit);
   fbuf_.resize(threads);
   tbuf_.resize(threads);
   lo_.assign(threads, 0);
@@ -270,13 +301,13 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   const double* im = ims_.data();
   const double* ii = iis_.data();
   const double* mass = ms_.data();
-  // With several threads the particle arrays (index space) are touched only by the thread
-  // owning the particle's index range, the sorted copies only by the slot's owner: passes
-  // over particles (kicks, drift) and over slots (gather, reduction) are separate, with a
-  // barrier between. Else two threads would write the same cache lines of the particle
-  // arrays whenever the index order is not the sorted one (a random fill). One thread: the
-  // passes are fused.
-  const bool split = threads_ > 1;
+  // When the index order strays from the sorted one (a random fill: split_passes_), the
+  // particle arrays (index space) are touched only by the thread owning the particle's index
+  // range and the sorted copies only by the slot's owner: passes over particles (kicks, drift)
+  // and over slots (gather, reduction) are separate, with a barrier between, so that no two
+  // threads write the same cache lines. Else (one thread, or a bed built layer by layer) each
+  // thread's passes over its slots also kick and drift their particles.
+  const bool split = split_passes_;
   const int n = static_cast<int>(nl_.size());
   const int n_owned = static_cast<int>(p.n_local);  // ghosts (a decomposed DEM) are not kicked
   const int* slot = slot_.data();
@@ -414,7 +445,7 @@ double ContactEffect::fused_kick(Particles& p, double dt) {
     const int t = omp_get_thread_num();
     double s = 0;
     // Several threads: the thread's index range (as fused_region's kicks); one: sorted order.
-    const bool split = threads_ > 1;
+    const bool split = split_passes_;
     const int a0 = split ? static_cast<int>(static_cast<long long>(n) * t / threads_) : chunk[t];
     const int a1 = split ? static_cast<int>(static_cast<long long>(n) * (t + 1) / threads_) : chunk[t + 1];
     for (int k = a0; k < a1; ++k) {
@@ -437,6 +468,7 @@ double ContactEffect::fused_kick(Particles& p, double dt) {
 }
 
 bool ContactEffect::simd_ = kAvx512;
+ContactEffect::PassLayout ContactEffect::pass_layout_ = ContactEffect::PassLayout::kAuto;
 
 // The pair kernel on AVX-512: (1) the thread's listed pairs 8 at a time, distance test, the
 // touching ones' pair index, particles, separation and radii compressed into touch_[t] and

@@ -50,6 +50,13 @@ class ContactEffect : public Effect {
   // scalar one. Process-wide; for tests and benchmarks that compare the two.
   static void set_simd(bool on) { simd_ = on && kAvx512; }
   static bool simd() { return simd_; }
+  // How fused_step lays out its per-particle passes on several threads (split_passes()):
+  // chosen per list build (kAuto), or forced, for tests and benchmarks that compare the two.
+  enum class PassLayout { kAuto, kSplit, kJoined };
+  static void set_pass_layout(PassLayout l) { pass_layout_ = l; }
+  // Whether the current list's passes over particles (index space) and over its sorted slots
+  // are separate (see fused_region); false on one thread.
+  bool split_passes() const { return split_passes_; }
 
   // Fused DEM step: the engine steps gravity, contacts, walls and velocity Verlet's kicks and
   // drift in one parallel region per step (two on a step that rebuilds the list). Every
@@ -88,6 +95,7 @@ class ContactEffect : public Effect {
   template <bool Fric, bool Rot, bool TDash, bool PairMass>
   void kernel_simd(double dt, int thread);
   static bool simd_;
+  static PassLayout pass_layout_;
   std::vector<int> pair_row_;                 // row a of each listed pair
   std::vector<std::vector<int>> touch_;       // per thread: touching pairs of this step
   std::vector<std::vector<double>> res_;      // per thread: their force and n x F_t
@@ -95,6 +103,7 @@ class ContactEffect : public Effect {
   bool fused_region(Particles& p, double dt, bool drift, bool check, bool kick, const Vec3* extra, double& sum);
   FusedDem fused_;
   bool fused_on_ = false;
+  bool split_passes_ = true;  // fused_region: particle and slot passes apart (setup_buffers)
   std::vector<int> flag_;     // per thread (padded): moved / stale
   std::vector<double> part_sum_;
   using Kernel = void (ContactEffect::*)(double, int);

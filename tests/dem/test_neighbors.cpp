@@ -159,3 +159,66 @@ TEST(Neighbors, VectorKernelMatchesScalarKernel) {
   }
   EXPECT_GT(touched, 20);  // friction torques were exercised
 }
+
+namespace {
+struct LayoutRun {
+  std::vector<Vec3> state;  // positions, then angular velocities
+  bool split = false;       // the contacts' split_passes() at the end
+};
+// 2400 particles with gravity, walls and friction on 2 threads, from a lattice (built layer by
+// layer), or from the same lattice with the particles' index order shuffled (a bed mixed by
+// fluidisation), with the pass layout `layout`.
+LayoutRun layout_run(bool shuffled, ContactEffect::PassLayout layout, int steps) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(2);
+  ContactEffect::set_pass_layout(layout);
+  Scene s = dense_scene();
+  s.box_m = {16e-3, 32e-3, 8e-3};
+  s.particles.count = 2400;
+  s.packing.kind = "lattice";
+  s.particles.material.tangential_damping = 0.3;
+  Particles start = Simulation(s).particles();
+  if (shuffled) {
+    PyRandom rng(5);
+    for (std::size_t i = start.size() - 1; i > 0; --i) {
+      const std::size_t j = static_cast<std::size_t>(rng.uniform(0, static_cast<double>(i + 1))) % (i + 1);
+      std::swap(start.pos[i], start.pos[j]);
+      std::swap(start.vel[i], start.vel[j]);
+      std::swap(start.id[i], start.id[j]);  // (mono-sized: mass, radius and inertia alike)
+    }
+  }
+  Simulation d(s, start);
+  test::run(d, steps);
+  LayoutRun r;
+  for (const auto& e : d.effects())
+    if (auto* c = dynamic_cast<const ContactEffect*>(e.get())) r.split = c->split_passes();
+  ContactEffect::set_pass_layout(ContactEffect::PassLayout::kAuto);
+  omp_set_num_threads(saved);
+  r.state = d.particles().pos;
+  r.state.insert(r.state.end(), d.particles().omega.begin(), d.particles().omega.end());
+  return r;
+}
+void expect_same_bits(const LayoutRun& a, const LayoutRun& b) {
+  ASSERT_EQ(a.state.size(), b.state.size());
+  for (std::size_t i = 0; i < a.state.size(); ++i) {
+    ASSERT_EQ(a.state[i].x, b.state[i].x) << i;
+    ASSERT_EQ(a.state[i].y, b.state[i].y) << i;
+    ASSERT_EQ(a.state[i].z, b.state[i].z) << i;
+  }
+}
+}  // namespace
+
+// The automatic layout joins the per-particle passes where the index order follows the sorted
+// one (a lattice: few cache lines shared by the two threads) and splits them where it does not
+// (a shuffled order: about half the lines). Either layout computes the same bits.
+TEST(Neighbors, PassLayoutFollowsIndexOrderAndChangesNoBits) {
+  using L = ContactEffect::PassLayout;
+  const LayoutRun lattice = layout_run(false, L::kAuto, 400), lattice_split = layout_run(false, L::kSplit, 400);
+  EXPECT_FALSE(lattice.split);
+  EXPECT_TRUE(lattice_split.split);
+  expect_same_bits(lattice, lattice_split);
+  const LayoutRun mixed = layout_run(true, L::kAuto, 400), mixed_joined = layout_run(true, L::kJoined, 400);
+  EXPECT_TRUE(mixed.split);
+  EXPECT_FALSE(mixed_joined.split);
+  expect_same_bits(mixed, mixed_joined);
+}
