@@ -52,6 +52,7 @@ void ContactEffect::restore_at(const Particles& p, const std::vector<double>& re
 }
 
 void ContactEffect::after_build(const Particles& p, int threads) {
+  sorted_current_ = index_stale_ = false;  // a new list: its sorted copies are gathered from p
   setup_buffers(p, threads);
   if (fused_on_ && fused_.walls) fused_.walls->list_sorted(p, nl_.perm, nl_.chunk, threads);
 }
@@ -70,15 +71,15 @@ namespace {
 constexpr double kMaxSharedLines = 0.05;
 
 // Fraction of the 64-byte lines of a Vec3 particle array written by more than one thread when
-// thread t takes the slots [chunk[t], chunk[t+1]).
-double shared_line_fraction(const std::vector<int>& perm, const std::vector<int>& chunk, int threads) {
+// thread t takes the slots [range[t], range[t+1]).
+double shared_line_fraction(const std::vector<int>& perm, const std::vector<int>& range, int threads) {
   const std::size_t n = perm.size();
   const std::size_t lines = (n * sizeof(Vec3) + 63) / 64;
   if (lines == 0) return 0;
   std::vector<int> owner(lines, -1);
   std::size_t shared = 0;
   for (int t = 0; t < threads; ++t)
-    for (int k = chunk[t]; k < chunk[t + 1]; ++k) {
+    for (int k = range[t]; k < range[t + 1]; ++k) {
       const std::size_t line = static_cast<std::size_t>(perm[k]) * sizeof(Vec3) / 64;
       if (owner[line] == -1) owner[line] = t;
       else if (owner[line] != t && owner[line] != -2) {
@@ -131,8 +132,10 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
     touch_[t].resize(3 * m);
     res_[t].resize(11 * m);
   }
+  pass_.resize(threads + 1);
+  for (int t = 0; t <= threads; ++t) pass_[t] = static_cast<int>(static_cast<long long>(n) * t / threads);
   split_passes_ = threads > 1 && (pass_layout_ == PassLayout::kAuto
-                                      ? shared_line_fraction(nl_.perm, nl_.chunk, threads) > kMaxSharedLines
+                                      ? shared_line_fraction(nl_.perm, pass_, threads) > kMaxSharedLines
                                       : pass_layout_ == PassLayout::kSplit);
   fbuf_.resize(threads);
   tbuf_.resize(threads);
@@ -257,8 +260,10 @@ double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* ex
   Particles& p = w.particles;
   const double dt = w.dt_s;
   const int threads = kernel_threads(static_cast<long>(p.size()));
+  if (restore_pending_) write_back(p);
   restore_if_pending(p, threads);
   if (threads != threads_ || nl_.builds() == 0 || p.size() != nl_.size()) {
+    write_back(p);
     if (drift) {  // (a new list: drift in index order first, then build at the new positions)
       const double h = 0.5 * dt;
       for (std::size_t i = 0; i < p.size(); ++i) {
@@ -272,6 +277,7 @@ double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* ex
   }
   double sum = 0;
   if (fused_region(p, dt, drift, true, kick, extra, sum)) {
+    write_back(p);  // the drifted state, for the build
     rebuild(p, threads_);
     fused_region(p, dt, false, false, kick, extra, sum);
   }
@@ -281,7 +287,8 @@ double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* ex
 bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check, bool kick, const Vec3* extra,
                                  double& sum) {
   const int* perm = nl_.perm.data();
-  const int* chunk = nl_.chunk.data();
+  const int* chunk = nl_.chunk.data();  // the pair kernels' rows
+  const int* pass = pass_.data();
   const Vec3* x0 = x0s_.data();  // sorted space, as the constants below
   const double lim2 = 0.25 * nl_.skin() * nl_.skin();
   const double h = 0.5 * dt;
@@ -301,14 +308,17 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   const double* im = ims_.data();
   const double* ii = iis_.data();
   const double* mass = ms_.data();
-  // When the index order strays from the sorted one (a random fill: split_passes_), the
+  // When the index order strays from the sorted one (a bed mixed by fluidisation: split_passes_), the
   // particle arrays (index space) are touched only by the thread owning the particle's index
   // range and the sorted copies only by the slot's owner: passes over particles (kicks, drift)
   // and over slots (gather, reduction) are separate, with a barrier between, so that no two
   // threads write the same cache lines. Else (one thread, or a bed built layer by layer) each
   // thread's passes over its slots also kick and drift their particles.
   const bool split = split_passes_;
-  const int n = static_cast<int>(nl_.size());
+  // Resident state (see allow_resident): the passes below read and write the sorted copies
+  // only; from_sorted: they hold the current state already (else gathered from p first).
+  const bool resident = resident_ok_ && resident_on_ && !split && rot_i == rot_k && p.n_local == p.size();
+  const bool from_sorted = resident && sorted_current_;
   const int n_owned = static_cast<int>(p.n_local);  // ghosts (a decomposed DEM) are not kicked
   const int* slot = slot_.data();
   const double* im_i = p.inv_mass.data();
@@ -319,9 +329,8 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
     const int t = omp_get_thread_num();
-    const int k0 = chunk[t], k1 = chunk[t + 1];
-    const int i0 = static_cast<int>(static_cast<long long>(n) * t / threads_);
-    const int i1 = static_cast<int>(static_cast<long long>(n) * (t + 1) / threads_);
+    const int k0 = pass[t], k1 = pass[t + 1];  // the thread's slots in the per-particle passes
+    const int i0 = k0, i1 = k1;  // split passes: the same share of particle indices
     int moved = 0;
     if (split) {
       if (drift) {
@@ -339,6 +348,21 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
         xs_[k] = x;
         vs_[k] = vel[i];
         if (rot_k) ws_[k] = om[i];
+        if (check) {
+          const Vec3 d = x - x0[k];
+          moved |= dot(d, d) > lim2 ? 1 : 0;
+        }
+      }
+    } else if (from_sorted) {
+      for (int k = k0; k < k1; ++k) {  // first half kick and drift in sorted space, rebuild test
+        Vec3 x = xs_[k];
+        if (drift) {
+          const Vec3 v = vs_[k] + (im[k] * h) * fs[k];
+          x += (im[k] > 0 ? dt : 0.0) * v;
+          vs_[k] = v;
+          xs_[k] = x;
+          if (rot_i) ws_[k] += (ii[k] * h) * ts[k];
+        }
         if (check) {
           const Vec3 d = x - x0[k];
           moved |= dot(d, d) > lim2 ? 1 : 0;
@@ -376,8 +400,9 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
         walls->fused_kernel(in, dt, t, fbuf_[t].data(), rot_k ? tbuf_[t].data() : nullptr);
       }
 #pragma omp barrier
-      // Each slot: its owner's buffer, then the lower threads' (partners b > a of their rows),
-      // in thread order (deterministic for a given thread count); then gravity, then `extra`.
+      // Each slot: the buffer of the thread whose kernel rows hold it (its owner o), then the
+      // lower threads' (partners b > a of their rows), in thread order (deterministic for a
+      // given thread count, whichever thread sums it); then gravity, then `extra`.
       double s = 0;
       auto kick_one = [&](int i, const Vec3& f, const Vec3& tq) {
         const Vec3 v = vel[i] + (im_i[i] * h) * f;
@@ -390,10 +415,11 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
           s += w.x + w.y + w.z;
         }
       };
-      for (int k = k0; k < k1; ++k) {
-        Vec3 f = fbuf_[t][k], tq;
-        if (rot_k) tq = tbuf_[t][k];
-        for (int th = 0; th < t; ++th)
+      for (int k = k0, o = 0; k < k1; ++k) {
+        while (k >= chunk[o + 1]) ++o;
+        Vec3 f = fbuf_[o][k], tq;
+        if (rot_k) tq = tbuf_[o][k];
+        for (int th = 0; th < o; ++th)
           if (k < hi_[th]) {
             f += fbuf_[th][k];
             if (rot_k) tq += tbuf_[th][k];
@@ -402,6 +428,23 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
         if (split) {
           fs[k] = f;
           ts[k] = tq;
+          continue;
+        }
+        if (resident) {  // force, torque and the second half kick in sorted space
+          if (extra) f += extra[perm[k]];
+          fs[k] = f;
+          if (rot_k) ts[k] = tq;
+          if (kick) {
+            const Vec3 v = vs_[k] + (im[k] * h) * f;
+            vs_[k] = v;
+            const Vec3& x = xs_[k];
+            s += x.x + x.y + x.z + v.x + v.y + v.z;
+            if (rot_i) {
+              const Vec3 w = ws_[k] + (ii[k] * h) * tq;
+              ws_[k] = w;
+              s += w.x + w.y + w.z;
+            }
+          }
           continue;
         }
         const int i = perm[k];
@@ -426,6 +469,11 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
 #pragma omp master
     stale = any != 0;
   }
+  if (resident) {
+    // After the drift the sorted copies are ahead of p; after the forces they hold all of it.
+    if (drift && from_sorted) index_stale_ = true;
+    if (!stale) sorted_current_ = index_stale_ = true;
+  }
   if (!stale && kick) {
     sum = 0;
     for (int th = 0; th < threads_; ++th) sum += part_sum_[th * 8];
@@ -433,22 +481,40 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   return stale;
 }
 
+void ContactEffect::write_back(Particles& p) {
+  if (!index_stale_) return;
+  const int n = static_cast<int>(nl_.size());
+  const int* perm = nl_.perm.data();
+  const bool rot = rotation_;
+  for (int k = 0; k < n; ++k) {
+    const int i = perm[k];
+    p.pos[i] = xs_[k];
+    p.vel[i] = vs_[k];
+    p.force[i] = fs_[k];
+    p.torque[i] = rot ? ts_[k] : Vec3{};
+    if (rot) p.omega[i] = ws_[k];
+  }
+  index_stale_ = false;
+}
+
+void ContactEffect::particles_changed(Particles& p) {
+  write_back(p);
+  sorted_current_ = false;
+}
+
 double ContactEffect::fused_kick(Particles& p, double dt) {
   const int* perm = nl_.perm.data();
-  const int* chunk = nl_.chunk.data();
   const double h = 0.5 * dt;
   const bool rot_i = fused_.rotation;
   part_sum_.assign(static_cast<std::size_t>(threads_) * 8, 0.0);
-  const int n = static_cast<int>(nl_.size());
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
     const int t = omp_get_thread_num();
     double s = 0;
-    // Several threads: the thread's index range (as fused_region's kicks); one: sorted order.
+    // As fused_region's kicks: split passes take the thread's index range, joined ones its
+    // slots (sorted order).
     const bool split = split_passes_;
-    const int a0 = split ? static_cast<int>(static_cast<long long>(n) * t / threads_) : chunk[t];
-    const int a1 = split ? static_cast<int>(static_cast<long long>(n) * (t + 1) / threads_) : chunk[t + 1];
-    for (int k = a0; k < a1; ++k) {
+    for (int k = pass_[t]; k < pass_[t + 1]; ++k) {
       const int i = split ? k : perm[k];
       const Vec3 v = p.vel[i] + (p.inv_mass[i] * h) * p.force[i];
       p.vel[i] = v;
@@ -469,6 +535,7 @@ double ContactEffect::fused_kick(Particles& p, double dt) {
 
 bool ContactEffect::simd_ = kAvx512;
 ContactEffect::PassLayout ContactEffect::pass_layout_ = ContactEffect::PassLayout::kAuto;
+bool ContactEffect::resident_on_ = true;
 
 // The pair kernel on AVX-512: (1) the thread's listed pairs 8 at a time, distance test, the
 // touching ones' pair index, particles, separation and radii compressed into touch_[t] and

@@ -59,10 +59,11 @@ class ContactEffect : public Effect {
   bool split_passes() const { return split_passes_; }
 
   // Fused DEM step: the engine steps gravity, contacts, walls and velocity Verlet's kicks and
-  // drift in one parallel region per step (two on a step that rebuilds the list). Every
-  // per-particle pass runs in the list's sorted order and thread t always takes the slots of
-  // its row chunk [chunk[t], chunk[t+1]), so a particle's data stays with one thread (core)
-  // from one rebuild to the next. add_forces() is then not used.
+  // drift in one parallel region per step (two on a step that rebuilds the list). The pair
+  // kernel of thread t takes the rows of its chunk (balanced by pair cost); every per-particle
+  // pass runs in the list's sorted order, thread t always taking the same even share of the
+  // slots, so a particle's data stays with one thread (core) from one rebuild to the next.
+  // add_forces() is then not used.
   void attach_fused(const FusedDem& f);
   bool fused() const { return fused_on_; }
   // One step's DEM part: when `drift`, the first half kick with F(t) and the drift; then
@@ -75,6 +76,18 @@ class ContactEffect : public Effect {
   double fused_step(World& w, bool drift, bool kick, const Vec3* extra = nullptr);
   // The second half kick alone (after other effects added their forces); returns that sum.
   double fused_kick(Particles& p, double dt);
+  // Resident state: with the passes joined (one thread, or an index order that follows the
+  // sorted one) the state then lives in the sorted copies between list builds, and fused_step
+  // writes the particle arrays only when a list is built. The engine allows it where nothing
+  // else reads the particles during a step (no gas model, one rank), calls write_back() before
+  // the particles are read, and particles_changed() when they may be written. Bitwise the same
+  // as writing them every step. set_resident(false): never (process-wide, for tests and
+  // benchmarks that compare the two).
+  void allow_resident(bool on) { resident_ok_ = on; }
+  void write_back(Particles& p);
+  void particles_changed(Particles& p);  // write_back, then gather from p at the next step
+  static void set_resident(bool on) { resident_on_ = on; }
+  bool resident_now() const { return sorted_current_; }  // the last step left its state resident
 
   // Decomposed DEM (core/dem_mpi): particles [p.n_local, size) are ghosts and the caller decides
   // every rebuild, for all ranks at once (a ghost set is valid as long as the list is), so
@@ -96,6 +109,10 @@ class ContactEffect : public Effect {
   void kernel_simd(double dt, int thread);
   static bool simd_;
   static PassLayout pass_layout_;
+  static bool resident_on_;
+  bool resident_ok_ = false;
+  bool sorted_current_ = false;  // xs_, vs_, ws_, fs_, ts_ hold the current state
+  bool index_stale_ = false;     // ... and p's arrays are behind them (write_back)
   std::vector<int> pair_row_;                 // row a of each listed pair
   std::vector<std::vector<int>> touch_;       // per thread: touching pairs of this step
   std::vector<std::vector<double>> res_;      // per thread: their force and n x F_t
@@ -124,10 +141,11 @@ class ContactEffect : public Effect {
   std::vector<double> iis_, ms_;
   std::vector<Vec3> x0s_;
   std::vector<int> slot_;        // particle index -> sorted slot
-  std::vector<Vec3> fs_, ts_;    // several threads: reduced force / torque per slot
+  std::vector<Vec3> fs_, ts_;    // reduced force / torque per slot (split passes, resident state)
   std::vector<double> pair_sqrt_m_;  // sqrt(m_ij) per pair (damping mass "pair")
   std::vector<std::vector<Vec3>> fbuf_, tbuf_;  // per-thread force / torque, sorted space
-  std::vector<int> lo_, hi_;                    // slots thread t writes: [lo_[t], hi_[t])
+  std::vector<int> lo_, hi_;                    // slots thread t's kernel writes: [lo_[t], hi_[t])
+  std::vector<int> pass_;                       // per-particle passes: thread t's [pass_[t], pass_[t+1])
 };
 
 }  // namespace bedlab::dem

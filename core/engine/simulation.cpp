@@ -93,6 +93,14 @@ void Simulation::init() {
   for (auto& e : effects_) e->setup(*world_);
   ddem_ = dem_mpi::DecomposedDem::make(scene_, particles_, contacts, walls, !others_.empty());
   if (ddem_) ddem_->start(particles_);
+  if (contacts) contacts->allow_resident(others_.empty() && !ddem_);
+}
+
+void Simulation::sync_particles(bool will_write) const {
+  if (!fused_) return;
+  auto* contacts = static_cast<dem::ContactEffect*>(fused_);
+  if (will_write) contacts->particles_changed(particles_);
+  else contacts->write_back(particles_);
 }
 
 Simulation::~Simulation() = default;
@@ -203,6 +211,7 @@ void Simulation::advance_to(double t_s) {
 }
 
 void Simulation::check_finite() const {
+  sync_particles(false);
   const auto& p = particles_;
   double sum = 0;
   for (std::size_t i = 0; i < p.n_local; ++i)

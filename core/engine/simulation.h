@@ -48,8 +48,14 @@ class Simulation {
   const Scene& scene() const { return scene_; }
   // This rank's particles: all of them, or with a decomposed DEM the owned ones [0, n_local)
   // followed by ghosts.
-  Particles& particles() { return particles_; }
-  const Particles& particles() const { return particles_; }
+  Particles& particles() {
+    sync_particles(true);
+    return particles_;
+  }
+  const Particles& particles() const {
+    sync_particles(false);
+    return particles_;
+  }
   // The particles the outputs write, the same as one rank's: particles(), or with a decomposed
   // DEM every rank's owned particles by id on rank 0 (other ranks: none). Collective then.
   const Particles& output_particles() const;
@@ -78,8 +84,11 @@ class Simulation {
   void step_fused();          // step() when fused_ (gravity, contacts, walls in one region)
   void step_decomposed();     // step() with a decomposed DEM (simulation_decomposed.cpp)
   void check_finite_all() const;  // check_finite() over the ranks of a decomposed DEM
+  // The contacts' resident state (ContactEffect::allow_resident) written into particles_
+  // before they are read; `will_write`: they may be changed too, so it is gathered again.
+  void sync_particles(bool will_write) const;
   Scene scene_;
-  Particles particles_;
+  mutable Particles particles_;  // (mutable: brought up to date by reads, sync_particles)
   EffectPlanList plan_;
   std::vector<std::unique_ptr<Effect>> effects_;
   std::unique_ptr<World> world_;  // handed to the effects every step; holds their diagnostics

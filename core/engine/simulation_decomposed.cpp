@@ -43,7 +43,7 @@ void Simulation::check_finite_all() const {
 }
 
 const Particles& Simulation::output_particles() const {
-  if (!ddem_) return particles_;
+  if (!ddem_) return particles();
   if (gathered_step_ != step_) {
     if (!ddem_->all_finite()) check_finite_all();
     gathered_ = ddem_->gather(particles_, false);

@@ -222,3 +222,65 @@ TEST(Neighbors, PassLayoutFollowsIndexOrderAndChangesNoBits) {
   EXPECT_FALSE(mixed_joined.split);
   expect_same_bits(mixed, mixed_joined);
 }
+
+namespace {
+// 600 steps of the lattice bed of layout_run on `threads` threads, read through a const
+// Simulation every 97 steps and changed through particles() at step 300 (all particles given
+// +1 cm/s upwards); returns the state, what the reads saw, and whether the contacts' state was
+// resident during the run.
+struct ResidentRun {
+  std::vector<Vec3> state, seen;
+  bool was_resident = false;
+};
+ResidentRun resident_run(bool resident, int threads) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  ContactEffect::set_resident(resident);
+  Scene s = dense_scene();
+  s.box_m = {16e-3, 32e-3, 8e-3};
+  s.particles.count = 2400;
+  s.packing.kind = "lattice";
+  s.particles.material.tangential_damping = 0.3;
+  Simulation d(s);
+  const ContactEffect* contacts = nullptr;
+  for (const auto& e : d.effects())
+    if (auto* c = dynamic_cast<const ContactEffect*>(e.get())) contacts = c;
+  ResidentRun r;
+  for (int k = 0; k < 600; ++k) {
+    d.step();
+    r.was_resident = r.was_resident || contacts->resident_now();
+    const Simulation& c = d;
+    if (k % 97 == 0)
+      for (std::size_t i = 0; i < c.particles().size(); i += 50) r.seen.push_back(c.particles().vel[i]);
+    if (k == 300)
+      for (Vec3& v : d.particles().vel) v.y += 0.01;
+  }
+  ContactEffect::set_resident(true);
+  omp_set_num_threads(saved);
+  const Particles& p = d.particles();
+  for (const auto* a : {&p.pos, &p.vel, &p.omega, &p.force, &p.torque}) r.state.insert(r.state.end(), a->begin(), a->end());
+  return r;
+}
+}  // namespace
+
+// The resident state (particle arrays written only when read, or when the list is rebuilt)
+// gives the very bits of writing them every step, on one thread and on two, through reads and
+// a change made between steps.
+TEST(Neighbors, ResidentStateChangesNoBits) {
+  for (int threads : {1, 2}) {
+    const ResidentRun a = resident_run(true, threads), b = resident_run(false, threads);
+    EXPECT_TRUE(a.was_resident) << threads;
+    EXPECT_FALSE(b.was_resident) << threads;
+    ASSERT_EQ(a.seen.size(), b.seen.size());
+    for (std::size_t i = 0; i < a.seen.size(); ++i) {
+      ASSERT_EQ(a.seen[i].x, b.seen[i].x) << i;
+      ASSERT_EQ(a.seen[i].y, b.seen[i].y) << i;
+    }
+    ASSERT_EQ(a.state.size(), b.state.size());
+    for (std::size_t i = 0; i < a.state.size(); ++i) {
+      ASSERT_EQ(a.state[i].x, b.state[i].x) << threads << " threads, value " << i;
+      ASSERT_EQ(a.state[i].y, b.state[i].y) << threads << " threads, value " << i;
+      ASSERT_EQ(a.state[i].z, b.state[i].z) << threads << " threads, value " << i;
+    }
+  }
+}
