@@ -10,6 +10,7 @@
 #include "dem/contact_simd.h"
 #include "dem/kernel_variant.h"
 #include "dem/parallel.h"
+#include "dem/resident_passes.h"
 #include "dem/time_step.h"
 #include "dem/wall_effect.h"
 #include "scene/scene.h"
@@ -64,6 +65,9 @@ void ContactEffect::attach_fused(const FusedDem& f) {
 }
 
 namespace {
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat doubles");
+double* flat(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
+
 // Whether one pass per step over the sorted slots may also write the particle arrays (index
 // space): only when few cache lines of those arrays would be written by two threads (false
 // sharing), i.e. when the index order nearly follows the sorted one (a bed built layer by
@@ -114,6 +118,9 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
     x0s_[k] = nl_.build_positions()[i];
     slot_[i] = static_cast<int>(k);
   }
+  mg_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) mg_[k] = ms_[k] * fused_.g;
+  consts_dt_ = -1;  // expand_constants() at the next step
   if (!params_.nominal_mass) {
     pair_sqrt_m_.resize(nl_.pair_count());
     for (std::size_t a = 0; a < n; ++a)
@@ -284,8 +291,24 @@ double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* ex
   return sum;
 }
 
+void ContactEffect::expand_constants(double dt) {
+  const std::size_t n = nl_.size();
+  const double h = 0.5 * dt;
+  imh3_.resize(3 * n);
+  step3_.resize(3 * n);
+  iih3_.resize(3 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t c = 0; c < 3; ++c) {
+      imh3_[3 * k + c] = ims_[k] * h;
+      step3_[3 * k + c] = ims_[k] > 0 ? dt : 0.0;
+      iih3_[3 * k + c] = iis_[k] * h;
+    }
+  consts_dt_ = dt;
+}
+
 bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check, bool kick, const Vec3* extra,
                                  double& sum) {
+  if (dt != consts_dt_) expand_constants(dt);
   const int* perm = nl_.perm.data();
   const int* chunk = nl_.chunk.data();  // the pair kernels' rows
   const int* pass = pass_.data();
@@ -295,7 +318,6 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   const bool rot_k = rotation_;          // contact torques
   const bool rot_i = fused_.rotation;    // omega integrated
   const bool grav = fused_.gravity;
-  const Vec3 g = fused_.g;
   WallEffect* walls = fused_.walls;
   constexpr int kPad = 16;  // ints per cache line: one flag per line
   flag_.assign(static_cast<std::size_t>(threads_) * kPad, 0);
@@ -307,7 +329,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   Vec3* torque = p.torque.data();
   const double* im = ims_.data();
   const double* ii = iis_.data();
-  const double* mass = ms_.data();
+  const Vec3* mg = mg_.data();  // m g per slot
   // When the index order strays from the sorted one (a bed mixed by fluidisation: split_passes_), the
   // particle arrays (index space) are touched only by the thread owning the particle's index
   // range and the sorted copies only by the slot's owner: passes over particles (kicks, drift)
@@ -353,21 +375,16 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
           moved |= dot(d, d) > lim2 ? 1 : 0;
         }
       }
-    } else if (from_sorted) {
-      for (int k = k0; k < k1; ++k) {  // first half kick and drift in sorted space, rebuild test
-        Vec3 x = xs_[k];
-        if (drift) {
-          const Vec3 v = vs_[k] + (im[k] * h) * fs[k];
-          x += (im[k] > 0 ? dt : 0.0) * v;
-          vs_[k] = v;
-          xs_[k] = x;
-          if (rot_i) ws_[k] += (ii[k] * h) * ts[k];
-        }
-        if (check) {
-          const Vec3 d = x - x0[k];
+    } else if (from_sorted) {  // first half kick and drift in sorted space, rebuild test
+      if (drift) {
+        resident::kick_drift(flat(xs_), flat(vs_), flat(fs_), imh3_.data(), step3_.data(), 3 * k0, 3 * k1);
+        if (rot_i) resident::spin(flat(ws_), flat(ts_), iih3_.data(), 3 * k0, 3 * k1);
+      }
+      if (check)
+        for (int k = k0; k < k1; ++k) {
+          const Vec3 d = xs_[k] - x0[k];
           moved |= dot(d, d) > lim2 ? 1 : 0;
         }
-      }
     } else {
       for (int k = k0; k < k1; ++k) {  // first half kick, drift, gather, rebuild test
         const int i = perm[k];
@@ -415,7 +432,30 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
           s += w.x + w.y + w.z;
         }
       };
-      for (int k = k0, o = 0; k < k1; ++k) {
+      if (resident) {  // force, torque and the second half kick in sorted space
+        double* F = flat(fs_);
+        double* T = rot_k ? flat(ts_) : nullptr;
+        for (int o = 0; o < threads_; ++o) {
+          const int a = std::max(k0, chunk[o]), b = std::min(k1, chunk[o + 1]);
+          if (a >= b) continue;
+          resident::copy(F, flat(fbuf_[o]), 3 * a, 3 * b);
+          if (T) resident::copy(T, flat(tbuf_[o]), 3 * a, 3 * b);
+          for (int th = 0; th < o; ++th) {
+            const int c = std::min(b, hi_[th]);
+            if (a >= c) continue;
+            resident::add(F, flat(fbuf_[th]), 3 * a, 3 * c);
+            if (T) resident::add(T, flat(tbuf_[th]), 3 * a, 3 * c);
+          }
+        }
+        if (grav) resident::add(F, flat(mg_), 3 * k0, 3 * k1);
+        if (extra)
+          for (int k = k0; k < k1; ++k) fs[k] += extra[perm[k]];
+        if (kick) {
+          s += resident::kick(flat(xs_), flat(vs_), F, imh3_.data(), 3 * k0, 3 * k1);
+          if (rot_i) s += resident::spin(flat(ws_), T, iih3_.data(), 3 * k0, 3 * k1);
+        }
+      }
+      for (int k = resident ? k1 : k0, o = 0; k < k1; ++k) {
         while (k >= chunk[o + 1]) ++o;
         Vec3 f = fbuf_[o][k], tq;
         if (rot_k) tq = tbuf_[o][k];
@@ -424,27 +464,10 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
             f += fbuf_[th][k];
             if (rot_k) tq += tbuf_[th][k];
           }
-        if (grav) f += mass[k] * g;
+        if (grav) f += mg[k];
         if (split) {
           fs[k] = f;
           ts[k] = tq;
-          continue;
-        }
-        if (resident) {  // force, torque and the second half kick in sorted space
-          if (extra) f += extra[perm[k]];
-          fs[k] = f;
-          if (rot_k) ts[k] = tq;
-          if (kick) {
-            const Vec3 v = vs_[k] + (im[k] * h) * f;
-            vs_[k] = v;
-            const Vec3& x = xs_[k];
-            s += x.x + x.y + x.z + v.x + v.y + v.z;
-            if (rot_i) {
-              const Vec3 w = ws_[k] + (ii[k] * h) * tq;
-              ws_[k] = w;
-              s += w.x + w.y + w.z;
-            }
-          }
           continue;
         }
         const int i = perm[k];

@@ -140,6 +140,12 @@ class ContactEffect : public Effect {
   // space, refreshed at every build (the engine sets masses only before the first).
   std::vector<double> iis_, ms_;
   std::vector<Vec3> x0s_;
+  std::vector<Vec3> mg_;  // gravity's force m g per slot
+  // The resident passes' constants per component (3 n, resident_passes.h): im dt/2, the drift
+  // step (dt, 0 when frozen), ii dt/2; for the step consts_dt_.
+  std::vector<double> imh3_, step3_, iih3_;
+  double consts_dt_ = -1;
+  void expand_constants(double dt);
   std::vector<int> slot_;        // particle index -> sorted slot
   std::vector<Vec3> fs_, ts_;    // reduced force / torque per slot (split passes, resident state)
   std::vector<double> pair_sqrt_m_;  // sqrt(m_ij) per pair (damping mass "pair")
