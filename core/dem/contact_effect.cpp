@@ -130,8 +130,12 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
       }
   }
   pair_row_.resize(nl_.pair_count());
+  pair_cut_.resize(nl_.pair_count());
   for (std::size_t a = 0; a < n; ++a)
-    for (int k = nl_.row_start[a]; k < nl_.row_start[a + 1]; ++k) pair_row_[k] = static_cast<int>(a);
+    for (int k = nl_.row_start[a]; k < nl_.row_start[a + 1]; ++k) {
+      pair_row_[k] = static_cast<int>(a);
+      pair_cut_[k] = rs_[a] + rs_[nl_.nbr[k]];
+    }
   touch_.resize(threads);
   res_.resize(threads);
   for (int t = 0; t < threads; ++t) {
@@ -576,6 +580,7 @@ void ContactEffect::kernel_simd(double dt, int t) {
   const double* r = rs_.data();
   const int* nbr = nl_.nbr.data();
   const int* pa = pair_row_.data();
+  const double* pcut = pair_cut_.data();
   Vec3* shear = nl_.shear.data();
   const double* psm = PairMass ? pair_sqrt_m_.data() : nullptr;
   const double sm_nom = std::sqrt(0.5 * c.m_nominal);
@@ -598,8 +603,7 @@ void ContactEffect::kernel_simd(double dt, int t) {
     const __m256i ib = _mm256_maskz_loadu_epi32(m, nbr + k);
     const __m256i ia = _mm256_maskz_loadu_epi32(m, pa + k);
     const V3 d = sub(gather3(m, ia, x), gather3(m, ib, x));
-    const D ra = gather1(m, ia, r), rb = gather1(m, ib, r);
-    const D cut = add(ra, rb);
+    const D cut = _mm512_maskz_loadu_pd(m, pcut + k);  // r_a + r_b
     const M touch = lt(dot(d, d), mul(cut, cut)) & m;
     // Compress the touching lanes to the front and store all 8 (the tail is overwritten next).
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(tk + nt),
@@ -609,8 +613,6 @@ void ContactEffect::kernel_simd(double dt, int t) {
     _mm512_storeu_pd(tdx + nt, _mm512_maskz_compress_pd(touch, d.x));
     _mm512_storeu_pd(tdy + nt, _mm512_maskz_compress_pd(touch, d.y));
     _mm512_storeu_pd(tdz + nt, _mm512_maskz_compress_pd(touch, d.z));
-    _mm512_storeu_pd(tra + nt, _mm512_maskz_compress_pd(touch, ra));
-    _mm512_storeu_pd(trb + nt, _mm512_maskz_compress_pd(touch, rb));
     nt += __builtin_popcount(touch);
     if constexpr (Fric) {
       for (unsigned off = m & ~touch & 0xffu; off; off &= off - 1) shear[k + __builtin_ctz(off)] = Vec3{};
@@ -625,7 +627,11 @@ void ContactEffect::kernel_simd(double dt, int t) {
     const __m256i ia = _mm256_maskz_loadu_epi32(m, tia + j);
     const __m256i ib = _mm256_maskz_loadu_epi32(m, tib + j);
     const V3 d{_mm512_maskz_loadu_pd(m, tdx + j), _mm512_maskz_loadu_pd(m, tdy + j), _mm512_maskz_loadu_pd(m, tdz + j)};
-    const D ra = _mm512_maskz_loadu_pd(m, tra + j), rb = _mm512_maskz_loadu_pd(m, trb + j);
+    const D ra = gather1(m, ia, r), rb = gather1(m, ib, r);
+    if constexpr (Rot) {  // (for the torques' lever arms below)
+      _mm512_mask_storeu_pd(tra + j, m, ra);
+      _mm512_mask_storeu_pd(trb + j, m, rb);
+    }
     const D r2 = dot(d, d);
     const D cut = add(ra, rb);
     const D dist = sqrt(r2);

@@ -114,6 +114,7 @@ class ContactEffect : public Effect {
   bool sorted_current_ = false;  // xs_, vs_, ws_, fs_, ts_ hold the current state
   bool index_stale_ = false;     // ... and p's arrays are behind them (write_back)
   std::vector<int> pair_row_;                 // row a of each listed pair
+  std::vector<double> pair_cut_;              // r_a + r_b of each listed pair
   std::vector<std::vector<int>> touch_;       // per thread: touching pairs of this step
   std::vector<std::vector<double>> res_;      // per thread: their force and n x F_t
   void after_build(const Particles& p, int threads);  // buffers, fused walls
