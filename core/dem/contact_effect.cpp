@@ -666,15 +666,26 @@ void ContactEffect::kernel_simd(double dt, int t) {
       _mm512_mask_storeu_pd(tqz + j, m, nxf.z);
     }
   }
+  // As the scalar kernel sums: the pairs of row a into registers, added to F[a] at the row's
+  // end (touching pairs are in row order); each partner's share at once.
+  Vec3 fa, ta;
   for (int j = 0; j < nt; ++j) {
     const int a = tia[j], b = tib[j];
     const Vec3 f{tfx[j], tfy[j], tfz[j]};
-    F[a] += f;
+    fa += f;
     F[b] -= f;
     if constexpr (Rot) {
       const Vec3 q{tqx[j], tqy[j], tqz[j]};
-      T[a] -= tra[j] * q;
+      ta -= tra[j] * q;
       T[b] -= trb[j] * q;
+    }
+    if (j + 1 == nt || tia[j + 1] != a) {
+      F[a] += fa;
+      fa = Vec3{};
+      if constexpr (Rot) {
+        T[a] += ta;
+        ta = Vec3{};
+      }
     }
   }
 #else
