@@ -61,6 +61,7 @@ void ContactEffect::after_build(const Particles& p, int threads) {
 void ContactEffect::attach_fused(const FusedDem& f) {
   fused_ = f;
   fused_on_ = true;
+  nl_.set_walls_in_cost(f.walls != nullptr);
   if (f.walls) f.walls->set_fused(true);
 }
 

@@ -22,6 +22,8 @@ class NeighborList {
   // layer_axis: the axis a bed is layered along (gravity's, 0..2), or -1 (see build_from).
   void configure(const Vec3& box, double skin_m, int layer_axis = -1);
   double skin() const { return skin_; }
+  // The box faces are walls: their contacts count in the threads' row chunks (see build).
+  void set_walls_in_cost(bool on) { walls_in_cost_ = on; }
 
   // Never built, particle count changed, or some particle moved > skin/2 since the build.
   bool needs_rebuild(const Particles& p) const;
@@ -67,6 +69,7 @@ class NeighborList {
   Vec3 box_;
   double skin_ = 0;
   int layer_axis_ = -1;
+  bool walls_in_cost_ = false;
   std::vector<Vec3> pos_at_build_;  // index space
   std::vector<std::int64_t> sorted_ids_;  // particle ids of the sorted slots at the last build
   std::vector<int> cell_start_, cell_of_, count_, touching_;
