@@ -138,10 +138,13 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
       pair_cut_[k] = rs_[a] + rs_[nl_.nbr[k]];
     }
   touch_.resize(threads);
+  was_touching_.resize(threads);
+  was_valid_.assign(threads, 0);
   res_.resize(threads);
   for (int t = 0; t < threads; ++t) {
     const std::size_t m = static_cast<std::size_t>(nl_.row_start[nl_.chunk[t + 1]] - nl_.row_start[nl_.chunk[t]]) + 8;
     touch_[t].resize(3 * m);
+    was_touching_[t].clear();  // a new list: the next step clears every non-touching history
     res_[t].resize(11 * m);
   }
   pass_.resize(threads + 1);
@@ -597,6 +600,9 @@ void ContactEffect::kernel_simd(double dt, int t) {
   double *tqx = res + 8 * ms, *tqy = res + 9 * ms, *tqz = res + 10 * ms;
   const int k0 = nl_.row_start[nl_.chunk[t]], k1 = nl_.row_start[nl_.chunk[t + 1]];
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  // Clearing ended contacts' history: by walking the last step's touching pairs where they are
+  // few against the listed ones (a loose bed), else by clearing every non-touching pair.
+  const bool was_valid = Fric && was_valid_[t] && 2 * was_touching_[t].size() < static_cast<std::size_t>(k1 - k0);
   int nt = 0;
   for (int k = k0; k < k1; k += 8) {
     const int cnt = k1 - k < 8 ? k1 - k : 8;
@@ -616,8 +622,23 @@ void ContactEffect::kernel_simd(double dt, int t) {
     _mm512_storeu_pd(tdz + nt, _mm512_maskz_compress_pd(touch, d.z));
     nt += __builtin_popcount(touch);
     if constexpr (Fric) {
-      for (unsigned off = m & ~touch & 0xffu; off; off &= off - 1) shear[k + __builtin_ctz(off)] = Vec3{};
+      if (!was_valid)
+        for (unsigned off = m & ~touch & 0xffu; off; off &= off - 1) shear[k + __builtin_ctz(off)] = Vec3{};
     }
+  }
+  if constexpr (Fric) {
+    // A contact that ended loses its history. Only the pairs touching at the last step can
+    // have any (both lists ascend): clear those not touching now, then remember this step's.
+    std::vector<int>& was = was_touching_[t];
+    if (was_valid) {
+      int j = 0;
+      for (const int k : was) {
+        while (j < nt && tk[j] < k) ++j;
+        if (j == nt || tk[j] != k) shear[k] = Vec3{};
+      }
+    }
+    was_valid_[t] = 2 * nt < k1 - k0;
+    if (was_valid_[t]) was.assign(tk, tk + nt);
   }
   const D zero = _mm512_setzero_pd(), one = set1(1.0);
   const D dampn = set1(c.damp_n_per_sqrt_kg), dampt = set1(c.damp_t_per_sqrt_kg), smn = set1(sm_nom);

@@ -117,6 +117,8 @@ class ContactEffect : public Effect {
   std::vector<double> pair_cut_;              // r_a + r_b of each listed pair
   std::vector<std::vector<int>> touch_;       // per thread: touching pairs of this step
   std::vector<std::vector<double>> res_;      // per thread: their force and n x F_t
+  std::vector<std::vector<int>> was_touching_;  // per thread: the last step's touching pairs
+  std::vector<char> was_valid_;                 // ... listed since the last build
   void after_build(const Particles& p, int threads);  // buffers, fused walls
   bool fused_region(Particles& p, double dt, bool drift, bool check, bool kick, const Vec3* extra, double& sum);
   FusedDem fused_;
