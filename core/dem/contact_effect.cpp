@@ -147,10 +147,10 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
     was_touching_[t].clear();  // a new list: the next step clears every non-touching history
     res_[t].resize(11 * m);
   }
-  pass_.resize(threads + 1);
-  for (int t = 0; t <= threads; ++t) pass_[t] = static_cast<int>(static_cast<long long>(n) * t / threads);
+  index_range_.resize(threads + 1);
+  for (int t = 0; t <= threads; ++t) index_range_[t] = static_cast<int>(static_cast<long long>(n) * t / threads);
   split_passes_ = threads > 1 && (pass_layout_ == PassLayout::kAuto
-                                      ? shared_line_fraction(nl_.perm, pass_, threads) > kMaxSharedLines
+                                      ? shared_line_fraction(nl_.perm, nl_.chunk, threads) > kMaxSharedLines
                                       : pass_layout_ == PassLayout::kSplit);
   fbuf_.resize(threads);
   tbuf_.resize(threads);
@@ -318,8 +318,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
                                  double& sum) {
   if (dt != consts_dt_) expand_constants(dt);
   const int* perm = nl_.perm.data();
-  const int* chunk = nl_.chunk.data();  // the pair kernels' rows
-  const int* pass = pass_.data();
+  const int* chunk = nl_.chunk.data();  // each thread's rows (slots)
   const Vec3* x0 = x0s_.data();  // sorted space, as the constants below
   const double lim2 = 0.25 * nl_.skin() * nl_.skin();
   const double h = 0.5 * dt;
@@ -359,8 +358,8 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
     const int t = omp_get_thread_num();
-    const int k0 = pass[t], k1 = pass[t + 1];  // the thread's slots in the per-particle passes
-    const int i0 = k0, i1 = k1;  // split passes: the same share of particle indices
+    const int k0 = chunk[t], k1 = chunk[t + 1];  // the thread's slots: its kernel's rows too
+    const int i0 = index_range_[t], i1 = index_range_[t + 1];  // split passes: its particles
     int moved = 0;
     if (split) {
       if (drift) {
@@ -545,7 +544,8 @@ double ContactEffect::fused_kick(Particles& p, double dt) {
     // As fused_region's kicks: split passes take the thread's index range, joined ones its
     // slots (sorted order).
     const bool split = split_passes_;
-    for (int k = pass_[t]; k < pass_[t + 1]; ++k) {
+    const int a0 = split ? index_range_[t] : nl_.chunk[t], a1 = split ? index_range_[t + 1] : nl_.chunk[t + 1];
+    for (int k = a0; k < a1; ++k) {
       const int i = split ? k : perm[k];
       const Vec3 v = p.vel[i] + (p.inv_mass[i] * h) * p.force[i];
       p.vel[i] = v;

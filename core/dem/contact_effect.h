@@ -59,11 +59,10 @@ class ContactEffect : public Effect {
   bool split_passes() const { return split_passes_; }
 
   // Fused DEM step: the engine steps gravity, contacts, walls and velocity Verlet's kicks and
-  // drift in one parallel region per step (two on a step that rebuilds the list). The pair
-  // kernel of thread t takes the rows of its chunk (balanced by pair cost); every per-particle
-  // pass runs in the list's sorted order, thread t always taking the same even share of the
-  // slots, so a particle's data stays with one thread (core) from one rebuild to the next.
-  // add_forces() is then not used.
+  // drift in one parallel region per step (two on a step that rebuilds the list). Every
+  // per-particle pass runs in the list's sorted order and thread t always takes the slots of
+  // its row chunk [chunk[t], chunk[t+1]), so a particle's data stays with one thread (core)
+  // from one rebuild to the next. add_forces() is then not used.
   void attach_fused(const FusedDem& f);
   bool fused() const { return fused_on_; }
   // One step's DEM part: when `drift`, the first half kick with F(t) and the drift; then
@@ -154,7 +153,7 @@ class ContactEffect : public Effect {
   std::vector<double> pair_sqrt_m_;  // sqrt(m_ij) per pair (damping mass "pair")
   std::vector<std::vector<Vec3>> fbuf_, tbuf_;  // per-thread force / torque, sorted space
   std::vector<int> lo_, hi_;                    // slots thread t's kernel writes: [lo_[t], hi_[t])
-  std::vector<int> pass_;                       // per-particle passes: thread t's [pass_[t], pass_[t+1])
+  std::vector<int> index_range_;                // split passes: thread t's particles [r[t], r[t+1])
 };
 
 }  // namespace bedlab::dem
