@@ -26,6 +26,17 @@ Scene dense_scene() {
   return s;
 }
 
+// 2400 particles of dense_scene() in a box 4x its volume (above kMinParallel, so 2 threads are 2
+// threads), with the tangential dashpot, packed as `packing`.
+Scene bed_2400(const char* packing) {
+  Scene s = dense_scene();
+  s.box_m = {16e-3, 32e-3, 8e-3};
+  s.particles.count = 2400;
+  s.packing.kind = packing;
+  s.particles.material.tangential_damping = 0.3;
+  return s;
+}
+
 std::set<std::pair<std::int64_t, std::int64_t>> brute(const Particles& p, double extra) {
   std::set<std::pair<std::int64_t, std::int64_t>> s;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -129,11 +140,7 @@ Particles dense_run(bool simd, int steps, int threads) {
   const int saved = omp_get_max_threads();
   ContactEffect::set_simd(simd);
   omp_set_num_threads(threads);
-  Scene s = dense_scene();
-  s.box_m = {16e-3, 32e-3, 8e-3};
-  s.particles.count = 2400;
-  s.particles.material.tangential_damping = 0.3;
-  Simulation d(s);
+  Simulation d(bed_2400("random_fill"));
   test::run(d, steps);
   ContactEffect::set_simd(saved_simd);
   omp_set_num_threads(saved);
@@ -172,11 +179,7 @@ LayoutRun layout_run(bool shuffled, ContactEffect::PassLayout layout, int steps)
   const int saved = omp_get_max_threads();
   omp_set_num_threads(2);
   ContactEffect::set_pass_layout(layout);
-  Scene s = dense_scene();
-  s.box_m = {16e-3, 32e-3, 8e-3};
-  s.particles.count = 2400;
-  s.packing.kind = "lattice";
-  s.particles.material.tangential_damping = 0.3;
+  const Scene s = bed_2400("lattice");
   Particles start = Simulation(s).particles();
   if (shuffled) {
     PyRandom rng(5);
@@ -236,12 +239,7 @@ ResidentRun resident_run(bool resident, int threads) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   ContactEffect::set_resident(resident);
-  Scene s = dense_scene();
-  s.box_m = {16e-3, 32e-3, 8e-3};
-  s.particles.count = 2400;
-  s.packing.kind = "lattice";
-  s.particles.material.tangential_damping = 0.3;
-  Simulation d(s);
+  Simulation d(bed_2400("lattice"));
   const ContactEffect* contacts = nullptr;
   for (const auto& e : d.effects())
     if (auto* c = dynamic_cast<const ContactEffect*>(e.get())) contacts = c;
