@@ -78,8 +78,9 @@ class ContactEffect : public Effect {
   // Resident state: with the passes joined (one thread, or an index order that follows the
   // sorted one) the state then lives in the sorted copies between list builds, and fused_step
   // writes the particle arrays only when a list is built. The engine allows it where nothing
-  // else reads the particles during a step (no gas model, one rank), calls write_back() before
-  // the particles are read, and particles_changed() when they may be written. Bitwise the same
+  // else reads the particles during a step (no gas model, or a CFD gas on the steps it only adds
+  // held forces; one rank), calls write_back() before the particles are read, and
+  // particles_changed() when they may be written. Bitwise the same
   // as writing them every step. set_resident(false): never (process-wide, for tests and
   // benchmarks that compare the two).
   void allow_resident(bool on) { resident_ok_ = on; }

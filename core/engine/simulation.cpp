@@ -93,7 +93,9 @@ void Simulation::init() {
   for (auto& e : effects_) e->setup(*world_);
   ddem_ = dem_mpi::DecomposedDem::make(scene_, particles_, contacts, walls, !others_.empty());
   if (ddem_) ddem_->start(particles_);
-  if (contacts) contacts->allow_resident(others_.empty() && !ddem_);
+  // (With a CFD gas alone: resident on the steps it only adds held forces; a fluid step reads
+  // the particles, so step_fused writes the state back before it.)
+  if (contacts) contacts->allow_resident(!ddem_ && (others_.empty() || cfd_));
 }
 
 void Simulation::sync_particles(bool will_write) const {
@@ -153,6 +155,7 @@ void Simulation::step_fused() {
     auto t0 = clock::now();
     contacts->fused_step(w, false, false);
     fused_->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+    if (!others_.empty()) sync_particles(true);
     others();
     w.initial_force_pass = false;
     forces_valid_ = true;
@@ -164,6 +167,7 @@ void Simulation::step_fused() {
   fused_->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
   if (held) cfd_->held_step();
   else if (!others_.empty()) {
+    sync_particles(true);  // the gas reads the particles and adds its forces to them
     others();
     sum = contacts->fused_kick(particles_, dt_);
   }

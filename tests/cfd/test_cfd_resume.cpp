@@ -9,6 +9,7 @@
 #include <cstring>
 #include <string>
 
+#include "dem/contact_effect.h"
 #include "engine/simulation.h"
 #include "scene/scene.h"
 
@@ -38,6 +39,32 @@ Json small_bed() {
 
 bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+// The contacts' resident state (kept in their sorted copies on the steps the gas only adds its
+// held forces, written back before each fluid step) gives the very bits of writing the
+// particles every step. Reference: the same run with the resident state off.
+TEST(CfdResume, ResidentDemStateChangesNoBits) {
+  auto run = [](bool resident, bool& was_resident) {
+    dem::ContactEffect::set_resident(resident);
+    Simulation s(parse_scene(small_bed()));
+    const dem::ContactEffect* contacts = nullptr;
+    for (const auto& e : s.effects())
+      if (auto* c = dynamic_cast<const dem::ContactEffect*>(e.get())) contacts = c;
+    was_resident = false;
+    for (int n = 0; n < 1003; ++n) {
+      s.step();
+      was_resident = was_resident || contacts->resident_now();
+    }
+    dem::ContactEffect::set_resident(true);
+    return std::make_pair(s.particles().pos, s.particles().vel);
+  };
+  bool on = false, off = true;
+  const auto a = run(true, on), b = run(false, off);
+  EXPECT_TRUE(on);
+  EXPECT_FALSE(off);
+  EXPECT_TRUE(same_bits(a.first, b.first));
+  EXPECT_TRUE(same_bits(a.second, b.second));
 }
 
 TEST(CfdResume, RestoredGasContinuesBitwise) {
