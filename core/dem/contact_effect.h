@@ -76,13 +76,12 @@ class ContactEffect : public Effect {
   // The second half kick alone (after other effects added their forces); returns that sum.
   double fused_kick(Particles& p, double dt);
   // Resident state: with the passes joined (one thread, or an index order that follows the
-  // sorted one) the state then lives in the sorted copies between list builds, and fused_step
+  // sorted one) the state lives in the sorted copies between list builds, and fused_step
   // writes the particle arrays only when a list is built. The engine allows it where nothing
-  // else reads the particles during a step (no gas model, or a CFD gas on the steps it only adds
-  // held forces; one rank), calls write_back() before the particles are read, and
-  // particles_changed() when they may be written. Bitwise the same
-  // as writing them every step. set_resident(false): never (process-wide, for tests and
-  // benchmarks that compare the two).
+  // else reads the particles during a step (no gas model, or a CFD gas on the steps it only
+  // adds held forces; one rank), calls write_back() before the particles are read, and
+  // particles_changed() when they may be written. Bitwise the same as writing them every step.
+  // set_resident(false): never (process-wide, for tests and benchmarks that compare the two).
   void allow_resident(bool on) { resident_ok_ = on; }
   void write_back(Particles& p);
   void particles_changed(Particles& p);  // write_back, then gather from p at the next step
