@@ -1,0 +1,313 @@
+// The contacts' fused DEM step (ContactEffect::fused_step, contact_effect.h): one parallel
+// region per step for gravity, contacts, walls and velocity Verlet's kicks and drift, the
+// resident state and its write-back.
+#include <omp.h>
+
+#include <algorithm>
+
+#include "dem/contact_effect.h"
+#include "dem/parallel.h"
+#include "dem/resident_passes.h"
+#include "dem/wall_effect.h"
+
+namespace bedlab::dem {
+
+namespace {
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat doubles");
+double* flat(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
+}  // namespace
+
+double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* extra) {
+  Particles& p = w.particles;
+  const double dt = w.dt_s;
+  const int threads = kernel_threads(static_cast<long>(p.size()));
+  if (restore_pending_) write_back(p);
+  restore_if_pending(p, threads);
+  if (threads != threads_ || nl_.builds() == 0 || p.size() != nl_.size()) {
+    write_back(p);
+    if (drift) {  // (a new list: drift in index order first, then build at the new positions)
+      const double h = 0.5 * dt;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        p.vel[i] += (p.inv_mass[i] * h) * p.force[i];
+        p.pos[i] += (p.inv_mass[i] > 0 ? dt : 0.0) * p.vel[i];
+        if (fused_.rotation) p.omega[i] += (p.inv_inertia[i] * h) * p.torque[i];
+      }
+      drift = false;
+    }
+    rebuild(p, threads);
+  }
+  double sum = 0;
+  if (fused_region(p, dt, drift, true, kick, extra, sum)) {
+    write_back(p);  // the drifted state, for the build
+    rebuild(p, threads_);
+    fused_region(p, dt, false, false, kick, extra, sum);
+  }
+  return sum;
+}
+
+void ContactEffect::expand_constants(double dt) {
+  const std::size_t n = nl_.size();
+  const double h = 0.5 * dt;
+  imh3_.resize(3 * n);
+  step3_.resize(3 * n);
+  iih3_.resize(3 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t c = 0; c < 3; ++c) {
+      imh3_[3 * k + c] = ims_[k] * h;
+      step3_[3 * k + c] = ims_[k] > 0 ? dt : 0.0;
+      iih3_[3 * k + c] = iis_[k] * h;
+    }
+  consts_dt_ = dt;
+}
+
+bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check, bool kick, const Vec3* extra,
+                                 double& sum) {
+  if (dt != consts_dt_) expand_constants(dt);
+  const int* perm = nl_.perm.data();
+  const int* chunk = nl_.chunk.data();  // each thread's rows (slots)
+  const Vec3* x0 = x0s_.data();  // sorted space, as the constants below
+  const double lim2 = 0.25 * nl_.skin() * nl_.skin();
+  const double h = 0.5 * dt;
+  const bool rot_k = rotation_;          // contact torques
+  const bool rot_i = fused_.rotation;    // omega integrated
+  const bool grav = fused_.gravity;
+  WallEffect* walls = fused_.walls;
+  constexpr int kPad = 16;  // ints per cache line: one flag per line
+  flag_.assign(static_cast<std::size_t>(threads_) * kPad, 0);
+  part_sum_.assign(static_cast<std::size_t>(threads_) * 8, 0.0);
+  Vec3* pos = p.pos.data();
+  Vec3* vel = p.vel.data();
+  Vec3* om = p.omega.data();
+  Vec3* force = p.force.data();
+  Vec3* torque = p.torque.data();
+  const double* im = ims_.data();
+  const double* ii = iis_.data();
+  const Vec3* mg = mg_.data();  // m g per slot
+  // When the index order strays from the sorted one (a bed mixed by fluidisation: split_passes_), the
+  // particle arrays (index space) are touched only by the thread owning the particle's index
+  // range and the sorted copies only by the slot's owner: passes over particles (kicks, drift)
+  // and over slots (gather, reduction) are separate, with a barrier between, so that no two
+  // threads write the same cache lines. Else (one thread, or a bed built layer by layer) each
+  // thread's passes over its slots also kick and drift their particles.
+  const bool split = split_passes_;
+  // Resident state (see allow_resident): the passes below read and write the sorted copies
+  // only; from_sorted: they hold the current state already (else gathered from p first).
+  const bool resident = resident_ok_ && resident_on_ && !split && rot_i == rot_k && p.n_local == p.size();
+  const bool from_sorted = resident && sorted_current_;
+  const int n_owned = static_cast<int>(p.n_local);  // ghosts (a decomposed DEM) are not kicked
+  const int* slot = slot_.data();
+  const double* im_i = p.inv_mass.data();
+  const double* ii_i = p.inv_inertia.data();
+  Vec3* fs = fs_.data();
+  Vec3* ts = ts_.data();
+  bool stale = false;
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+    const int t = omp_get_thread_num();
+    const int k0 = chunk[t], k1 = chunk[t + 1];  // the thread's slots: its kernel's rows too
+    const int i0 = index_range_[t], i1 = index_range_[t + 1];  // split passes: its particles
+    int moved = 0;
+    if (split) {
+      if (drift) {
+        for (int i = i0; i < i1; ++i) {  // first half kick and drift of the thread's particles
+          const Vec3 v = vel[i] + (im_i[i] * h) * force[i];
+          vel[i] = v;
+          pos[i] += (im_i[i] > 0 ? dt : 0.0) * v;
+          if (rot_i) om[i] += (ii_i[i] * h) * torque[i];
+        }
+#pragma omp barrier
+      }
+      for (int k = k0; k < k1; ++k) {  // gather and rebuild test of the thread's slots
+        const int i = perm[k];
+        const Vec3 x = pos[i];
+        xs_[k] = x;
+        vs_[k] = vel[i];
+        if (rot_k) ws_[k] = om[i];
+        if (check) {
+          const Vec3 d = x - x0[k];
+          moved |= dot(d, d) > lim2 ? 1 : 0;
+        }
+      }
+    } else if (from_sorted) {  // first half kick and drift in sorted space, rebuild test
+      if (drift) {
+        resident::kick_drift(flat(xs_), flat(vs_), flat(fs_), imh3_.data(), step3_.data(), 3 * k0, 3 * k1);
+        if (rot_i) resident::spin(flat(ws_), flat(ts_), iih3_.data(), 3 * k0, 3 * k1);
+      }
+      if (check)
+        for (int k = k0; k < k1; ++k) {
+          const Vec3 d = xs_[k] - x0[k];
+          moved |= dot(d, d) > lim2 ? 1 : 0;
+        }
+    } else {
+      for (int k = k0; k < k1; ++k) {  // first half kick, drift, gather, rebuild test
+        const int i = perm[k];
+        Vec3 x = pos[i], v = vel[i];
+        if (drift) {
+          v += (im[k] * h) * force[i];
+          x += (im[k] > 0 ? dt : 0.0) * v;
+          vel[i] = v;
+          pos[i] = x;
+          if (rot_i) om[i] += (ii[k] * h) * torque[i];
+        }
+        xs_[k] = x;
+        vs_[k] = v;
+        if (rot_k) ws_[k] = om[i];
+        if (check) {
+          const Vec3 d = x - x0[k];
+          moved |= dot(d, d) > lim2 ? 1 : 0;
+        }
+      }
+    }
+    flag_[t * kPad] = moved;
+#pragma omp barrier
+    int any = 0;
+    for (int th = 0; th < threads_; ++th) any |= flag_[th * kPad];
+    if (!any) {
+      (this->*kernel_)(dt, t);
+      if (walls) {
+        const WallEffect::WallInputs in{xs_.data(), vs_.data(), rot_k ? ws_.data() : nullptr, rs_.data(), ms_.data(),
+                                        ims_.data(), nullptr};
+        walls->fused_kernel(in, dt, t, fbuf_[t].data(), rot_k ? tbuf_[t].data() : nullptr);
+      }
+#pragma omp barrier
+      // Each slot: the buffer of the thread whose kernel rows hold it (its owner o), then the
+      // lower threads' (partners b > a of their rows), in thread order (deterministic for a
+      // given thread count, whichever thread sums it); then gravity, then `extra`.
+      double s = 0;
+      auto kick_one = [&](int i, const Vec3& f, const Vec3& tq) {
+        const Vec3 v = vel[i] + (im_i[i] * h) * f;
+        vel[i] = v;
+        const Vec3& x = pos[i];
+        s += x.x + x.y + x.z + v.x + v.y + v.z;
+        if (rot_i) {
+          const Vec3 w = om[i] + (ii_i[i] * h) * tq;
+          om[i] = w;
+          s += w.x + w.y + w.z;
+        }
+      };
+      if (resident) {  // force, torque and the second half kick in sorted space
+        double* F = flat(fs_);
+        double* T = rot_k ? flat(ts_) : nullptr;
+        for (int o = 0; o < threads_; ++o) {
+          const int a = std::max(k0, chunk[o]), b = std::min(k1, chunk[o + 1]);
+          if (a >= b) continue;
+          resident::copy(F, flat(fbuf_[o]), 3 * a, 3 * b);
+          if (T) resident::copy(T, flat(tbuf_[o]), 3 * a, 3 * b);
+          for (int th = 0; th < o; ++th) {
+            const int c = std::min(b, hi_[th]);
+            if (a >= c) continue;
+            resident::add(F, flat(fbuf_[th]), 3 * a, 3 * c);
+            if (T) resident::add(T, flat(tbuf_[th]), 3 * a, 3 * c);
+          }
+        }
+        if (grav) resident::add(F, flat(mg_), 3 * k0, 3 * k1);
+        if (extra)
+          for (int k = k0; k < k1; ++k) fs[k] += extra[perm[k]];
+        if (kick) {
+          s += resident::kick(flat(xs_), flat(vs_), F, imh3_.data(), 3 * k0, 3 * k1);
+          if (rot_i) s += resident::spin(flat(ws_), T, iih3_.data(), 3 * k0, 3 * k1);
+        }
+      }
+      for (int k = resident ? k1 : k0, o = 0; k < k1; ++k) {
+        while (k >= chunk[o + 1]) ++o;
+        Vec3 f = fbuf_[o][k], tq;
+        if (rot_k) tq = tbuf_[o][k];
+        for (int th = 0; th < o; ++th)
+          if (k < hi_[th]) {
+            f += fbuf_[th][k];
+            if (rot_k) tq += tbuf_[th][k];
+          }
+        if (grav) f += mg[k];
+        if (split) {
+          fs[k] = f;
+          ts[k] = tq;
+          continue;
+        }
+        const int i = perm[k];
+        if (extra) f += extra[i];
+        force[i] = f;
+        torque[i] = tq;
+        if (kick && i < n_owned) kick_one(i, f, tq);
+      }
+      if (split) {
+#pragma omp barrier
+        for (int i = i0; i < i1; ++i) {
+          Vec3 f = fs[slot[i]];
+          const Vec3 tq = ts[slot[i]];
+          if (extra) f += extra[i];
+          force[i] = f;
+          torque[i] = tq;
+          if (kick && i < n_owned) kick_one(i, f, tq);
+        }
+      }
+      part_sum_[t * 8] = s;
+    }
+#pragma omp master
+    stale = any != 0;
+  }
+  if (resident) {
+    // After the drift the sorted copies are ahead of p; after the forces they hold all of it.
+    if (drift && from_sorted) index_stale_ = true;
+    if (!stale) sorted_current_ = index_stale_ = true;
+  }
+  if (!stale && kick) {
+    sum = 0;
+    for (int th = 0; th < threads_; ++th) sum += part_sum_[th * 8];
+  }
+  return stale;
+}
+
+void ContactEffect::write_back(Particles& p) {
+  if (!index_stale_) return;
+  const int n = static_cast<int>(nl_.size());
+  const int* perm = nl_.perm.data();
+  const bool rot = rotation_;
+  for (int k = 0; k < n; ++k) {
+    const int i = perm[k];
+    p.pos[i] = xs_[k];
+    p.vel[i] = vs_[k];
+    p.force[i] = fs_[k];
+    p.torque[i] = rot ? ts_[k] : Vec3{};
+    if (rot) p.omega[i] = ws_[k];
+  }
+  index_stale_ = false;
+}
+
+void ContactEffect::particles_changed(Particles& p) {
+  write_back(p);
+  sorted_current_ = false;
+}
+
+double ContactEffect::fused_kick(Particles& p, double dt) {
+  const int* perm = nl_.perm.data();
+  const double h = 0.5 * dt;
+  const bool rot_i = fused_.rotation;
+  part_sum_.assign(static_cast<std::size_t>(threads_) * 8, 0.0);
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+    const int t = omp_get_thread_num();
+    double s = 0;
+    // As fused_region's kicks: split passes take the thread's index range, joined ones its
+    // slots (sorted order).
+    const bool split = split_passes_;
+    const int a0 = split ? index_range_[t] : nl_.chunk[t], a1 = split ? index_range_[t + 1] : nl_.chunk[t + 1];
+    for (int k = a0; k < a1; ++k) {
+      const int i = split ? k : perm[k];
+      const Vec3 v = p.vel[i] + (p.inv_mass[i] * h) * p.force[i];
+      p.vel[i] = v;
+      const Vec3& x = p.pos[i];
+      s += x.x + x.y + x.z + v.x + v.y + v.z;
+      if (rot_i) {
+        const Vec3 w = p.omega[i] + (p.inv_inertia[i] * h) * p.torque[i];
+        p.omega[i] = w;
+        s += w.x + w.y + w.z;
+      }
+    }
+    part_sum_[t * 8] = s;
+  }
+  double sum = 0;
+  for (int th = 0; th < threads_; ++th) sum += part_sum_[th * 8];
+  return sum;
+}
+
+}  // namespace bedlab::dem
