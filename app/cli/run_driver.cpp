@@ -17,6 +17,7 @@
 #include "parallel/comm.h"
 #include "progress.h"
 #include "run_summary.h"
+#include "stop_signal.h"
 
 namespace bedlab::cli {
 
@@ -166,17 +167,34 @@ int drive(Simulation& sim, const DriveOptions& o) {
       next_ckpt = next_after(t, t_ckpt, eps);
     }
   };
+  const StopSignals signals;
+  int stopped_by = 0;  // SIGINT / SIGTERM: stop after this step with a checkpoint
   try {
     if (!o.resumed) emit(false);
     while (sim.time_s() < t_end - eps) {
       sim.step();
-      emit(sim.time_s() >= t_end - eps);
+      const bool last = sim.time_s() >= t_end - eps;
+      emit(last);
       progress.update(sim.time_s());
+      if (!last && (stopped_by = signals.stop_requested(sim.step_count())) != 0) break;
     }
   } catch (const NumericalError& e) {
     failure = e.what();
   }
   progress.update(sim.time_s(), true);
+  if (stopped_by != 0) {
+    // The state at this step, so that `resume` goes on from here; no summary (the run is not
+    // complete), the time series and snapshots so far are kept as written.
+    EffectState state = sim.save_state();
+    const Particles& all = sim.output_particles();
+    if (!writer) return 128 + stopped_by;
+    write_checkpoint(checkpoint_path(o.out).string(), all, sim.time_s(), sim.step_count(), scene.source, state);
+    std::fprintf(stderr,
+                 "bedlab-cli: stopped by signal %d at t = %.6g s (step %lld): checkpoint written; "
+                 "`bedlab-cli resume %s` continues the run\n",
+                 stopped_by, sim.time_s(), static_cast<long long>(sim.step_count()), o.out.c_str());
+    return 128 + stopped_by;
+  }
 
   // Written even after a numerical failure: nothing already computed is lost.
   if (pngs) pngs->write_charts(rec);

@@ -1,6 +1,7 @@
 // The loop shared by `run` and `resume`: step the simulation to the scene's end, sampling the
 // time series, writing snapshots, PNGs and atomic checkpoints on their schedules, then the
-// summary. A numerical failure stops the loop and everything computed so far is kept.
+// summary. A numerical failure stops the loop and everything computed so far is kept; so does
+// SIGINT or SIGTERM, which also writes a checkpoint at the current step.
 #pragma once
 #include <filesystem>
 
@@ -18,7 +19,8 @@ struct DriveOptions {
   bool resumed = false;  // continue the files in `out` from the simulation's current time
 };
 
-// Returns the exit status (kExitOk or kExitNumerical).
+// Returns the exit status: kExitOk, kExitNumerical, or 128 + the signal when SIGINT / SIGTERM
+// stopped the run (after writing a checkpoint at the step it stopped at; stop_signal.h).
 int drive(Simulation& sim, const DriveOptions& o);
 
 // Where run and resume keep the checkpoint.

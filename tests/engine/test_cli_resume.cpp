@@ -3,6 +3,8 @@
 //    `bedlab-cli resume DIR` finishes it, and the result equals an uninterrupted run bitwise:
 //    every snapshot (double-precision particle state) and timeseries.csv byte for byte, so
 //    there are no gaps and no duplicate rows or snapshots.
+//  - SIGTERM or SIGINT stops it with a checkpoint of the step it stopped at, and the resume
+//    equals the uninterrupted run in the same way.
 //  - The NaN/Inf watchdog: a state that blows up stops the run with exit status 3 and a message
 //    naming the field, the particle and the time, and the last good checkpoint is kept as it was.
 #include <gtest/gtest.h>
@@ -62,26 +64,56 @@ std::size_t lines(const fs::path& p) {
   return static_cast<std::size_t>(std::count(c.begin(), c.end(), '\n'));
 }
 
-// Starts `bedlab-cli run` and SIGKILLs it once a checkpoint is on disk and timeseries.csv has
-// `min_lines` lines (rows written after that checkpoint, which the resume must cut, not repeat).
-// Returns true if the process was killed (not finished on its own).
-bool run_and_kill(const std::string& scene, const fs::path& out, std::size_t min_lines) {
+// Starts `bedlab-cli run` (its stderr into `log`) and sends it `sig` once a checkpoint is on disk
+// and timeseries.csv has `min_lines` lines (rows written after that checkpoint, which the resume
+// must cut, not repeat). Returns the wait status, or -1 if the run ended before the signal.
+int run_and_signal(const std::string& scene, const fs::path& out, std::size_t min_lines, int sig, const fs::path& log) {
   pid_t pid = fork();
   if (pid == 0) {
     setenv("OMP_NUM_THREADS", "1", 1);
+    if (!std::freopen(log.c_str(), "w", stderr)) _exit(126);
     execl(BEDLAB_CLI, BEDLAB_CLI, "run", scene.c_str(), "--quiet", "--threads", "1", "--out", out.c_str(), (char*)nullptr);
     _exit(127);
   }
   const auto t0 = std::chrono::steady_clock::now();
   int st = 0;
   while (!fs::exists(out / "checkpoint.h5") || lines(out / "timeseries.csv") < min_lines) {
-    if (waitpid(pid, &st, WNOHANG) == pid) return false;  // ended before any checkpoint
+    if (waitpid(pid, &st, WNOHANG) == pid) return -1;  // ended before any checkpoint
     if (std::chrono::steady_clock::now() - t0 > std::chrono::minutes(5)) break;
     std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
-  kill(pid, SIGKILL);
+  kill(pid, sig);
   waitpid(pid, &st, 0);
-  return WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL;
+  return st;
+}
+
+// True if the process was killed (not finished on its own).
+bool run_and_kill(const std::string& scene, const fs::path& out, std::size_t min_lines) {
+  const int st = run_and_signal(scene, out, min_lines, SIGKILL, out.parent_path() / "kill.log");
+  return st != -1 && WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL;
+}
+
+// The resumed run in `b` against the uninterrupted one in `a`: every snapshot (same times, no gap
+// or duplicate, same bits) and timeseries.csv byte for byte.
+void expect_same_run(const fs::path& a_dir, const fs::path& b_dir, double ckpt_time_s) {
+  SnapshotReader a((a_dir / "snapshots.h5").string()), b((b_dir / "snapshots.h5").string());
+  ASSERT_EQ(a.count(), 11u);
+  ASSERT_EQ(b.count(), a.count());
+  for (std::size_t i = 0; i < a.count(); ++i) {
+    ASSERT_TRUE(same_bits(a.times()[i], b.times()[i])) << i;
+    const Particles pa = a.particles(i, 1000), pb = b.particles(i, 1000);
+    ASSERT_EQ(pa.size(), pb.size());
+    int bad = 0;
+    for (std::size_t k = 0; k < pa.size(); ++k)
+      for (int c = 0; c < 3; ++c)
+        bad += !(same_bits(pa.pos[k][c], pb.pos[k][c]) && same_bits(pa.vel[k][c], pb.vel[k][c]) &&
+                 same_bits(pa.omega[k][c], pb.omega[k][c]));
+    EXPECT_EQ(bad, 0) << "snapshot " << i << " at t = " << a.times()[i] << " s (checkpoint at " << ckpt_time_s << " s)";
+  }
+  // 1000 rows + header; rows written after the checkpoint were cut, not duplicated.
+  const std::string csv_a = slurp(a_dir / "timeseries.csv"), csv_b = slurp(b_dir / "timeseries.csv");
+  EXPECT_EQ(std::count(csv_a.begin(), csv_a.end(), '\n'), 1002);  // header + t = 0 + 1000 samples
+  EXPECT_TRUE(csv_a == csv_b) << "timeseries.csv differs from the uninterrupted run's";
 }
 
 }  // namespace
@@ -104,26 +136,8 @@ TEST(CliResume, KilledRunResumedEqualsTheUninterruptedRunBitwise) {
   r = cli("resume " + (dir / "killed").string() + " --quiet --threads 1");
   ASSERT_EQ(r.status, 0) << r.output;
 
-  // Snapshots: the same times (t = 0, 10, ..., 100 ms: no gap, no duplicate) and the same bits.
-  SnapshotReader a((dir / "ref" / "snapshots.h5").string()), b((dir / "killed" / "snapshots.h5").string());
-  ASSERT_EQ(a.count(), 11u);
-  ASSERT_EQ(b.count(), a.count());
-  for (std::size_t i = 0; i < a.count(); ++i) {
-    ASSERT_TRUE(same_bits(a.times()[i], b.times()[i])) << i;
-    const Particles pa = a.particles(i, 1000), pb = b.particles(i, 1000);
-    ASSERT_EQ(pa.size(), pb.size());
-    int bad = 0;
-    for (std::size_t k = 0; k < pa.size(); ++k)
-      for (int c = 0; c < 3; ++c)
-        bad += !(same_bits(pa.pos[k][c], pb.pos[k][c]) && same_bits(pa.vel[k][c], pb.vel[k][c]) &&
-                 same_bits(pa.omega[k][c], pb.omega[k][c]));
-    EXPECT_EQ(bad, 0) << "snapshot " << i << " at t = " << a.times()[i] << " s (checkpoint at " << ck.time_s << " s)";
-  }
-  // The time series: byte-identical file (1000 rows + header; rows the killed run wrote after
-  // its checkpoint were cut, not duplicated).
-  const std::string csv_a = slurp(dir / "ref" / "timeseries.csv"), csv_b = slurp(dir / "killed" / "timeseries.csv");
-  EXPECT_EQ(std::count(csv_a.begin(), csv_a.end(), '\n'), 1002);  // header + t = 0 + 1000 samples
-  EXPECT_TRUE(csv_a == csv_b) << "timeseries.csv differs from the uninterrupted run's";
+  // Snapshots at t = 0, 10, ..., 100 ms and the time series, as the uninterrupted run's.
+  expect_same_run(dir / "ref", dir / "killed", ck.time_s);
   std::ifstream sa(dir / "ref" / "summary.json"), sb(dir / "killed" / "summary.json");
   Json ja = Json::parse(sa), jb = Json::parse(sb);
   EXPECT_EQ(jb["status"], "ok");
@@ -138,6 +152,39 @@ TEST(CliResume, KilledRunResumedEqualsTheUninterruptedRunBitwise) {
     ++compared;
   }
   EXPECT_GT(compared, 10);
+  fs::remove_all(dir);
+}
+
+// SIGTERM (a batch system's stop) and SIGINT (Ctrl-C) end the run after the current step with a
+// checkpoint of that step, exit status 128 + the signal, no summary.json and a message saying how
+// to go on; `resume` then finishes it as if it had never stopped.
+TEST(CliResume, SignalStopsWithACheckpointOfThatStepAndResumeEqualsTheUninterruptedRun) {
+  auto dir = test::temp_dir("cli_signal");
+  const std::string scene = write_scene(dir, scene_json());
+  auto r = cli("run " + scene + " --quiet --threads 1 --out " + (dir / "ref").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (int sig : {SIGTERM, SIGINT}) {
+    const fs::path out = dir / ("stopped-" + std::to_string(sig));
+    fs::create_directories(out);
+    // Checkpoints every 10 ms, 100 samples between them: stop half-way to the second one.
+    const int st = run_and_signal(scene, out, 150, sig, dir / "stop.log");
+    ASSERT_NE(st, -1) << "the run finished before the signal";
+    ASSERT_TRUE(WIFEXITED(st)) << "killed by the signal instead of stopping: " << slurp(dir / "stop.log");
+    EXPECT_EQ(WEXITSTATUS(st), 128 + sig);
+    const std::string log = slurp(dir / "stop.log");
+    EXPECT_NE(log.find("stopped by signal " + std::to_string(sig)), std::string::npos) << log;
+    EXPECT_NE(log.find("bedlab-cli resume " + out.string()), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(out / "summary.json"));
+    // The checkpoint is of the step it stopped at, past the last scheduled one (10 ms) and past
+    // the last row it had written when the signal came (min. 150 lines: t >= 0.0148 s).
+    const Checkpoint ck = read_checkpoint((out / "checkpoint.h5").string());
+    EXPECT_GT(ck.time_s, 0.0148);
+    EXPECT_LT(ck.time_s, 0.1);
+    std::printf("signal %d: checkpoint at t = %.6g s (step %lld)\n", sig, ck.time_s, static_cast<long long>(ck.step));
+    r = cli("resume " + out.string() + " --quiet --threads 1");
+    ASSERT_EQ(r.status, 0) << r.output;
+    expect_same_run(dir / "ref", out, ck.time_s);
+  }
   fs::remove_all(dir);
 }
 
