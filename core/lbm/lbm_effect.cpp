@@ -206,6 +206,7 @@ class LbmEffect final : public Effect {
       parts_[i] = {{q[0], q[1], q[2]}, {q[3], q[4], q[5]}, {q[6], q[7], q[8]}, q[9]};
     }
     solver_->remap(parts_);
+    refresh_solid_sums();  // the diagnostics of the map, before the next LBM step
     if (split_) {
       try {
         solver_->import_split_state(get("gas:lbm/pressure_split"));
@@ -409,14 +410,7 @@ class LbmEffect final : public Effect {
   // The sums over the solid nodes are redone only when the map was rebuilt.
   void update_fraction_and_drag() {
     const LatticeSpec& s = solver_->spec();
-    if (solver_->map_count() != summed_map_) {
-      summed_map_ = solver_->map_count();
-      const SolidSums sums = solver_->solid_sums(p_.psm.weighting);
-      solid_nodes_ = sums.nodes;
-      bsum_ = sums.b;
-      const double ncell = double(s.nx) * (s.ny - gap_) * s.nz;  // the box's nodes (y >= 0)
-      solid_fraction_ = sums.eps / ncell;
-    }
+    refresh_solid_sums();
     const double bsum = bsum_;
     const double g = norm(s.body_force);
     if (!all_periodic_ || g <= 0 || f_lat_.empty()) return;
@@ -428,6 +422,18 @@ class LbmEffect final : public Effect {
     const double a = 0.5 * w_diameter_ / u_.dx_m;
     superficial_m_per_s_ = U * u_.velocity_to_si();
     drag_K_ = std::abs(U) > 0 ? F / (6 * std::numbers::pi * u_.nu_lattice * a * U) : 0.0;
+  }
+
+  // The sums over the solid nodes (count, B, eps) of the current map, when it changed.
+  void refresh_solid_sums() {
+    if (solver_->map_count() == summed_map_) return;
+    const LatticeSpec& s = solver_->spec();
+    summed_map_ = solver_->map_count();
+    const SolidSums sums = solver_->solid_sums(p_.psm.weighting);
+    solid_nodes_ = sums.nodes;
+    bsum_ = sums.b;
+    const double ncell = double(s.nx) * (s.ny - gap_) * s.nz;  // the box's nodes (y >= 0)
+    solid_fraction_ = sums.eps / ncell;
   }
 
   LbmParams p_;

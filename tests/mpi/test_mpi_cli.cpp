@@ -1,9 +1,14 @@
 // bedlab-cli under mpiexec, through the real binaries: a 2-rank LBM-DEM run against the same run on
 // one process (outputs within round-off, written once), resume on 2 ranks (bitwise), and a rank
-// grid that does not fit (a clear error before any work); a 2-rank checkpoint resumed on one process.
+// grid that does not fit (a clear error before any work); a 2-rank checkpoint resumed on one process;
+// SIGTERM to mpiexec stopping every rank with a checkpoint.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +18,7 @@
 
 #include "mpi_cli_util.h"
 #include "../lbm/small_lbm_bed.h"
+#include "io/checkpoint.h"
 #include "io/hdf5_snapshots.h"
 #include "scene/scene.h"
 
@@ -27,11 +33,11 @@ using test::slurp;
 using test::temp_dir;
 
 // 24 frictional spheres in a 4 x 8 x 3 d column at 4 cells per diameter, the gas inlet at 0.3 m/s
-// with the pressure split: 0.02 s, a snapshot and a checkpoint every 0.01 s.
-std::string write_scene(const fs::path& dir) {
+// with the pressure split: 0.02 s (or `duration_s`), a snapshot and a checkpoint every 0.01 s.
+std::string write_scene(const fs::path& dir, double duration_s = 0.02) {
   Json j = test::small_lbm_bed_json(0.3, true);
   j["name"] = "mpi-cli-bed";
-  j["run"] = {{"duration_s", 0.02}, {"dt_fraction_of_collision_time", 0.05}, {"threads", 1}};
+  j["run"] = {{"duration_s", duration_s}, {"dt_fraction_of_collision_time", 0.05}, {"threads", 1}};
   j["output"] = {{"snapshot_every_s", 0.01}, {"checkpoint_every_s", 0.01}};
   const fs::path p = dir / "scene.json";
   std::ofstream(p) << j.dump(2);
@@ -130,5 +136,87 @@ TEST(MpiCli, ARankGridThatDoesNotFitIsRefusedBeforeAnyWork) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("started without mpirun"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "c"));
+  fs::remove_all(dir);
+}
+
+// SIGTERM to mpiexec (a batch system's stop): mpiexec forwards it to every rank, the ranks agree
+// on the step, rank 0 writes a checkpoint of that step and no summary, and a resume on 2 ranks
+// continues the run: what was written before the stop is kept as it was, and the rest equals the
+// uninterrupted 2-rank run within round-off (a coupled LBM-DEM run on several ranks resumes within
+// round-off, not bitwise: docs/known-limits.md).
+TEST(MpiCli, SigtermToMpiexecStopsEveryRankWithACheckpointAndResumeContinues) {
+  const fs::path dir = temp_dir("mpi-cli-signal");
+  const std::string scene = write_scene(dir, 0.04);
+  auto ref = mpi_cli(2, "run " + scene + " --quiet --out " + (dir / "ref").string());
+  ASSERT_EQ(ref.status, 0) << ref.output;
+
+  const fs::path out = dir / "stopped", log = dir / "stopped.log";
+  const std::string cmd = "exec env " + test::kMpiEnv + test::kMpi + "2 " + BEDLAB_CLI + " run " + scene +
+                          " --quiet --out " + out.string();
+  pid_t pid = fork();
+  if (pid == 0) {
+    if (!std::freopen(log.c_str(), "w", stderr)) _exit(126);
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), (char*)nullptr);
+    _exit(127);
+  }
+  // The checkpoint at 0.01 s is on disk and the run is past 0.015 s (1000 samples over 0.04 s).
+  auto rows = [&] {
+    const std::string c = slurp(out / "timeseries.csv");
+    return static_cast<std::size_t>(std::count(c.begin(), c.end(), '\n'));
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  int st = 0;
+  bool ended = false;
+  while (!fs::exists(out / "checkpoint.h5") || rows() < 380) {
+    if (waitpid(pid, &st, WNOHANG) == pid) { ended = true; break; }
+    if (std::chrono::steady_clock::now() - t0 > std::chrono::minutes(5)) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_FALSE(ended) << "the run ended before the signal: " << slurp(log);
+  kill(pid, SIGTERM);
+  waitpid(pid, &st, 0);
+  const std::string said = slurp(log);
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) != 0) << "mpiexec reports the stopped ranks";
+  EXPECT_EQ(count_of(said, "stopped by signal 15"), 1u) << "rank 0 alone reports:\n" << said;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  const Checkpoint ck = read_checkpoint((out / "checkpoint.h5").string());
+  std::printf("mpiexec stopped by SIGTERM: checkpoint at t = %.6g s (step %lld)\n", ck.time_s,
+              static_cast<long long>(ck.step));
+  EXPECT_GT(ck.time_s, 0.0148);
+  EXPECT_LT(ck.time_s, 0.04);
+
+  auto r = mpi_cli(2, "resume " + out.string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  SnapshotReader a((dir / "ref" / "snapshots.h5").string()), b((out / "snapshots.h5").string());
+  ASSERT_EQ(a.count(), 5u);
+  ASSERT_EQ(b.count(), a.count());
+  int bad = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < a.count(); ++i) {
+    ASSERT_TRUE(same_bits(a.times()[i], b.times()[i])) << i;
+    const Particles pa = a.particles(i, 1000), pb = b.particles(i, 1000);
+    ASSERT_EQ(pa.size(), pb.size());
+    for (std::size_t k = 0; k < pa.size(); ++k)
+      for (int d = 0; d < 3; ++d) {
+        if (a.times()[i] <= ck.time_s) bad += !same_bits(pa.pos[k][d], pb.pos[k][d]) || !same_bits(pa.vel[k][d], pb.vel[k][d]);
+        worst = std::max(worst, std::abs(pa.pos[k][d] - pb.pos[k][d]));
+      }
+  }
+  EXPECT_EQ(bad, 0) << "a snapshot written before the stop changed";
+  std::printf("resumed on 2 ranks: largest particle position difference %.3g m at 0.04 s\n", worst);
+  // Round-off from the first step after the resume (1e-16 of the pressure drop), grown by the
+  // colliding bed over 0.024 s: 4.7e-10 m measured; 1e-5 of a diameter allowed.
+  EXPECT_LT(worst, 9e-9);
+  // The rows written before the checkpoint are kept byte for byte, and none is repeated.
+  const std::string ca = slurp(dir / "ref" / "timeseries.csv"), cb = slurp(out / "timeseries.csv");
+  EXPECT_EQ(std::count(ca.begin(), ca.end(), '\n'), std::count(cb.begin(), cb.end(), '\n'));
+  std::istringstream la(ca), lb(cb);
+  std::size_t rows_kept = 0;
+  for (std::string x, y; std::getline(la, x) && std::getline(lb, y);) {
+    if (rows_kept > 0 && std::strtod(x.c_str(), nullptr) > ck.time_s) break;  // (after the header: time_s first)
+    EXPECT_EQ(x, y) << "row " << rows_kept;
+    ++rows_kept;
+  }
+  EXPECT_GT(rows_kept, 370u);
   fs::remove_all(dir);
 }
