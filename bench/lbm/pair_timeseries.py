@@ -2,9 +2,10 @@
 """Time series of two runs on shared axes (the seed's CFD-DEM / LBM-DEM pair): pressure drop
 against the buoyant weight per area, bed height, convection index and the bubble metric.
 
-usage: pair_timeseries.py RUN_A RUN_B [--out PNG] [--label-a TEXT] [--label-b TEXT]
+usage: pair_timeseries.py RUN_A RUN_B [--out PNG] [--label-a TEXT] [--label-b TEXT] [--t0 S] [--blocks N]
 Reads each run's timeseries.csv and summary.json (weight_per_area_Pa, the averaging window);
-writes PNG (default RUN_B/pair_timeseries.png) and prints each run's window means.
+writes PNG (default RUN_B/pair_timeseries.png) and prints each run's window means with their
+standard errors from --blocks blocks (default 3).
 """
 import argparse
 import csv
@@ -38,6 +39,20 @@ def window_mean(cols, key, t0):
     return sum(v) / len(v) if v else float("nan")
 
 
+def block_mean_se(cols, key, t0, blocks):
+    """Mean over t >= t0 and its standard error from `blocks` equal consecutive blocks of samples.
+    The block means are taken as independent, so each block must outlast the bed's slowest cycle
+    (the LBM-DEM Table 1 bed slugs every ~0.29 s: 3 blocks over 0.25-1.25 s)."""
+    v = [x for t, x in zip(cols["time_s"], cols.get(key, [])) if t >= t0 and math.isfinite(x)]
+    n = len(v) // blocks
+    if n == 0:
+        return float("nan"), float("nan")
+    means = [sum(v[b * n:(b + 1) * n]) / n for b in range(blocks)]
+    m = sum(means) / blocks
+    var = sum((x - m) ** 2 for x in means) / (blocks - 1)
+    return m, math.sqrt(var / blocks)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("run_a")
@@ -45,6 +60,7 @@ def main():
     ap.add_argument("--out", default=None)
     ap.add_argument("--label-a", default=None)
     ap.add_argument("--label-b", default=None)
+    ap.add_argument("--blocks", type=int, default=3, help="blocks for the standard errors of the printed means (default 3)")
     ap.add_argument("--t0", type=float, default=None, help="window start for the printed means (default: each run's averaging window)")
     a = ap.parse_args()
     runs = []
@@ -97,11 +113,15 @@ def main():
     print(out)
     for name, cols, summ in runs:
         t0 = a.t0 if a.t0 is not None else (summ.get("averaging_window_s") or [0])[0]
-        print(f"{name}: from {t0} s to {cols['time_s'][-1]:.3f} s: ΔP {window_mean(cols, 'pressure_drop_Pa', t0):.2f} Pa, "
-              f"bed height {window_mean(cols, 'bed_height_m', t0)*1e3:.2f} mm, "
-              f"convection index {window_mean(cols, 'convection_index_m_per_s', t0)*1e3:.3f} mm/s, "
-              f"void area {window_mean(cols, 'bubble_area_fraction', t0)*100:.2f} %, "
-              f"bubble time fraction {window_mean(cols, 'bubble_present', t0):.2f}")
+        def ms(key, scale, digits):
+            m, se = block_mean_se(cols, key, t0, a.blocks)
+            return f"{m * scale:.{digits}f} ± {se * scale:.{digits}f}"
+        print(f"{name}: from {t0} s to {cols['time_s'][-1]:.3f} s, mean ± standard error of {a.blocks} blocks: "
+              f"ΔP {ms('pressure_drop_Pa', 1, 1)} Pa, "
+              f"bed height {ms('bed_height_m', 1e3, 2)} mm, "
+              f"convection index {ms('convection_index_m_per_s', 1e3, 2)} mm/s, "
+              f"void area {ms('bubble_area_fraction', 100, 1)} %, "
+              f"bubble time fraction {ms('bubble_present', 1, 2)}")
 
 
 if __name__ == "__main__":
