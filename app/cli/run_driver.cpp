@@ -138,6 +138,11 @@ int drive(Simulation& sim, const DriveOptions& o) {
 
   Progress progress(t0, t_end, scene.output.progress_every_s, o.quiet || !writer);
   std::string failure;
+  auto checkpoint = [&] {  // (collective: every rank saves, rank 0 writes)
+    EffectState state = sim.save_state();
+    const Particles& all = sim.output_particles();
+    if (writer) write_checkpoint(checkpoint_path(o.out).string(), all, sim.time_s(), sim.step_count(), scene.source, state);
+  };
   auto emit = [&](bool last) {
     double t = sim.time_s();
     // (shot does not ask whether this rank writes PNGs: every rank must build the same frames)
@@ -161,9 +166,7 @@ int drive(Simulation& sim, const DriveOptions& o) {
       }
     }
     if (ckpt) {
-      EffectState state = sim.save_state();
-      const Particles& all = sim.output_particles();
-      if (writer) write_checkpoint(checkpoint_path(o.out).string(), all, t, sim.step_count(), scene.source, state);
+      checkpoint();
       next_ckpt = next_after(t, t_ckpt, eps);
     }
   };
@@ -185,10 +188,8 @@ int drive(Simulation& sim, const DriveOptions& o) {
   if (stopped_by != 0) {
     // The state at this step, so that `resume` goes on from here; no summary (the run is not
     // complete), the time series and snapshots so far are kept as written.
-    EffectState state = sim.save_state();
-    const Particles& all = sim.output_particles();
+    checkpoint();
     if (!writer) return 128 + stopped_by;
-    write_checkpoint(checkpoint_path(o.out).string(), all, sim.time_s(), sim.step_count(), scene.source, state);
     std::fprintf(stderr,
                  "bedlab-cli: stopped by signal %d at t = %.6g s (step %lld): checkpoint written; "
                  "`bedlab-cli resume %s` continues the run\n",
