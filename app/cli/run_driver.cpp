@@ -171,7 +171,7 @@ int drive(Simulation& sim, const DriveOptions& o) {
     }
   };
   const StopSignals signals;
-  int stopped_by = 0;  // SIGINT / SIGTERM: stop after this step with a checkpoint
+  int stopped_by = 0;  // SIGINT / SIGTERM / SIGUSR1: stop after this step with a checkpoint
   try {
     if (!o.resumed) emit(false);
     while (sim.time_s() < t_end - eps) {

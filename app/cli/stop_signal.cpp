@@ -1,6 +1,6 @@
 #include "stop_signal.h"
 
-#include <csignal>
+#include <pthread.h>
 
 #include "parallel/comm.h"
 
@@ -13,13 +13,21 @@ extern "C" void record_signal(int s) { g_signal = s; }
 
 StopSignals::StopSignals() {
   g_signal = 0;
-  old_int_ = std::signal(SIGINT, record_signal);
-  old_term_ = std::signal(SIGTERM, record_signal);
+  sigset_t mask;
+  sigemptyset(&mask);
+  for (std::size_t k = 0; k < kSignals.size(); ++k) {
+    old_[k] = std::signal(kSignals[k], record_signal);
+    sigaddset(&mask, kSignals[k]);
+  }
+  // A parent may hand the signals down blocked (some CI harnesses and batch wrappers do); the ranks
+  // mpiexec starts inherit that. Unblock them here: a process-directed signal then reaches this
+  // thread whatever the worker threads block.
+  pthread_sigmask(SIG_UNBLOCK, &mask, &old_mask_);
 }
 
 StopSignals::~StopSignals() {
-  std::signal(SIGINT, old_int_ == SIG_ERR ? SIG_DFL : old_int_);
-  std::signal(SIGTERM, old_term_ == SIG_ERR ? SIG_DFL : old_term_);
+  pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr);
+  for (std::size_t k = 0; k < kSignals.size(); ++k) std::signal(kSignals[k], old_[k] == SIG_ERR ? SIG_DFL : old_[k]);
 }
 
 int StopSignals::stop_requested(long long step, int every) const {

@@ -71,6 +71,14 @@ int run_and_signal(const std::string& scene, const fs::path& out, std::size_t mi
   pid_t pid = fork();
   if (pid == 0) {
     setenv("OMP_NUM_THREADS", "1", 1);
+    // Hand the stop signals down blocked, as some CI harnesses and batch wrappers do: the run
+    // must unblock them itself.
+    sigset_t stops;
+    sigemptyset(&stops);
+    sigaddset(&stops, SIGINT);
+    sigaddset(&stops, SIGTERM);
+    sigaddset(&stops, SIGUSR1);
+    sigprocmask(SIG_BLOCK, &stops, nullptr);
     if (!std::freopen(log.c_str(), "w", stderr)) _exit(126);
     execl(BEDLAB_CLI, BEDLAB_CLI, "run", scene.c_str(), "--quiet", "--threads", "1", "--out", out.c_str(), (char*)nullptr);
     _exit(127);
@@ -155,7 +163,7 @@ TEST(CliResume, KilledRunResumedEqualsTheUninterruptedRunBitwise) {
   fs::remove_all(dir);
 }
 
-// SIGTERM (a batch system's stop) and SIGINT (Ctrl-C) end the run after the current step with a
+// SIGTERM (a batch system's stop), SIGINT (Ctrl-C) and SIGUSR1 (the one for mpiexec) end the run after the current step with a
 // checkpoint of that step, exit status 128 + the signal, no summary.json and a message saying how
 // to go on; `resume` then finishes it as if it had never stopped.
 TEST(CliResume, SignalStopsWithACheckpointOfThatStepAndResumeEqualsTheUninterruptedRun) {
@@ -163,7 +171,7 @@ TEST(CliResume, SignalStopsWithACheckpointOfThatStepAndResumeEqualsTheUninterrup
   const std::string scene = write_scene(dir, scene_json());
   auto r = cli("run " + scene + " --quiet --threads 1 --out " + (dir / "ref").string());
   ASSERT_EQ(r.status, 0) << r.output;
-  for (int sig : {SIGTERM, SIGINT}) {
+  for (int sig : {SIGTERM, SIGINT, SIGUSR1}) {
     const fs::path out = dir / ("stopped-" + std::to_string(sig));
     fs::create_directories(out);
     // Checkpoints every 10 ms, 100 samples between them: stop half-way to the second one.

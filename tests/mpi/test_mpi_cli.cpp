@@ -1,9 +1,10 @@
 // bedlab-cli under mpiexec, through the real binaries: a 2-rank LBM-DEM run against the same run on
 // one process (outputs within round-off, written once), resume on 2 ranks (bitwise), and a rank
 // grid that does not fit (a clear error before any work); a 2-rank checkpoint resumed on one process;
-// SIGTERM to mpiexec stopping every rank with a checkpoint.
+// SIGUSR1 to mpiexec stopping every rank with a checkpoint.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <csignal>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -139,12 +140,13 @@ TEST(MpiCli, ARankGridThatDoesNotFitIsRefusedBeforeAnyWork) {
   fs::remove_all(dir);
 }
 
-// SIGTERM to mpiexec (a batch system's stop): mpiexec forwards it to every rank, the ranks agree
+// SIGUSR1 to mpiexec (the stop signal for an MPI run: Open MPI's mpiexec forwards it to every rank
+// at once, where SIGTERM is forwarded only after 1 s and followed by SIGKILL): the ranks agree
 // on the step, rank 0 writes a checkpoint of that step and no summary, and a resume on 2 ranks
 // continues the run: what was written before the stop is kept as it was, and the rest equals the
 // uninterrupted 2-rank run within round-off (a coupled LBM-DEM run on several ranks resumes within
 // round-off, not bitwise: docs/known-limits.md).
-TEST(MpiCli, SigtermToMpiexecStopsEveryRankWithACheckpointAndResumeContinues) {
+TEST(MpiCli, Sigusr1ToMpiexecStopsEveryRankWithACheckpointAndResumeContinues) {
   const fs::path dir = temp_dir("mpi-cli-signal");
   const std::string scene = write_scene(dir, 0.04);
   auto ref = mpi_cli(2, "run " + scene + " --quiet --out " + (dir / "ref").string());
@@ -155,6 +157,13 @@ TEST(MpiCli, SigtermToMpiexecStopsEveryRankWithACheckpointAndResumeContinues) {
                           " --quiet --out " + out.string();
   pid_t pid = fork();
   if (pid == 0) {
+    // Start mpiexec as a batch system would, with the signal neither blocked nor ignored, whatever
+    // this test inherited (a CI harness may block signals, and mpiexec would then never see it; a
+    // rank that inherits a block lifts it itself: tests/engine/test_cli_resume.cpp).
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
+    std::signal(SIGUSR1, SIG_DFL);
     if (!std::freopen(log.c_str(), "w", stderr)) _exit(126);
     execl("/bin/sh", "sh", "-c", cmd.c_str(), (char*)nullptr);
     _exit(127);
@@ -173,14 +182,14 @@ TEST(MpiCli, SigtermToMpiexecStopsEveryRankWithACheckpointAndResumeContinues) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   ASSERT_FALSE(ended) << "the run ended before the signal: " << slurp(log);
-  kill(pid, SIGTERM);
+  kill(pid, SIGUSR1);
   waitpid(pid, &st, 0);
   const std::string said = slurp(log);
   EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) != 0) << "mpiexec reports the stopped ranks";
-  EXPECT_EQ(count_of(said, "stopped by signal 15"), 1u) << "rank 0 alone reports:\n" << said;
+  EXPECT_EQ(count_of(said, "stopped by signal " + std::to_string(SIGUSR1)), 1u) << "rank 0 alone reports:\n" << said;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   const Checkpoint ck = read_checkpoint((out / "checkpoint.h5").string());
-  std::printf("mpiexec stopped by SIGTERM: checkpoint at t = %.6g s (step %lld)\n", ck.time_s,
+  std::printf("mpiexec stopped by SIGUSR1: checkpoint at t = %.6g s (step %lld)\n", ck.time_s,
               static_cast<long long>(ck.step));
   EXPECT_GT(ck.time_s, 0.0148);
   EXPECT_LT(ck.time_s, 0.04);
