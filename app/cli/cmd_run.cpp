@@ -103,6 +103,10 @@ int cmd_resume(const ArgList& argv) {
   o.png = parse_png_size(a.value("--png-size"));
   o.quiet = a.has("--quiet");
   o.resumed = true;
+  if (auto c = ck.extra_state.find(kRunClockKey); c != ck.extra_state.end() && c->second.size() == 2) {
+    o.earlier_wall_s = c->second[0];
+    o.earlier_segments = static_cast<int>(c->second[1]);
+  }
   Simulation sim(scene, ck.particles);
   sim.restore_checkpoint(ck.particles, ck.time_s, ck.step, ck.extra_state);
   if (!o.quiet && parallel::is_root()) std::fprintf(stderr, "resuming %s at t = %.6g s (step %lld)\n", o.out.c_str(), ck.time_s,

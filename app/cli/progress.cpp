@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+
 namespace bedlab::cli {
 
 Progress::Progress(double t_start_s, double t_end_s, double every_wall_s, bool quiet)
@@ -29,7 +31,7 @@ void Progress::update(double t_s, bool final) {
   const double wall = wall_s();
   const ProgressEstimate e = progress_estimate(t_start_, t_s, t_end_, wall);
   std::fprintf(stderr, "%st = %.4f / %.4f s  (%5.1f %%)  wall %.1f s  ETA %.1f s  %.3g sim s per wall s%s",
-               tty_ ? "\r" : "", t_s, t_end_, 100 * e.fraction, wall, final ? 0.0 : e.eta_s, e.speed,
+               tty_ ? "\r" : "", t_s, t_end_, 100 * e.fraction, wall, std::max(0.0, e.eta_s), e.speed,
                (tty_ && !final) ? "   " : "\n");
   std::fflush(stderr);
 }

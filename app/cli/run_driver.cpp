@@ -130,6 +130,7 @@ int drive(Simulation& sim, const DriveOptions& o) {
   const double t_snap = scene.output.snapshot_every_s > 0 ? scene.output.snapshot_every_s : t_end;
   const double t_ckpt = checkpoint_interval(scene);
   double t0 = sim.time_s();
+  const long long step0 = sim.step_count();
   // A fresh run emits at t = 0; a resumed one continues after the checkpoint time.
   double next_sample = o.resumed ? next_after(t0, t_sample, eps) : 0;
   double next_snap = o.resumed ? next_after(t0, t_snap, eps) : 0;
@@ -140,6 +141,7 @@ int drive(Simulation& sim, const DriveOptions& o) {
   std::string failure;
   auto checkpoint = [&] {  // (collective: every rank saves, rank 0 writes)
     EffectState state = sim.save_state();
+    state[kRunClockKey] = {o.earlier_wall_s + progress.wall_s(), double(o.earlier_segments + 1)};
     const Particles& all = sim.output_particles();
     if (writer) write_checkpoint(checkpoint_path(o.out).string(), all, sim.time_s(), sim.step_count(), scene.source, state);
   };
@@ -199,7 +201,7 @@ int drive(Simulation& sim, const DriveOptions& o) {
 
   // Written even after a numerical failure: nothing already computed is lost.
   if (pngs) pngs->write_charts(rec);
-  if (writer) write_json_atomic((o.out / "summary.json").string(), run_summary(sim, rec, progress.wall_s(), failure));
+  if (writer) write_json_atomic((o.out / "summary.json").string(), run_summary(sim, rec, {progress.wall_s(), sim.step_count() - step0, o.earlier_wall_s, o.earlier_segments + 1}, failure));
   if (!failure.empty()) {
     if (!writer) return kExitNumerical;
     std::fprintf(stderr,

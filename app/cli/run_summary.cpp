@@ -24,7 +24,7 @@ void add_first_void(Json& j, const RunRecorder& rec) {
 }
 }  // namespace
 
-Json run_summary(const Simulation& sim, const RunRecorder& rec, double wall_s, const std::string& failure) {
+Json run_summary(const Simulation& sim, const RunRecorder& rec, const RunClock& clock, const std::string& failure) {
   Json j;
   j["status"] = failure.empty() ? "ok" : "numerical_failure";
   if (!failure.empty()) j["failure"] = failure;
@@ -33,17 +33,20 @@ Json run_summary(const Simulation& sim, const RunRecorder& rec, double wall_s, c
   for (const auto& p : sim.plan()) effects.push_back({{"name", p.name}, {"built", p.built}, {"why", p.why}});
   j["effects"] = effects;
   j["warnings"] = sim.warnings();
-  long long steps = sim.step_count();
+  const long long steps = sim.step_count(), seg_steps = clock.segment_steps;
   Json cost = Json::object();
   double accounted = 0;
   for (const auto& e : sim.effects()) {
-    cost[e->name()] = {{"wall_s", e->wall_seconds}, {"ms_per_step", steps ? 1e3 * e->wall_seconds / steps : 0.0}};
+    cost[e->name()] = {{"wall_s", e->wall_seconds}, {"ms_per_step", seg_steps ? 1e3 * e->wall_seconds / seg_steps : 0.0}};
     accounted += e->wall_seconds;
   }
-  cost["integration_and_output"] = {{"wall_s", wall_s - accounted}};
+  cost["integration_and_output"] = {{"wall_s", clock.segment_wall_s - accounted}};
   j["cost_per_effect"] = cost;
+  const double wall_s = clock.earlier_wall_s + clock.segment_wall_s;
   j["sim_time_s"] = sim.time_s();
   j["wall_time_s"] = wall_s;
+  j["run_segments"] = clock.segments;
+  j["segment_wall_time_s"] = clock.segment_wall_s;
   j["steps"] = steps;
   j["dt_s"] = sim.dt_s();
   j["threads"] = omp_get_max_threads();

@@ -155,7 +155,8 @@ TEST(CliResume, KilledRunResumedEqualsTheUninterruptedRunBitwise) {
   int compared = 0;
   for (auto it = ja.begin(); it != ja.end(); ++it) {
     const std::string& k = it.key();
-    if (k.find("wall") != std::string::npos || k == "cost_per_effect" || k == "particle_steps_per_s") continue;
+    if (k.find("wall") != std::string::npos || k == "cost_per_effect" || k == "particle_steps_per_s" || k == "run_segments")
+      continue;
     EXPECT_EQ(it.value(), jb[k]) << "summary.json field " << k << " differs after the resume";
     ++compared;
   }
@@ -192,7 +193,19 @@ TEST(CliResume, SignalStopsWithACheckpointOfThatStepAndResumeEqualsTheUninterrup
     r = cli("resume " + out.string() + " --quiet --threads 1");
     ASSERT_EQ(r.status, 0) << r.output;
     expect_same_run(dir / "ref", out, ck.time_s);
+    // The summary's clock covers both segments: the wall time of the stopped one came with the
+    // checkpoint, and the speeds are the whole run's.
+    std::ifstream sj(out / "summary.json");
+    const Json j = Json::parse(sj);
+    EXPECT_EQ(j["run_segments"], 2);
+    EXPECT_GT(j["wall_time_s"].get<double>(), j["segment_wall_time_s"].get<double>());
+    EXPECT_NEAR(j["sim_s_per_wall_s"].get<double>(), j["sim_time_s"].get<double>() / j["wall_time_s"].get<double>(),
+                1e-12 * j["sim_s_per_wall_s"].get<double>());
   }
+  std::ifstream sr(dir / "ref" / "summary.json");
+  const Json jr = Json::parse(sr);
+  EXPECT_EQ(jr["run_segments"], 1);
+  EXPECT_EQ(jr["wall_time_s"], jr["segment_wall_time_s"]);
   fs::remove_all(dir);
 }
 

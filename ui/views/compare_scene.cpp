@@ -137,9 +137,10 @@ void CompareScene::update(double t_s, const Frame& a, const Frame& b, const std:
     conv.name = "convection index";
     bub.name = "bubble area";
     bub.rgb = series_colour(1);
-    // No legend (it would cover data): the title names the line, the grey bar is the clock.
-    views::ChartLabels lc{"Convection index (grey: now)", "t (s)", "centre - wall v_y (mm/s)"};
-    views::ChartLabels lb{"Bubble metric (grey: now)", "t (s)", "void area (% of bed)"};
+    // No legend (it would cover data): the title names the line, the grey bar is the clock (said
+    // under the axis, where a narrow window keeps it).
+    views::ChartLabels lc{"Convection index", "t (s), grey: now", "centre - wall v_y (mm/s)"};
+    views::ChartLabels lb{"Bubble metric", "t (s), grey: now", "void area (% of bed)"};
     lc.legend = lb.legend = false;
     charts_[std::size_t(2 * i)].set({conv, cursor_at(t_s, clo, chi)}, lc);
     charts_[std::size_t(2 * i + 1)].set({bub, cursor_at(t_s, blo, bhi)}, lb);
