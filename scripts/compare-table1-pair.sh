@@ -11,15 +11,16 @@
 # Duration on the 2-core machine (docs/performance.md):
 #   settle (paper-table1-settle)         78 s on two threads
 #   CFD-DEM (paper-cfd-dem-bubbling)     230 s on two threads (dt = 0.05 t_c)
-#   LBM-DEM (paper-lbm-dem-bubbling)     about 5 h on two otherwise idle cores (311 000 LBM steps of
+#   LBM-DEM (paper-lbm-dem-bubbling)     about 9 h on two otherwise idle cores (311 000 LBM steps of
 #                                        6.3 M nodes at 2 DEM steps per LBM step, 7e-5 simulated s per
-#                                        wall s while packed)
+#                                        wall s while packed, 3.3-4.2e-5 while a slug rises)
 # --half: the half Table 1 bed (table1-half-*: half the width and height, the full 6 d thickness) at
 # U = 0.4 m/s (out/table1-half-pair): settle 25 s, CFD-DEM about 3 min, LBM-DEM about 2 h on two threads.
 # --ship: also write the pair as compact recordings into resources/recordings (bedlab-cli export;
 # the GUI opens them for teach-convection).
 # The LBM-DEM run checkpoints every 0.05 s (about 1 GB, ≈ 6 s each); `bedlab-cli resume OUT/lbm-dem`
-# continues it (run this script again: it resumes from the checkpoint).
+# continues it (run this script again: it resumes from the checkpoint). Stop it at any time with
+# Ctrl-C or `kill` (SIGTERM): it writes a checkpoint of that step first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CLI=./build/app/cli/bedlab-cli
