@@ -10,7 +10,7 @@
 # 0.82 of its weight and stays packed; 0.4 m/s is about 1.13 of its own U_mf, docs/known-limits.md).
 # Duration on the 2-core machine (docs/performance.md):
 #   settle (paper-table1-settle)         78 s on two threads
-#   CFD-DEM (paper-cfd-dem-bubbling)     230 s on two threads (dt = 0.05 t_c)
+#   CFD-DEM (paper-cfd-dem-bubbling)     about 3 min on two threads (dt = 0.05 t_c)
 #   LBM-DEM (paper-lbm-dem-bubbling)     about 9 h on two otherwise idle cores (311 000 LBM steps of
 #                                        6.3 M nodes at 2 DEM steps per LBM step, 7e-5 simulated s per
 #                                        wall s while packed, 3.3-4.2e-5 while a slug rises)
