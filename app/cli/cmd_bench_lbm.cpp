@@ -20,7 +20,7 @@ const char* kLbmHelp =
     "                            [--fraction closed_form|sampling] [--sampling-depth S]\n"
     "                            [--solid-term noble_torczynski|owen_sc2|owen_sc3]\n"
     "                            [--steps S] [--collision bgk|trt] [--trt-magic L] [--plain-stores]\n"
-    "                            [--cube L [--aa]] [--no-triad]\n"
+    "                            [--cube L [--aa [--aa-storage same|float16]]] [--no-triad]\n"
     "Times the D3Q19 stream-collide on the Table 1 box (32 d x 64 d x 6 d, N cells per diameter,\n"
     "default 6), fluid only or --coupled: the Table 1 bed (6144 spheres), re-mapped every step, plus\n"
     "the partially-saturated pass, each coupled step interleaved with a fluid-only step on the same\n"
@@ -31,7 +31,9 @@ const char* kLbmHelp =
     "options (N 8, float, TRT Lambda 0.01, sampled fractions, noble_torczynski, C = 0.1);\n"
     "--full-map: a fresh full map every step.\n"
     "--cube L: a periodic L^3 box instead; --aa: also the in-place AA streaming pattern on it (one copy),\n"
-    "each of its steps after a two-lattice step (aa_over_two_lattice: their time ratio). The run also\n"
+    "each of its steps after a two-lattice step (aa_over_two_lattice: their time ratio); --aa-storage\n"
+    "float16 stores its populations as IEEE half (float arithmetic) and reports their largest\n"
+    "difference from the two-lattice float state, absolute and relative to the largest deviation. The run also\n"
     "measures a STREAM-like triad (--no-triad: not) and states the fluid sweep's bytes per node update\n"
     "as a fraction of it. Prints one JSON line.\n";
 }
@@ -39,7 +41,7 @@ const char* kLbmHelp =
 int cmd_bench_lbm(const ArgList& argv) {
   Args a(argv,
          {"--cells-per-diameter", "--precision", "--threads", "--steps", "--collision", "--cube", "--speed",
-          "--fraction", "--sampling-depth", "--solid-term", "--trt-magic", "--remap-distance"},
+          "--fraction", "--sampling-depth", "--solid-term", "--trt-magic", "--remap-distance", "--aa-storage"},
          {"--coupled", "--moving", "--full-map", "--coupled-only", "--plain-stores", "--no-triad", "--aa", "--help"});
   if (a.has("--help")) { std::fputs(kLbmHelp, stdout); return kExitOk; }
   if (a.positional().size() != 1 || a.positional()[0] != "lbm")
@@ -94,6 +96,10 @@ int cmd_bench_lbm(const ArgList& argv) {
   o.cube = int(cube);
   o.aa = a.has("--aa");
   if (o.aa && o.cube <= 0) throw InputError("--aa", "needs --cube L (the AA pattern is tried on the periodic box)");
+  const std::string storage = choice("--aa-storage", "same", {"same", "float16"});
+  o.aa_float16 = storage == "float16";
+  if (o.aa_float16 && (!o.aa || !o.single_precision))
+    throw InputError("--aa-storage", "float16 needs --aa and --precision float (float arithmetic, half storage)");
   std::printf("%s\n", bench::run_lbm_benchmark(o).c_str());
   std::fflush(stdout);
   return kExitOk;

@@ -13,8 +13,11 @@
 // agree to round-off (test AaPattern.EqualsTheTwoLatticeSweepToRoundOff).
 // Memory traffic per node update: 19 loads and 19 stores (the stores hit lines just loaded: no
 // write-allocate), the same bytes as the two-lattice sweep with non-temporal stores, in half the
-// memory.
+// memory. Storage S may be narrower than the arithmetic T (`--aa-storage float16`: IEEE half, the
+// deviations g_i stored as they are, float arithmetic; Lehmann et al. 2022's FP16S without its
+// scaling), which halves the bytes again.
 #pragma once
+#include <immintrin.h>
 #include <omp.h>
 
 #include <cstddef>
@@ -22,6 +25,7 @@
 #include <cstdlib>
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "lbm/collide.h"
@@ -29,16 +33,50 @@
 
 namespace bedlab::bench {
 
-template <class T>
-class AaLattice {
+// IEEE binary16 storage (`--aa-storage float16`). GCC 12 converts _Float16 one value at a time
+// without AVX512-FP16, so rows are converted to and from float buffers with the F16C / AVX-512
+// conversions (16 values per instruction) around the float kernel.
+struct Half {
+  std::uint16_t bits;
+};
+inline void half_to_float(const Half* src, float* dst, int n) {
+  int k = 0;
+#ifdef __AVX512F__
+  for (; k + 16 <= n; k += 16)
+    _mm512_storeu_ps(dst + k, _mm512_cvtph_ps(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(src + k))));
+#endif
+  for (; k < n; ++k) dst[k] = _cvtsh_ss(src[k].bits);
+}
+inline void float_to_half(const float* src, Half* dst, int n) {
+  int k = 0;
+#ifdef __AVX512F__
+  for (; k + 16 <= n; k += 16)
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + k), _mm512_cvtps_ph(_mm512_loadu_ps(src + k), _MM_FROUND_TO_NEAREST_INT));
+#endif
+  for (; k < n; ++k) dst[k].bits = _cvtss_sh(src[k], _MM_FROUND_TO_NEAREST_INT);
+}
+inline float to_float(Half h) { return _cvtsh_ss(h.bits); }
+inline Half to_half(float x) { return Half{static_cast<std::uint16_t>(_cvtss_sh(x, _MM_FROUND_TO_NEAREST_INT))}; }
+
+// What the benchmark needs of a lattice whatever its storage type.
+class AaPattern {
+ public:
+  virtual ~AaPattern() = default;
+  virtual void step() = 0;
+  virtual void export_post_collision(std::vector<double>& g) const = 0;
+  virtual std::size_t bytes_per_population() const = 0;
+};
+
+template <class T, class S = T>
+class AaLattice : public AaPattern {
  public:
   AaLattice(int nx, int ny, int nz, lbm::RelaxRates rates, lbm::Collision collision)
       : nx_(nx), ny_(ny), nz_(nz), rates_(rates), collision_(collision) {
     if (nx < 3 || ny < 3 || nz < 3) throw std::invalid_argument("AaLattice: at least 3 cells per axis");
     ncell_ = std::size_t(nx) * ny * nz;
-    constexpr std::size_t line = 64 / sizeof(T);
+    constexpr std::size_t line = 64 / sizeof(S);
     stride_ = (ncell_ + line - 1) / line * line;
-    mem_.reset(static_cast<T*>(std::aligned_alloc(64, std::size_t(lbm::Q) * stride_ * sizeof(T))));
+    mem_.reset(static_cast<S*>(std::aligned_alloc(64, std::size_t(lbm::Q) * stride_ * sizeof(S))));
     if (!mem_) throw std::bad_alloc();
   }
   std::size_t cells() const { return ncell_; }
@@ -50,16 +88,17 @@ class AaLattice {
   void import_post_collision(const std::vector<double>& g) {
     if (steps_ % 2) throw std::logic_error("AaLattice: import at an odd step");
     for (int i = 0; i < lbm::Q; ++i)
-      for (std::size_t c = 0; c < ncell_; ++c) slot(lbm::opp(i))[c] = T(g[std::size_t(i) * ncell_ + c]);
+      for (std::size_t c = 0; c < ncell_; ++c) slot(lbm::opp(i))[c] = store(T(g[std::size_t(i) * ncell_ + c]));
   }
-  void export_post_collision(std::vector<double>& g) const {
+  void export_post_collision(std::vector<double>& g) const override {
     if (steps_ % 2) throw std::logic_error("AaLattice: export at an odd step");
     g.resize(std::size_t(lbm::Q) * ncell_);
     for (int i = 0; i < lbm::Q; ++i)
-      for (std::size_t c = 0; c < ncell_; ++c) g[std::size_t(i) * ncell_ + c] = double(slot(lbm::opp(i))[c]);
+      for (std::size_t c = 0; c < ncell_; ++c) g[std::size_t(i) * ncell_ + c] = double(load(slot(lbm::opp(i))[c]));
   }
+  std::size_t bytes_per_population() const override { return sizeof(S); }
 
-  void step() {
+  void step() override {
     const bool odd = steps_ % 2 == 0;  // the first step (count 0 -> 1) is the odd one
     if (collision_ == lbm::Collision::BGK) odd ? sweep<true, lbm::Collision::BGK>() : sweep<false, lbm::Collision::BGK>();
     else odd ? sweep<true, lbm::Collision::TRT>() : sweep<false, lbm::Collision::TRT>();
@@ -67,9 +106,18 @@ class AaLattice {
   }
 
  private:
-  T* slot(int i) { return mem_.get() + std::size_t(i) * stride_; }
-  const T* slot(int i) const { return mem_.get() + std::size_t(i) * stride_; }
+  S* slot(int i) { return mem_.get() + std::size_t(i) * stride_; }
+  const S* slot(int i) const { return mem_.get() + std::size_t(i) * stride_; }
   int wrap(int v, int n) const { return v < 0 ? v + n : (v >= n ? v - n : v); }
+  static constexpr bool kHalf = std::is_same_v<S, Half>;
+  static T load(S v) {
+    if constexpr (kHalf) return to_float(v);
+    else return T(v);
+  }
+  static S store(T v) {
+    if constexpr (kHalf) return to_half(v);
+    else return S(v);
+  }
 
   template <bool Odd, lbm::Collision C>
   void sweep() {
@@ -81,8 +129,8 @@ class AaLattice {
       for (int y = 0; y < ny; ++y) {
         // Row pointers: odd step reads slot opp(i) of row (y, z) - e_i, writes slot i of row + e_i;
         // even step reads slot i, writes slot opp(i) of the row itself. x offsets -e_x / +e_x.
-        T* rd[Q];
-        T* wr[Q];
+        S* rd[Q];
+        S* wr[Q];
         int sx[Q];
         for (int i = 0; i < Q; ++i) {
           const int ex = lbm::EX[i], ey = lbm::EY[i], ez = lbm::EZ[i];
@@ -98,48 +146,73 @@ class AaLattice {
         }
         T g[Q];
         // Interior x: constant offsets, vectorised. Odd: g_i = rd_i[x - e_x], wr_i[x + e_x] = g_i'.
-        if (Odd) {
-          T* __restrict r[Q];
-          T* __restrict w[Q];
+        if constexpr (kHalf) {  // the row through float buffers (interior x on odd steps)
+          const int x0 = Odd ? 1 : 0, n = Odd ? nx - 2 : nx;
+          std::vector<float>& buf = row_buffer(std::size_t(Q) * std::size_t(nx));
+          for (int i = 0; i < Q; ++i) half_to_float(rd[i] - sx[i] + x0, buf.data() + std::size_t(i) * nx, n);
+          float* __restrict b = buf.data();
+#pragma omp simd
+          for (int k = 0; k < n; ++k) {
+#pragma GCC unroll 19
+            for (int i = 0; i < Q; ++i) g[i] = b[i * nx + k];
+            lbm::relax<T, C, false>(g, wp, wm, T(0), T(0), T(0));
+#pragma GCC unroll 19
+            for (int i = 0; i < Q; ++i) b[i * nx + k] = g[i];
+          }
+          for (int i = 0; i < Q; ++i) float_to_half(buf.data() + std::size_t(i) * nx, wr[i] + sx[i] + x0, n);
+          if (Odd)
+            for (int x : {0, nx - 1}) {
+              for (int i = 0; i < Q; ++i) g[i] = load(rd[i][wrap(x - sx[i], nx)]);
+              lbm::relax<T, C, false>(g, wp, wm, T(0), T(0), T(0));
+              for (int i = 0; i < Q; ++i) wr[i][wrap(x + sx[i], nx)] = store(g[i]);
+            }
+        } else if (Odd) {
+          S* __restrict r[Q];
+          S* __restrict w[Q];
           for (int i = 0; i < Q; ++i) { r[i] = rd[i] - sx[i]; w[i] = wr[i] + sx[i]; }
 #pragma omp simd
           for (int x = 1; x < nx - 1; ++x) {
 #pragma GCC unroll 19
-            for (int i = 0; i < Q; ++i) g[i] = r[i][x];
+            for (int i = 0; i < Q; ++i) g[i] = T(r[i][x]);
             lbm::relax<T, C, false>(g, wp, wm, T(0), T(0), T(0));
 #pragma GCC unroll 19
-            for (int i = 0; i < Q; ++i) w[i][x] = g[i];
+            for (int i = 0; i < Q; ++i) w[i][x] = S(g[i]);
           }
           for (int x : {0, nx - 1}) {  // the x edges wrap
-            for (int i = 0; i < Q; ++i) g[i] = rd[i][wrap(x - sx[i], nx)];
+            for (int i = 0; i < Q; ++i) g[i] = load(rd[i][wrap(x - sx[i], nx)]);
             lbm::relax<T, C, false>(g, wp, wm, T(0), T(0), T(0));
-            for (int i = 0; i < Q; ++i) wr[i][wrap(x + sx[i], nx)] = g[i];
+            for (int i = 0; i < Q; ++i) wr[i][wrap(x + sx[i], nx)] = store(g[i]);
           }
         } else {
-          T* __restrict r[Q];
-          T* __restrict w[Q];
+          S* __restrict r[Q];
+          S* __restrict w[Q];
           for (int i = 0; i < Q; ++i) { r[i] = rd[i]; w[i] = wr[i]; }
 #pragma omp simd
           for (int x = 0; x < nx; ++x) {
 #pragma GCC unroll 19
-            for (int i = 0; i < Q; ++i) g[i] = r[i][x];
+            for (int i = 0; i < Q; ++i) g[i] = T(r[i][x]);
             lbm::relax<T, C, false>(g, wp, wm, T(0), T(0), T(0));
 #pragma GCC unroll 19
-            for (int i = 0; i < Q; ++i) w[i][x] = g[i];
+            for (int i = 0; i < Q; ++i) w[i][x] = S(g[i]);
           }
         }
       }
   }
 
+  static std::vector<float>& row_buffer(std::size_t n) {
+    thread_local std::vector<float> b;
+    if (b.size() < n) b.resize(n);
+    return b;
+  }
   struct Free {
-    void operator()(T* p) const { std::free(p); }
+    void operator()(S* p) const { std::free(p); }
   };
   int nx_, ny_, nz_;
   lbm::RelaxRates rates_;
   lbm::Collision collision_;
   std::size_t ncell_ = 0, stride_ = 0;
   long long steps_ = 0;
-  std::unique_ptr<T, Free> mem_;
+  std::unique_ptr<S, Free> mem_;
 };
 
 }  // namespace bedlab::bench

@@ -34,6 +34,8 @@
 #include <vector>
 
 #include "aa_lattice.h"
+
+#include <type_traits>
 #include "lbm/lattice.h"
 #include "lbm/psm.h"
 #include "lbm/solid_map.h"
@@ -180,13 +182,20 @@ std::string run(const LbmBenchOptions& o, int threads) {
   };
   // The AA pattern on the same periodic box, from the same state, one AA step after each two-lattice
   // step (odd and even AA steps alternate, so their mean is the AA rate).
-  std::unique_ptr<AaLattice<T>> aa;
+  std::unique_ptr<AaPattern> aa;
   std::vector<double> t_aa;
   if (o.aa && o.cube > 0) {
-    aa = std::make_unique<AaLattice<T>>(s.nx, s.ny, s.nz, lat.rates(), s.collision);
     std::vector<double> g;
     lat.export_state(g);
-    aa->import_post_collision(g);
+    if (o.aa_float16 && std::is_same_v<T, float>) {
+      auto half = std::make_unique<AaLattice<T, Half>>(s.nx, s.ny, s.nz, lat.rates(), s.collision);
+      half->import_post_collision(g);
+      aa = std::move(half);
+    } else {
+      auto same = std::make_unique<AaLattice<T>>(s.nx, s.ny, s.nz, lat.rates(), s.collision);
+      same->import_post_collision(g);
+      aa = std::move(same);
+    }
   }
   auto aa_step = [&](bool record) {
     if (!aa) return;
@@ -287,19 +296,25 @@ std::string run(const LbmBenchOptions& o, int threads) {
   add("\"bytes_per_node_update\": %.0f, \"fluid_GB_per_s\": %.2f, ", bytes, fluid_GBs);
   if (aa) {
     // AA: 19 loads + 19 stores per node update into lines just loaded (no write-allocate), one copy.
-    const double aa_s = mean(t_aa), aa_bytes = double(sizeof(T)) * Q * 2, aa_GBs = aa_s > 0 ? aa_bytes * cells / aa_s / 1e9 : 0;
+    const double pb = double(aa->bytes_per_population());
+    const double aa_s = mean(t_aa), aa_bytes = pb * Q * 2, aa_GBs = aa_s > 0 ? aa_bytes * cells / aa_s / 1e9 : 0;
     std::vector<double> two_lattice, aa_state;
     if (o.steps % 2 == 0) {  // compare the states (even AA step count)
       lat.export_state(two_lattice);
       aa->export_post_collision(aa_state);
     }
-    double worst = 0;
-    for (std::size_t k = 0; k < two_lattice.size(); ++k) worst = std::max(worst, std::abs(two_lattice[k] - aa_state[k]));
+    double worst = 0, scale = 0;
+    for (std::size_t k = 0; k < two_lattice.size(); ++k) {
+      worst = std::max(worst, std::abs(two_lattice[k] - aa_state[k]));
+      scale = std::max(scale, std::abs(two_lattice[k]));
+    }
     add("\"aa_mlups\": %.2f, \"aa_seconds_per_step\": %.5f, \"aa_over_two_lattice\": %.3f, \"aa_GB_per_s\": %.2f, ",
         aa_s > 0 ? cells / aa_s / 1e6 : 0.0, aa_s, fluid_s > 0 ? aa_s / mean(t_fluid) : 0.0, aa_GBs);
     if (o.triad) add("\"aa_fraction_of_triad\": %.3f, ", tri_wa > 0 ? aa_GBs / tri_wa : 0.0);  // DRAM traffic: the write-allocate-counted triad
-    add("\"aa_memory_GB\": %.3f, \"two_lattice_memory_GB\": %.3f, \"aa_max_population_difference\": %.3g, ",
-        double(sizeof(T)) * Q * cells / 1e9, 2 * double(sizeof(T)) * Q * cells / 1e9, worst);
+    add("\"aa_storage\": \"%s\", \"aa_memory_GB\": %.3f, \"two_lattice_memory_GB\": %.3f, "
+        "\"aa_max_population_difference\": %.3g, \"aa_max_population_difference_relative\": %.3g, ",
+        pb < double(sizeof(T)) ? "float16" : "same", pb * Q * cells / 1e9, 2 * double(sizeof(T)) * Q * cells / 1e9, worst,
+        scale > 0 ? worst / scale : 0.0);
   }
   if (o.triad)
     add("\"triad_GB_per_s\": %.2f, \"triad_wa_GB_per_s\": %.2f, \"triad_nt_GB_per_s\": %.2f, "

@@ -21,6 +21,7 @@ struct LbmBenchOptions {
   int cube = 0;  // > 0: periodic cube^3 box instead of the Table 1 box
   // cube only: also time the in-place AA pattern (aa_lattice.h) interleaved with the two-lattice steps
   bool aa = false;
+  bool aa_float16 = false;  // aa, float: the AA lattice stores IEEE half (aa_lattice.h)
   int move_every = 0;  // > 0 (coupled): every K-th particle moves each step, incremental remap; < 0 same motion, full map
   // Coupled, moving as in a run: every particle has a random velocity (speed_m_per_s per component,
   // rms) and angular velocity, its centre advances each LBM step, and the map is re-made each step

@@ -4,7 +4,8 @@
 // relax() on the same pulled values; the compiler contracts the two loops' multiply-adds
 // differently, so not bit for bit): within 32 machine epsilons of the largest population after 10
 // steps, in float and double, BGK and TRT. A box of odd sizes and one of x = 3 cells exercise the
-// wrapped edges; a shear wave checks that the comparison sees motion.
+// wrapped edges; a shear wave checks that the comparison sees motion. With half storage the two
+// agree within the rounding of each stored population.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include "aa_lattice.h"
@@ -22,10 +24,16 @@ using namespace bedlab::lbm;
 
 namespace {
 
-template <class T>
+// S: the AA lattice's storage. IEEE half (bench::Half) rounds every stored population to 11
+// significant bits once per step (unit roundoff 2^-11 of the value, 2^-25 absolute in the subnormal
+// range); the collision does not amplify an error, so after k steps the difference stays within
+// k such roundings of the largest population.
+template <class T, class S = T>
 void compare(int nx, int ny, int nz, Collision c, int steps) {
+  constexpr bool half = std::is_same_v<S, bench::Half>;
   SCOPED_TRACE(std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz) +
-               (c == Collision::BGK ? " BGK " : " TRT ") + (sizeof(T) == 4 ? "float" : "double"));
+               (c == Collision::BGK ? " BGK " : " TRT ") + (sizeof(T) == 4 ? "float" : "double") +
+               (half ? ", half storage" : ""));
   LatticeSpec s;
   s.nx = nx;
   s.ny = ny;
@@ -47,7 +55,7 @@ void compare(int nx, int ny, int nz, Collision c, int steps) {
           g0[std::size_t(i) * n + two.cell(x, y, z)] = W[i] * (3 * eu + 4.5 * eu * eu - 1.5 * ux * ux) + noise(rng) * W[i];
         }
   two.import_state(g0, 0);
-  bench::AaLattice<T> aa(nx, ny, nz, two.rates(), c);
+  bench::AaLattice<T, S> aa(nx, ny, nz, two.rates(), c);
   aa.import_post_collision(g0);
   for (int k = 0; k < steps; ++k) {
     two.step();
@@ -66,11 +74,13 @@ void compare(int nx, int ny, int nz, Collision c, int steps) {
   }
   double scale = 0;
   for (double v : a) scale = std::max(scale, std::abs(v));
-  const double bound = 32 * std::numeric_limits<T>::epsilon() * scale;
+  const double bound = half ? (steps + 1) * (std::ldexp(1.0, -11) * scale + std::ldexp(1.0, -25))
+                            : 32 * std::numeric_limits<T>::epsilon() * scale;
   EXPECT_LE(worst, bound) << differ << " populations differ after " << steps << " steps";
   std::printf("  %zu of %zu populations differ in their last bits, by up to %.3g (bound %.3g)\n", differ, a.size(),
               worst, bound);
   EXPECT_GT(moved, 1e-4) << "the state did not change: the comparison would show nothing";
+  if (half) EXPECT_GT(worst, 32 * std::numeric_limits<float>::epsilon() * scale) << "not stored as half";
 }
 
 }  // namespace
@@ -80,6 +90,13 @@ TEST(AaPattern, EqualsTheTwoLatticeSweepToRoundOff) {
     compare<float>(20, 12, 7, c, 10);
     compare<double>(20, 12, 7, c, 10);
     compare<float>(3, 5, 4, c, 6);  // every x node is an edge node
+  }
+}
+
+TEST(AaPattern, HalfStorageStaysWithinItsRoundingOfTheFloatSweep) {
+  for (Collision c : {Collision::BGK, Collision::TRT}) {
+    compare<float, bench::Half>(40, 12, 7, c, 10);  // 16-wide conversions and the scalar tail
+    compare<float, bench::Half>(3, 5, 4, c, 6);
   }
 }
 
