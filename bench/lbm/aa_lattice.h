@@ -119,6 +119,17 @@ class AaLattice : public AaPattern {
     else return S(v);
   }
 
+  // The two wrapped x-edge nodes of a row on an odd step (the interior runs with constant offsets).
+  template <lbm::Collision C>
+  void edges(S* const* rd, S* const* wr, const int* sx, T wp, T wm) const {
+    T g[lbm::Q];
+    for (int x : {0, nx_ - 1}) {
+      for (int i = 0; i < lbm::Q; ++i) g[i] = load(rd[i][wrap(x - sx[i], nx_)]);
+      lbm::relax<T, C, false>(g, wp, wm, T(0), T(0), T(0));
+      for (int i = 0; i < lbm::Q; ++i) wr[i][wrap(x + sx[i], nx_)] = store(g[i]);
+    }
+  }
+
   template <bool Odd, lbm::Collision C>
   void sweep() {
     using lbm::Q;
@@ -160,12 +171,7 @@ class AaLattice : public AaPattern {
             for (int i = 0; i < Q; ++i) b[i * nx + k] = g[i];
           }
           for (int i = 0; i < Q; ++i) float_to_half(buf.data() + std::size_t(i) * nx, wr[i] + sx[i] + x0, n);
-          if (Odd)
-            for (int x : {0, nx - 1}) {
-              for (int i = 0; i < Q; ++i) g[i] = load(rd[i][wrap(x - sx[i], nx)]);
-              lbm::relax<T, C, false>(g, wp, wm, T(0), T(0), T(0));
-              for (int i = 0; i < Q; ++i) wr[i][wrap(x + sx[i], nx)] = store(g[i]);
-            }
+          if (Odd) edges<C>(rd, wr, sx, wp, wm);
         } else if (Odd) {
           S* __restrict r[Q];
           S* __restrict w[Q];
@@ -178,11 +184,7 @@ class AaLattice : public AaPattern {
 #pragma GCC unroll 19
             for (int i = 0; i < Q; ++i) w[i][x] = S(g[i]);
           }
-          for (int x : {0, nx - 1}) {  // the x edges wrap
-            for (int i = 0; i < Q; ++i) g[i] = load(rd[i][wrap(x - sx[i], nx)]);
-            lbm::relax<T, C, false>(g, wp, wm, T(0), T(0), T(0));
-            for (int i = 0; i < Q; ++i) wr[i][wrap(x + sx[i], nx)] = store(g[i]);
-          }
+          edges<C>(rd, wr, sx, wp, wm);
         } else {
           S* __restrict r[Q];
           S* __restrict w[Q];

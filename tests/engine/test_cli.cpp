@@ -50,6 +50,14 @@ TEST(Cli, BadInputExitsTwoNamingTheField) {
   EXPECT_NE(r.output.find("checkpoint.h5"), std::string::npos) << r.output;
   r = cli("render " + scene);  // a JSON file is not an HDF5 snapshot file
   EXPECT_EQ(r.status, 2);
+  // Half storage is an option of the AA lattice in float: refused before any work otherwise.
+  for (const char* bad : {"--cube 16 --aa-storage float16 --precision float",
+                          "--cube 16 --aa --aa-storage float16 --precision double", "--cube 16 --aa --aa-storage half"}) {
+    r = cli(std::string("bench lbm ") + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.output.find("--aa-storage"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("mlups"), std::string::npos) << "ran before refusing: " << r.output;
+  }
   EXPECT_EQ(cli("run --help").status, 0);
   std::filesystem::remove_all(dir);
 }
