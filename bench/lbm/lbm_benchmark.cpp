@@ -31,11 +31,10 @@
 #include <ctime>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "aa_lattice.h"
-
-#include <type_traits>
 #include "lbm/lattice.h"
 #include "lbm/psm.h"
 #include "lbm/solid_map.h"
