@@ -52,10 +52,22 @@ struct RelaxRates {
   double omega_minus = 1;  // TRT only
 };
 
+// Terms added to the post-collision populations inside TRT's loop over opposite pairs, from the
+// pre-collision g and the equilibrium parts (the partially saturated solid term, psm.cpp): none.
+struct NoExtra {
+  template <class T>
+  void rest(const Moments<T>&, T, T, T&) const {}
+  template <class T>
+  void pair(int, const Moments<T>&, T, T, T, T, T, T&, T&) const {}
+};
+
 // In-place collision of g. `keep` in [0, 1] scales the relaxation and the source (1 - sum B in
-// a partially saturated node; 1 in a fluid node). Returns the moments used.
-template <class T, Collision C, bool Force>
-inline __attribute__((always_inline)) Moments<T> relax(T* g, T wp, T wm, T fx, T fy, T fz, T keep = T(1)) {
+// a partially saturated node; 1 in a fluid node). TRT only: `extra` adds its terms per direction
+// (rest(m, g_0, g^eq_0, g_0*) and pair(i, m, g_i, g_-i, e_i.u, even, odd, g_i*, g_-i*) with
+// g^eq_{+-i} = even +- odd). Returns the moments used.
+template <class T, Collision C, bool Force, class X = NoExtra>
+inline __attribute__((always_inline)) Moments<T> relax(T* g, T wp, T wm, T fx, T fy, T fz, T keep = T(1),
+                                                       const X& extra = X{}) {
   Moments<T> m = moments<T>(g, Force ? fx : T(0), Force ? fy : T(0), Force ? fz : T(0));
   const T usq = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;
   const T uf = Force ? (m.ux * fx + m.uy * fy + m.uz * fz) : T(0);
@@ -76,8 +88,10 @@ inline __attribute__((always_inline)) Moments<T> relax(T* g, T wp, T wm, T fx, T
     const T sp = keep * (T(1) - T(0.5) * wp), sm = keep * (T(1) - T(0.5) * wm);
     {
       T geq = T(W[0]) * (m.drho - T(1.5) * usq);
+      const T g0 = g[0];
       g[0] -= ap * (g[0] - geq);
       if constexpr (Force) g[0] += sp * T(W[0]) * (T(-3) * uf);
+      extra.rest(m, g0, geq, g[0]);
     }
 #pragma GCC unroll 9
     for (int i = 1; i < Q; i += 2) {
@@ -94,6 +108,7 @@ inline __attribute__((always_inline)) Moments<T> relax(T* g, T wp, T wm, T fx, T
         gi += srcp + srcm;
         gj += srcp - srcm;
       }
+      extra.pair(i, m, g[i], g[j], eu, eqp, eqm, gi, gj);
       g[i] = gi;
       g[j] = gj;
     }

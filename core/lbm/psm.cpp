@@ -28,44 +28,81 @@ double weight_sum(const SolidNodes& nodes, int pid, double tau, Weighting w) {
 namespace {
 using namespace psm_detail;
 
+// The Noble-Torczynski solid term folded into TRT's pair loop (relax's `extra`), per opposite
+// pair (i, j = -i), with g^eq_{+-i}(u) = even +- odd and S_{+-i} = Sa +- Sb (psm_slot_kernel.h):
+//   B < 1:  Omega_i = B (g_j - g_i - even + odd) + Sa + Sb = x + y,  Omega_j = x - y,
+//           x = Sa - B even,  y = B (g_j - g_i + odd) + Sb;
+//   B = 1 (fully covered, linear part only, psm.h):  Omega_i = g_j - g_i + 3 w (e.u + e.P) = y,
+//           Omega_j = -y, i.e. x = 0.
+template <class T>
+struct NtTerm {
+  T B, trM;
+  const T* P;
+  const T* M;
+  bool full;
+  inline __attribute__((always_inline)) void rest(const Moments<T>& m, T, T eq0, T& g0) const {
+    g0 += full ? T(0) : T(W[0]) * (B * m.drho - T(1.5) * trM) - B * eq0;
+  }
+  inline __attribute__((always_inline)) void pair(int i, const Moments<T>& m, T gi0, T gj0, T, T even, T odd, T& gi,
+                                                  T& gj) const {
+    const T w = T(W[i]);
+    const T eP = T(EX[i]) * P[0] + T(EY[i]) * P[1] + T(EZ[i]) * P[2];
+    const T eMe = T(EX[i] * EX[i]) * M[0] + T(EY[i] * EY[i]) * M[1] + T(EZ[i] * EZ[i]) * M[2] +
+                  T(2 * EX[i] * EY[i]) * M[3] + T(2 * EX[i] * EZ[i]) * M[4] + T(2 * EY[i] * EZ[i]) * M[5];
+    const T Sa = w * (B * m.drho + T(4.5) * eMe - T(1.5) * trM), Sb = w * T(3) * eP;
+    const T y = B * (gj0 - gi0 + odd) + Sb;
+    const T x = full ? T(0) : Sa - B * even;
+    gi += x + y;
+    gj += x - y;
+  }
+};
+
 // One node's population update from its gathered g (formulas in psm_slot_kernel.h; used by the
-// vector runs and the scalar boundary path alike): writes g* + sum_s B_s Omega^s into out, the
-// moments into u, j.
+// vector runs and the scalar boundary path alike): writes g* + sum_s B_s Omega^s into g, the
+// moments into u, j. TRT with NT folds the solid term into the collision's pair loop (NtTerm);
+// the other combinations collect Omega in om first.
 template <class T, Collision C, bool F, SolidTerm K>
 inline __attribute__((always_inline)) void node_update(T* __restrict g, T* __restrict om, T B, const T* P, const T* M,
                                                        T wp, T wm, T fx, T fy, T fz, T& ux, T& uy, T& uz, T& jx,
                                                        T& jy, T& jz) {
-  const Moments<T> m = moments<T>(g, F ? fx : T(0), F ? fy : T(0), F ? fz : T(0));
-  ux = m.ux; uy = m.uy; uz = m.uz;
-  jx = F ? m.ux - T(0.5) * fx : m.ux;
-  jy = F ? m.uy - T(0.5) * fy : m.uy;
-  jz = F ? m.uz - T(0.5) * fz : m.uz;
   const T trM = M[0] + M[1] + M[2];
-  const T usq = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;
+  auto out = [&](const Moments<T>& m) {
+    ux = m.ux; uy = m.uy; uz = m.uz;
+    jx = F ? m.ux - T(0.5) * fx : m.ux;
+    jy = F ? m.uy - T(0.5) * fy : m.uy;
+    jz = F ? m.uz - T(0.5) * fz : m.uz;
+  };
+  if constexpr (C == Collision::TRT && K == SolidTerm::NobleTorczynski) {
+    out(relax<T, C, F>(g, wp, wm, fx, fy, fz, T(1) - B, NtTerm<T>{B, trM, P, M, B >= T(1)}));
+  } else {
+    const Moments<T> m = moments<T>(g, F ? fx : T(0), F ? fy : T(0), F ? fz : T(0));
+    out(m);
+    const T usq = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;
 #pragma GCC unroll 19
-  for (int i = 0; i < Q; ++i) {
-    const int o = opp(i);
-    const T eP = T(EX[i]) * P[0] + T(EY[i]) * P[1] + T(EZ[i]) * P[2];
-    const T eMe = T(EX[i] * EX[i]) * M[0] + T(EY[i] * EY[i]) * M[1] + T(EZ[i] * EZ[i]) * M[2] +
-                  T(2 * EX[i] * EY[i]) * M[3] + T(2 * EX[i] * EZ[i]) * M[4] + T(2 * EY[i] * EZ[i]) * M[5];
-    const T S = T(W[i]) * (B * m.drho + T(3) * eP + T(4.5) * eMe - T(1.5) * trM);
-    const T eu = T(EX[i]) * m.ux + T(EY[i]) * m.uy + T(EZ[i]) * m.uz;
-    // g^eq_i(u) and g^eq_-i(u) share the even part: w (drho + 9/2 (e.u)^2 - 3/2 u^2) +- 3 w e.u.
-    const T even = T(W[i]) * (m.drho + T(4.5) * eu * eu - T(1.5) * usq), odd = T(W[i]) * T(3) * eu;
-    if constexpr (K == SolidTerm::NobleTorczynski) {
-      // A fully covered node (B = 1) keeps only the linear part of NT's equilibria (psm.h): their
-      // quadratic terms pumped gas into the particle.
-      om[i] = B >= T(1) ? g[o] - g[i] + T(3) * T(W[i]) * (eu + eP) : B * (g[o] - g[i] - (even - odd)) + S;
+    for (int i = 0; i < Q; ++i) {
+      const int o = opp(i);
+      const T eP = T(EX[i]) * P[0] + T(EY[i]) * P[1] + T(EZ[i]) * P[2];
+      const T eMe = T(EX[i] * EX[i]) * M[0] + T(EY[i] * EY[i]) * M[1] + T(EZ[i] * EZ[i]) * M[2] +
+                    T(2 * EX[i] * EY[i]) * M[3] + T(2 * EX[i] * EZ[i]) * M[4] + T(2 * EY[i] * EZ[i]) * M[5];
+      const T S = T(W[i]) * (B * m.drho + T(3) * eP + T(4.5) * eMe - T(1.5) * trM);
+      const T eu = T(EX[i]) * m.ux + T(EY[i]) * m.uy + T(EZ[i]) * m.uz;
+      // g^eq_i(u) and g^eq_-i(u) share the even part: w (drho + 9/2 (e.u)^2 - 3/2 u^2) +- 3 w e.u.
+      const T even = T(W[i]) * (m.drho + T(4.5) * eu * eu - T(1.5) * usq), odd = T(W[i]) * T(3) * eu;
+      if constexpr (K == SolidTerm::NobleTorczynski) {
+        // A fully covered node (B = 1) keeps only the linear part of NT's equilibria (psm.h): their
+        // quadratic terms pumped gas into the particle.
+        om[i] = B >= T(1) ? g[o] - g[i] + T(3) * T(W[i]) * (eu + eP) : B * (g[o] - g[i] - (even - odd)) + S;
+      }
+      else if constexpr (K == SolidTerm::OwenSC2) om[i] = S - B * g[i] + B * (T(1) - wp) * (g[i] - (even + odd));
+      else {
+        const T So = T(W[i]) * (B * m.drho - T(3) * eP + T(4.5) * eMe - T(1.5) * trM);
+        om[i] = B * (g[o] - g[i]) + S - So;
+      }
     }
-    else if constexpr (K == SolidTerm::OwenSC2) om[i] = S - B * g[i] + B * (T(1) - wp) * (g[i] - (even + odd));
-    else {
-      const T So = T(W[i]) * (B * m.drho - T(3) * eP + T(4.5) * eMe - T(1.5) * trM);
-      om[i] = B * (g[o] - g[i]) + S - So;
-    }
+    relax<T, C, F>(g, wp, wm, fx, fy, fz, T(1) - B);
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) g[i] += om[i];
   }
-  relax<T, C, F>(g, wp, wm, fx, fy, fz, T(1) - B);
-#pragma GCC unroll 19
-  for (int i = 0; i < Q; ++i) g[i] += om[i];
 }
 
 // Per-thread row state of the fused sweep: 16 arrays of L = nx + 2 V values, cell x of the row at
