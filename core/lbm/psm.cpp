@@ -115,9 +115,10 @@ struct RowScratch {
   int L = 0;
   std::vector<T> a;
   std::vector<SlotKin> slots;
-  std::vector<double> acc, lane;  // chord path: B/P/M sums (10 x nx, zero between rows), per-lane force/torque (6 x nx)
+  std::vector<double> acc, lane;  // chord path: B/P/M sums (10 x, zero between rows), per-lane force/torque (6 x chord_stride)
   std::vector<Vec3> f, t;
   std::size_t rb = 0;
+  int xlo = 0, xhi = 0;  // the row's nodes lie in cells x = xlo .. xhi - 1 (with SolidNodes::row_node)
   bool any = false, chords = false;
   T* arr(int j) { return a.data() + std::size_t(j) * std::size_t(L); }
 };
@@ -170,7 +171,9 @@ inline bool any_solid(const std::int32_t* __restrict id, int lo, int hi) {
 template <class T, Collision C, bool F, SolidTerm K>
 struct PsmKernel {
   static constexpr int V = 64 / int(sizeof(T));
+  static_assert(V >= kChordGroup - 1, "the row arrays' padding holds a chord group's lanes past the row");
   const std::int32_t* idx;  // node index per cell, -1 for fluid
+  const std::uint32_t* row_node;  // SolidNodes::row_node, or null (then the rows' idx are scanned)
   const SolidNodes* nodes;
   SlotGeometry geo;
   int nx;
@@ -183,11 +186,22 @@ struct PsmKernel {
     RowScratch<T>& s = me();
     s.rb = rb;
     const std::int32_t* id = idx + rb;
-    s.any = any_solid(id, 0, nx);
+    const std::size_t yz = rb / std::size_t(nx);
+    if (row_node) {
+      const std::uint32_t n0 = row_node[yz], n1 = row_node[yz + 1];
+      s.any = n1 > n0;
+      if (s.any) {
+        s.xlo = int(nodes->nodes[n0].cell - rb);
+        s.xhi = int(nodes->nodes[n1 - 1].cell - rb) + 1;
+      }
+    } else {
+      s.any = any_solid(id, 0, nx);
+      s.xlo = 0;
+      s.xhi = nx;
+    }
     if (!s.any) return;
     T* ra = s.a.data() + V;
     const std::size_t L = std::size_t(s.L);
-    const std::size_t yz = rb / std::size_t(nx);
     s.chords = chords && nodes->row_chord[yz + 1] > nodes->row_chord[yz];
     if (s.chords) {
       chord_row_begin<T>(*nodes, geo, yz, nx, s.acc.data(), ra, L);
@@ -220,7 +234,11 @@ struct PsmKernel {
   void run(const T* src, T* dst, std::size_t dstride, int n, const std::ptrdiff_t* off, std::size_t c0, int lo,
            int hi, const T* add) const {
     RowScratch<T>& s = me();
-    if (!s.any || !any_solid(idx + c0, lo, hi)) {
+    // Cells c0 + lo .. c0 + hi - 1 hold a node: surely when they span the row's node range, never
+    // when they miss it, else by a scan.
+    const std::ptrdiff_t a = std::ptrdiff_t(c0) + lo - std::ptrdiff_t(s.rb), b = std::ptrdiff_t(c0) + hi - std::ptrdiff_t(s.rb);
+    const bool solid = s.any && b > s.xlo && a < s.xhi && ((a <= s.xlo && b >= s.xhi) || any_solid(idx + c0, lo, hi));
+    if (!solid) {
       if (add) detail::fluid_run<T, C, F, true>(src, dst, dstride, n, off, wp, wm, fx, fy, fz, add);
       else detail::fluid_run<T, C, F>(src, dst, dstride, n, off, wp, wm, fx, fy, fz);
       return;
@@ -250,7 +268,7 @@ struct PsmKernel {
     const std::size_t L = std::size_t(s.L);
     const T* ra = s.a.data() + V;
     if (s.chords) {
-      chord_row_end<T, K>(*nodes, geo, s.rb / std::size_t(nx), ra, L, wpd, s.lane.data(), std::size_t(nx), s.f, s.t);
+      chord_row_end<T, K>(*nodes, geo, s.rb / std::size_t(nx), ra, L, wpd, s.lane.data(), chord_stride(nx), s.f, s.t);
       return;
     }
     std::size_t k = 0;
@@ -307,16 +325,20 @@ void solid_pass(Lattice<T>& lat, const SolidNodes& nodes, const std::vector<Part
         r.L = sp.nx + 2 * V;
         r.a.assign(16 * std::size_t(r.L), T(0));
         r.slots.resize(std::size_t(sp.nx) * kSlots);
-        r.acc.assign(10 * std::size_t(sp.nx), 0.0);
-        r.lane.assign(6 * std::size_t(sp.nx), 0.0);
+        r.acc.assign(10 * chord_stride(sp.nx), 0.0);
+        r.lane.assign(6 * chord_stride(sp.nx), 0.0);
       }
       r.f.assign(np, Vec3{});
       r.t.assign(np, Vec3{});
     }
     const bool chords = nodes.row_chord.size() == std::size_t(sp.ny) * std::size_t(sp.nz) + 1 &&
                         nodes.cell_node.size() == lat.cells();
-    lat.sweep_with(PsmKernel<T, C, F, K>{cell_index(nodes, lat.cells()), &nodes, geo, sp.nx, wpd, &rs, wp, wm, fx, fy,
-                                         fz, chords});
+    const std::uint32_t* row_node =
+        nodes.row_node.size() == std::size_t(sp.ny) * std::size_t(sp.nz) + 1 && nodes.cell_node.size() == lat.cells()
+            ? nodes.row_node.data()
+            : nullptr;
+    lat.sweep_with(PsmKernel<T, C, F, K>{cell_index(nodes, lat.cells()), row_node, &nodes, geo, sp.nx, wpd, &rs, wp, wm,
+                                         fx, fy, fz, chords});
     for (std::size_t t = 0; t < nt; ++t)
       for (std::size_t p = 0; p < np; ++p) {
         force[p] += rs[t].f[p];

@@ -3,8 +3,12 @@
 // SolidNodes::chords, vectorised along the chord with the same operations, so the same numbers).
 // Internal to psm.cpp.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <vector>
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#endif
 
 #include "common/vec3.h"
 #include "lbm/psm.h"
@@ -103,45 +107,85 @@ inline ChordLane chord_lane(const SolidChord& c, const SlotGeometry& geo, std::s
           geo.wt == Weighting::NobleTorczynski};
 }
 
+// Chord lanes go in groups of kChordGroup, each a fixed-length vector loop (chords average about 6
+// nodes at N = 8, so a loop over the chord's own length ran most lanes in its scalar remainder).
+// A lane past the chord's end has eps 0, hence b = 0: it adds +-0 to the row sums (which start
+// at +0, so their bits stay) and its force is never summed. Arrays indexed by x therefore reach
+// kChordGroup - 1 cells past the row (chord_stride; psm.cpp's row arrays have V >= 8 cells of
+// padding on each side).
+constexpr int kChordGroup = 8;
+// The particle (and its force sums) of the chord this many ahead is fetched early: a row's chords
+// name particles in any order, and their loads stalled the chord loops.
+constexpr std::uint32_t kChordAhead = 4;
+inline std::size_t chord_stride(int nx) { return std::size_t(nx) + kChordGroup; }
+
+// Fractions k0 .. k0 + 7 of a chord of n lanes (zero past n; no read past it).
+inline void chord_group_eps(const float* e, int k0, int n, float* __restrict ep) {
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  const unsigned m = (1u << std::min(kChordGroup, n - k0)) - 1u;
+  _mm256_storeu_ps(ep, _mm256_maskz_loadu_ps(__mmask8(m), e + k0));
+#else
+  for (int k = 0; k < kChordGroup; ++k) ep[k] = k0 + k < n ? e[k0 + k] : 0.f;
+#endif
+}
+
 // Phase A from the row's chords (SolidNodes::chords): B/P/M summed per node over the chords in
 // their order (= each node's slot order, so the same sums as the node-by-node path), vectorised
 // along each chord, then stored as T into the row arrays ra (all nx cells; acc left zero).
+// acc: 10 arrays of chord_stride(nx).
 template <class T>
 void chord_row_begin(const SolidNodes& nodes, const SlotGeometry& geo, std::size_t yz, int nx, double* __restrict acc,
                      T* __restrict ra, std::size_t L) {
-  const std::size_t n = std::size_t(nx);
+  const std::size_t n = chord_stride(nx);
   double *__restrict B = acc, *__restrict P0 = acc + n, *__restrict P1 = acc + 2 * n, *__restrict P2 = acc + 3 * n;
   double *__restrict M0 = acc + 4 * n, *__restrict M1 = acc + 5 * n, *__restrict M2 = acc + 6 * n,
          *__restrict M3 = acc + 7 * n, *__restrict M4 = acc + 8 * n, *__restrict M5 = acc + 9 * n;
-  for (std::uint32_t q = nodes.row_chord[yz]; q < nodes.row_chord[yz + 1]; ++q) {
+  const std::uint32_t q0 = nodes.row_chord[yz], q1 = nodes.row_chord[yz + 1];
+  // The next row's chords and fractions follow this row's in memory: fetch them while this row
+  // runs (their loads stalled the chord loops: ~30 % of this pass's samples on the eps load).
+  if (q1 < nodes.chords.size()) {
+    const char* cp = reinterpret_cast<const char*>(nodes.chords.data() + q1);
+    const char* ep = reinterpret_cast<const char*>(nodes.chord_eps.data() + nodes.chords[q1 - (q1 > q0 ? 1 : 0)].eps);
+    for (int l = 0; l < 16; ++l) {
+      __builtin_prefetch(cp + 64 * l);
+      __builtin_prefetch(ep + 64 * l);
+    }
+  }
+  for (std::uint32_t q = q0; q < q1; ++q) {
     const SolidChord& c = nodes.chords[q];
+    if (q + kChordAhead < q1) __builtin_prefetch(&(*geo.parts)[std::size_t(nodes.chords[q + kChordAhead].pid)]);
     const ChordLane cl = chord_lane(c, geo, yz);
-    const float* __restrict e = nodes.chord_eps.data() + c.eps;
+    const float* e = nodes.chord_eps.data() + c.eps;
+    for (int k0 = 0; k0 < c.n; k0 += kChordGroup) {
+      alignas(32) float ep[kChordGroup];
+      chord_group_eps(e, k0, c.n, ep);
 #pragma omp simd
-    for (int k = 0; k < c.n; ++k) {
-      const int x = c.x0 + k;
-      double rx, ux, uy, uz, b;
-      cl.at(x, e[k], rx, ux, uy, uz, b);
-      B[x] += b;
-      P0[x] += b * ux; P1[x] += b * uy; P2[x] += b * uz;
-      M0[x] += b * ux * ux; M1[x] += b * uy * uy; M2[x] += b * uz * uz;
-      M3[x] += b * ux * uy; M4[x] += b * ux * uz; M5[x] += b * uy * uz;
+      for (int k = 0; k < kChordGroup; ++k) {
+        const int x = c.x0 + k0 + k;
+        double rx, ux, uy, uz, b;
+        cl.at(x, ep[k], rx, ux, uy, uz, b);
+        B[x] += b;
+        P0[x] += b * ux; P1[x] += b * uy; P2[x] += b * uz;
+        M0[x] += b * ux * ux; M1[x] += b * uy * uy; M2[x] += b * uz * uz;
+        M3[x] += b * ux * uy; M4[x] += b * ux * uz; M5[x] += b * uy * uz;
+      }
     }
   }
   for (int j = 0; j < 10; ++j) {
     double* __restrict aj = acc + std::size_t(j) * n;
     T* __restrict rj = ra + std::size_t(j) * L;
 #pragma omp simd
-    for (std::size_t x = 0; x < n; ++x) {
+    for (std::size_t x = 0; x < std::size_t(nx); ++x) {
       rj[x] = T(aj[x]);
       aj[x] = 0;
     }
+    for (std::size_t x = std::size_t(nx); x < n; ++x) aj[x] = 0;
   }
 }
 
 // Phase C from the row's chords: each lane's force -B_s sum_i Omega_i^s e_i and torque r x F
-// (vectorised along the chord), then added to its particle lane by lane in x order (the
-// node-by-node path's order, so the same sums).
+// (vectorised along the chord in groups), then added to its particle lane by lane in x order (the
+// node-by-node path's order, so the same sums). lane: 6 arrays of nl >= chord_stride(nx).
 template <class T, SolidTerm K>
 void chord_row_end(const SolidNodes& nodes, const SlotGeometry& geo, std::size_t yz, const T* __restrict ra,
                    std::size_t L, double wpd, double* __restrict lane, std::size_t nl, std::vector<Vec3>& f,
@@ -150,23 +194,34 @@ void chord_row_end(const SolidNodes& nodes, const SlotGeometry& geo, std::size_t
   const T *__restrict J0 = ra + 13 * L, *__restrict J1 = ra + 14 * L, *__restrict J2 = ra + 15 * L;
   double *__restrict fx = lane, *__restrict fy = lane + nl, *__restrict fz = lane + 2 * nl;
   double *__restrict tx = lane + 3 * nl, *__restrict ty = lane + 4 * nl, *__restrict tz = lane + 5 * nl;
-  for (std::uint32_t q = nodes.row_chord[yz]; q < nodes.row_chord[yz + 1]; ++q) {
+  const std::uint32_t q1 = nodes.row_chord[yz + 1];
+  for (std::uint32_t q = nodes.row_chord[yz]; q < q1; ++q) {
     const SolidChord& c = nodes.chords[q];
+    if (q + kChordAhead < q1) {
+      const std::size_t pa = std::size_t(nodes.chords[q + kChordAhead].pid);
+      __builtin_prefetch(&(*geo.parts)[pa]);
+      __builtin_prefetch(&f[pa]);
+      __builtin_prefetch(&tq[pa]);
+    }
     const ChordLane cl = chord_lane(c, geo, yz);
-    const float* __restrict e = nodes.chord_eps.data() + c.eps;
+    const float* e = nodes.chord_eps.data() + c.eps;
+    for (int k0 = 0; k0 < c.n; k0 += kChordGroup) {
+      alignas(32) float ep[kChordGroup];
+      chord_group_eps(e, k0, c.n, ep);
 #pragma omp simd
-    for (int k = 0; k < c.n; ++k) {
-      const int x = c.x0 + k;
-      double rx, ux, uy, uz, b;
-      cl.at(x, e[k], rx, ux, uy, uz, b);
-      // slot_force and cross(r, F), written out component by component
-      const double gx = slot_moment<K>(ux, double(U0[x]), double(J0[x]), wpd) * (-b);
-      const double gy = slot_moment<K>(uy, double(U1[x]), double(J1[x]), wpd) * (-b);
-      const double gz = slot_moment<K>(uz, double(U2[x]), double(J2[x]), wpd) * (-b);
-      fx[k] = gx; fy[k] = gy; fz[k] = gz;
-      tx[k] = cl.ry * gz - cl.rz * gy;
-      ty[k] = cl.rz * gx - rx * gz;
-      tz[k] = rx * gy - cl.ry * gx;
+      for (int k = 0; k < kChordGroup; ++k) {
+        const int x = c.x0 + k0 + k;
+        double rx, ux, uy, uz, b;
+        cl.at(x, ep[k], rx, ux, uy, uz, b);
+        // slot_force and cross(r, F), written out component by component
+        const double gx = slot_moment<K>(ux, double(U0[x]), double(J0[x]), wpd) * (-b);
+        const double gy = slot_moment<K>(uy, double(U1[x]), double(J1[x]), wpd) * (-b);
+        const double gz = slot_moment<K>(uz, double(U2[x]), double(J2[x]), wpd) * (-b);
+        fx[k0 + k] = gx; fy[k0 + k] = gy; fz[k0 + k] = gz;
+        tx[k0 + k] = cl.ry * gz - cl.rz * gy;
+        ty[k0 + k] = cl.rz * gx - rx * gz;
+        tz[k0 + k] = rx * gy - cl.ry * gx;
+      }
     }
     Vec3 fp = f[std::size_t(c.pid)], tp = tq[std::size_t(c.pid)];  // in registers over the chord
     for (int k = 0; k < c.n; ++k) {

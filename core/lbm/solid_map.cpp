@@ -404,6 +404,7 @@ void SolidMapper::build(const LatticeSpec& spec, const std::vector<ParticleState
   for (int t = 1; t < used; ++t)
     for (std::size_t r = nrow * t / used; r < nrow * (t + 1) / used; ++r) row_node_[r] += off[t];
   row_node_[nrow] = off[used];
+  out.row_node.assign(row_node_.begin(), row_node_.end());
   join_chords(used, nrow, out);
   last_size_[0] = out.nodes.size();
   last_size_[1] = out.chords.size();

@@ -87,6 +87,9 @@ struct SolidNodes {
   std::vector<SolidChord> chords;
   std::vector<std::uint32_t> row_chord;
   std::vector<float> chord_eps;
+  // Nodes of row r: nodes[row_node[r] .. row_node[r + 1]), in x order, filled by SolidMapper (the
+  // fused PSM sweep reads it instead of scanning cell_node; empty: not known).
+  std::vector<std::uint32_t> row_node;
   // Node index per cell (-1: fluid), filled by SolidMapper::map (the fused PSM sweep reads it); a
   // hand-built node list may leave it empty (psm_collide then builds one).
   std::vector<std::int32_t> cell_node;

@@ -1,6 +1,6 @@
 // Incremental solid map (SolidMapper::remap): on a moving bed it must give exactly the node list a
-// full map() gives (same cells, slot counts, particle ids, fractions bit for bit, per-cell node index
-// and dropped fraction), while rebuilding only the rows of particles that moved.
+// full map() gives (same cells, slot counts, particle ids, fractions bit for bit, per-cell node index,
+// per-row node ranges and dropped fraction), while rebuilding only the rows of particles that moved.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,7 +28,28 @@ void expect_same(const SolidNodes& a, const SolidNodes& b, int step) {
     }
   }
   ASSERT_EQ(a.cell_node, b.cell_node) << "step " << step;
+  ASSERT_EQ(a.row_node, b.row_node) << "step " << step;
   ASSERT_EQ(std::memcmp(&a.dropped_fraction, &b.dropped_fraction, sizeof(double)), 0) << "step " << step;
+}
+
+// The per-row node ranges the fused PSM sweep reads (SolidNodes::row_node): the nodes of row r
+// are nodes[row_node[r] .. row_node[r + 1]), in increasing x, and they are exactly the row's cells
+// that cell_node marks solid.
+void expect_rows_indexed(const SolidNodes& n, const LatticeSpec& s, int step) {
+  const std::size_t nx = std::size_t(s.nx), nrow = std::size_t(s.ny) * std::size_t(s.nz);
+  ASSERT_EQ(n.row_node.size(), nrow + 1) << "step " << step;
+  ASSERT_EQ(n.row_node.front(), 0u);
+  ASSERT_EQ(n.row_node.back(), n.size());
+  for (std::size_t r = 0; r < nrow; ++r) {
+    std::size_t solid = 0;
+    for (std::size_t x = 0; x < nx; ++x) solid += n.cell_node[r * nx + x] >= 0;
+    ASSERT_EQ(n.row_node[r + 1] - n.row_node[r], solid) << "step " << step << " row " << r;
+    for (std::uint32_t k = n.row_node[r]; k < n.row_node[r + 1]; ++k) {
+      ASSERT_EQ(n.nodes[k].cell / nx, r) << "step " << step << " node " << k;
+      ASSERT_EQ(n.cell_node[n.nodes[k].cell], std::int32_t(k)) << "step " << step << " node " << k;
+      if (k > n.row_node[r]) ASSERT_LT(n.nodes[k - 1].cell, n.nodes[k].cell) << "step " << step << " node " << k;
+    }
+  }
 }
 
 // Dense, partly overlapping bed (slots overflow, sums > 1) on a box periodic in x and z and walled
@@ -64,6 +85,7 @@ void run_moving_bed(FractionMethod method) {
     SolidNodes nf;
     full.map(s, parts, opt, nf);
     expect_same(ni, nf, it);
+    expect_rows_indexed(nf, s, it);
     dropped_seen += nf.dropped_fraction;
   }
   // A step with nothing moved leaves the list as it is; one with everything moved is a full map.
