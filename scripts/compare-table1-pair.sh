@@ -11,9 +11,9 @@
 # Duration on the 2-core machine (docs/performance.md):
 #   settle (paper-table1-settle)         78 s on two threads
 #   CFD-DEM (paper-cfd-dem-bubbling)     about 3 min on two threads (dt = 0.05 t_c)
-#   LBM-DEM (paper-lbm-dem-bubbling)     about 9 h on two otherwise idle cores (311 000 LBM steps of
-#                                        6.3 M nodes at 2 DEM steps per LBM step, 7e-5 simulated s per
-#                                        wall s while packed, 3.3-4.2e-5 while a slug rises)
+#   LBM-DEM (paper-lbm-dem-bubbling)     about 7.5 h on two otherwise idle cores (311 000 LBM steps of
+#                                        6.3 M nodes at 2 DEM steps per LBM step, 4.6-4.9e-5 simulated
+#                                        s per wall s while a slug falls back)
 # --half: the half Table 1 bed (table1-half-*: half the width and height, the full 6 d thickness) at
 # U = 0.4 m/s (out/table1-half-pair): settle 25 s, CFD-DEM about 3 min, LBM-DEM about 2 h on two threads.
 # --ship: also write the pair as compact recordings into resources/recordings (bedlab-cli export;
