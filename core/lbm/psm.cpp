@@ -47,9 +47,15 @@ struct NtTerm {
                                                   T& gj) const {
     const T w = T(W[i]);
     const T eP = T(EX[i]) * P[0] + T(EY[i]) * P[1] + T(EZ[i]) * P[2];
-    const T eMe = T(EX[i] * EX[i]) * M[0] + T(EY[i] * EY[i]) * M[1] + T(EZ[i] * EZ[i]) * M[2] +
-                  T(2 * EX[i] * EY[i]) * M[3] + T(2 * EX[i] * EZ[i]) * M[4] + T(2 * EY[i] * EZ[i]) * M[5];
-    const T Sa = w * (B * m.drho + T(4.5) * eMe - T(1.5) * trM), Sb = w * T(3) * eP;
+    // e.M.e: an axis direction's diagonal entry, or an edge direction's two entries +- twice the
+    // off-diagonal one (sums shared by the pairs that need them).
+    T eMe;
+    if (EX[i] && EY[i]) eMe = (M[0] + M[1]) + T(2 * EX[i] * EY[i]) * M[3];
+    else if (EX[i] && EZ[i]) eMe = (M[0] + M[2]) + T(2 * EX[i] * EZ[i]) * M[4];
+    else if (EY[i] && EZ[i]) eMe = (M[1] + M[2]) + T(2 * EY[i] * EZ[i]) * M[5];
+    else eMe = EX[i] ? M[0] : (EY[i] ? M[1] : M[2]);
+    // (B drho - 3/2 tr M) is the same for every pair
+    const T Sa = w * ((B * m.drho - T(1.5) * trM) + T(4.5) * eMe), Sb = w * T(3) * eP;
     const T y = B * (gj0 - gi0 + odd) + Sb;
     const T x = full ? T(0) : Sa - B * even;
     gi += x + y;
