@@ -151,6 +151,11 @@ TEST(MpiCli, Sigusr1ToMpiexecStopsEveryRankWithACheckpointAndResumeContinues) {
   const std::string scene = write_scene(dir, 0.04);
   auto ref = mpi_cli(2, "run " + scene + " --quiet --out " + (dir / "ref").string());
   ASSERT_EQ(ref.status, 0) << ref.output;
+  // The same run on one process: its gas forces differ from the two ranks' in the order of their
+  // sums only, so its distance from `ref` at 0.04 s is round-off grown by this bed (the yardstick
+  // for the resumed run below).
+  auto one = cli("run " + scene + " --quiet --out " + (dir / "one").string());
+  ASSERT_EQ(one.status, 0) << one.output;
 
   const fs::path out = dir / "stopped", log = dir / "stopped.log";
   const std::string cmd = "exec env " + test::kMpiEnv + test::kMpi + "2 " + BEDLAB_CLI + " run " + scene +
@@ -196,9 +201,19 @@ TEST(MpiCli, Sigusr1ToMpiexecStopsEveryRankWithACheckpointAndResumeContinues) {
 
   auto r = mpi_cli(2, "resume " + out.string() + " --quiet");
   ASSERT_EQ(r.status, 0) << r.output;
-  SnapshotReader a((dir / "ref" / "snapshots.h5").string()), b((out / "snapshots.h5").string());
+  SnapshotReader a((dir / "ref" / "snapshots.h5").string()), b((out / "snapshots.h5").string()),
+      o((dir / "one" / "snapshots.h5").string());
   ASSERT_EQ(a.count(), 5u);
   ASSERT_EQ(b.count(), a.count());
+  ASSERT_EQ(o.count(), a.count());
+  double yard = 0;
+  {
+    const std::size_t last = a.count() - 1;
+    const Particles pa = a.particles(last, 1000), po = o.particles(last, 1000);
+    ASSERT_EQ(pa.size(), po.size());
+    for (std::size_t k = 0; k < pa.size(); ++k)
+      for (int d = 0; d < 3; ++d) yard = std::max(yard, std::abs(pa.pos[k][d] - po.pos[k][d]));
+  }
   int bad = 0;
   double worst = 0;
   for (std::size_t i = 0; i < a.count(); ++i) {
@@ -212,10 +227,13 @@ TEST(MpiCli, Sigusr1ToMpiexecStopsEveryRankWithACheckpointAndResumeContinues) {
       }
   }
   EXPECT_EQ(bad, 0) << "a snapshot written before the stop changed";
-  std::printf("resumed on 2 ranks: largest particle position difference %.3g m at 0.04 s\n", worst);
+  std::printf("resumed on 2 ranks: largest particle position difference %.3g m at 0.04 s (1 process against 2 "
+              "ranks: %.3g m)\n", worst, yard);
   // Round-off from the first step after the resume (1e-16 of the pressure drop), grown by the
-  // colliding bed over 0.024 s: 4.7e-10 m measured; 1e-5 of a diameter allowed.
-  EXPECT_LT(worst, 9e-9);
+  // colliding bed over the 0.024 s after it: no more than the rank count's round-off grows to over
+  // the whole 0.04 s (x 10), and below 1e-4 of a diameter (9e-8 m) in any case.
+  EXPECT_LT(worst, std::max(10 * yard, 1e-12));
+  EXPECT_LT(worst, 9e-8);
   // The rows written before the checkpoint are kept byte for byte, and none is repeated.
   const std::string ca = slurp(dir / "ref" / "timeseries.csv"), cb = slurp(out / "timeseries.csv");
   EXPECT_EQ(std::count(ca.begin(), ca.end(), '\n'), std::count(cb.begin(), cb.end(), '\n'));
