@@ -121,7 +121,8 @@ struct RowScratch {
   int L = 0;
   std::vector<T> a;
   std::vector<SlotKin> slots;
-  std::vector<double> acc, lane;  // chord path: B/P/M sums (10 x, zero between rows), per-lane force/torque (6 x chord_stride)
+  // chord path: B/P/M sums (10 arrays of chord_stride(nx), zero between rows), per-lane force/torque (6 arrays)
+  std::vector<double> acc, lane;
   std::vector<Vec3> f, t;
   std::size_t rb = 0;
   int xlo = 0, xhi = 0;  // the row's nodes lie in cells x = xlo .. xhi - 1 (with SolidNodes::row_node)

@@ -145,7 +145,7 @@ void chord_row_begin(const SolidNodes& nodes, const SlotGeometry& geo, std::size
   // runs (their loads stalled the chord loops: ~30 % of this pass's samples on the eps load).
   if (q1 < nodes.chords.size()) {
     const char* cp = reinterpret_cast<const char*>(nodes.chords.data() + q1);
-    const char* ep = reinterpret_cast<const char*>(nodes.chord_eps.data() + nodes.chords[q1 - (q1 > q0 ? 1 : 0)].eps);
+    const char* ep = reinterpret_cast<const char*>(nodes.chord_eps.data() + nodes.chords[q1].eps);
     for (int l = 0; l < 16; ++l) {
       __builtin_prefetch(cp + 64 * l);
       __builtin_prefetch(ep + 64 * l);
