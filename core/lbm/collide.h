@@ -14,6 +14,8 @@
 // Guo source: S_i = w_i [3 (e_i - u) + 9 (e_i.u) e_i] . F ; S+ = w_i [9 (e.u)(e.F) - 3 u.F],
 //   S- = 3 w_i e.F, each scaled by (1 - omega+-/2).
 #pragma once
+#include <type_traits>
+
 #include "lbm/d3q19.h"
 
 namespace bedlab::lbm {
@@ -72,6 +74,7 @@ inline __attribute__((always_inline)) Moments<T> relax(T* g, T wp, T wm, T fx, T
   const T usq = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;
   const T uf = Force ? (m.ux * fx + m.uy * fy + m.uz * fz) : T(0);
   if constexpr (C == Collision::BGK) {
+    static_assert(std::is_same_v<X, NoExtra>, "relax: per-pair terms are TRT's only");
     const T a = keep * wp, s = keep * (T(1) - T(0.5) * wp);
 #pragma GCC unroll 19
     for (int i = 0; i < Q; ++i) {
