@@ -75,8 +75,8 @@ class ContactEffect : public Effect {
   double fused_step(World& w, bool drift, bool kick, const Vec3* extra = nullptr);
   // The second half kick alone (after other effects added their forces); returns that sum.
   double fused_kick(Particles& p, double dt);
-  // Resident state: with the passes joined (one thread, or an index order that follows the
-  // sorted one) the state lives in the sorted copies between list builds, and fused_step
+  // Resident state: with the passes joined or split alike, the state lives in the sorted
+  // copies between list builds, and fused_step
   // writes the particle arrays only when a list is built. The engine allows it where nothing
   // else reads the particles during a step (no gas model, or a CFD gas on the steps it only
   // adds held forces; one rank), calls write_back() before the particles are read, and

@@ -92,7 +92,9 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   const bool split = split_passes_;
   // Resident state (see allow_resident): the passes below read and write the sorted copies
   // only; from_sorted: they hold the current state already (else gathered from p first).
-  const bool resident = resident_ok_ && resident_on_ && !split && rot_i == rot_k && p.n_local == p.size();
+  // With split passes too: the sorted copies are each written by the slot's owner only, and
+  // the particle arrays then only by write_back() (a bed mixed by fluidisation keeps its speed).
+  const bool resident = resident_ok_ && resident_on_ && rot_i == rot_k && p.n_local == p.size();
   const bool from_sorted = resident && sorted_current_;
   const int n_owned = static_cast<int>(p.n_local);  // ghosts (a decomposed DEM) are not kicked
   const int* slot = slot_.data();
@@ -107,7 +109,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
     const int k0 = chunk[t], k1 = chunk[t + 1];  // the thread's slots: its kernel's rows too
     const int i0 = index_range_[t], i1 = index_range_[t + 1];  // split passes: its particles
     int moved = 0;
-    if (split) {
+    if (split && !from_sorted) {
       if (drift) {
         for (int i = i0; i < i1; ++i) {  // first half kick and drift of the thread's particles
           const Vec3 v = vel[i] + (im_i[i] * h) * force[i];
@@ -229,7 +231,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
         torque[i] = tq;
         if (kick && i < n_owned) kick_one(i, f, tq);
       }
-      if (split) {
+      if (split && !resident) {
 #pragma omp barrier
         for (int i = i0; i < i1; ++i) {
           Vec3 f = fs[slot[i]];

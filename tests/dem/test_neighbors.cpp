@@ -175,22 +175,24 @@ struct LayoutRun {
 // 2400 particles with gravity, walls and friction on 2 threads, from a lattice (built layer by
 // layer), or from the same lattice with the particles' index order shuffled (a bed mixed by
 // fluidisation), with the pass layout `layout`.
+// The lattice of bed_2400 with its index order shuffled (mono-sized: mass, radius and inertia alike).
+Particles shuffled_lattice(const Scene& s) {
+  Particles start = Simulation(s).particles();
+  PyRandom rng(5);
+  for (std::size_t i = start.size() - 1; i > 0; --i) {
+    const std::size_t j = static_cast<std::size_t>(rng.uniform(0, static_cast<double>(i + 1))) % (i + 1);
+    std::swap(start.pos[i], start.pos[j]);
+    std::swap(start.vel[i], start.vel[j]);
+    std::swap(start.id[i], start.id[j]);
+  }
+  return start;
+}
 LayoutRun layout_run(bool shuffled, ContactEffect::PassLayout layout, int steps) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(2);
   ContactEffect::set_pass_layout(layout);
   const Scene s = bed_2400("lattice");
-  Particles start = Simulation(s).particles();
-  if (shuffled) {
-    PyRandom rng(5);
-    for (std::size_t i = start.size() - 1; i > 0; --i) {
-      const std::size_t j = static_cast<std::size_t>(rng.uniform(0, static_cast<double>(i + 1))) % (i + 1);
-      std::swap(start.pos[i], start.pos[j]);
-      std::swap(start.vel[i], start.vel[j]);
-      std::swap(start.id[i], start.id[j]);  // (mono-sized: mass, radius and inertia alike)
-    }
-  }
-  Simulation d(s, start);
+  Simulation d(s, shuffled ? shuffled_lattice(s) : Simulation(s).particles());
   test::run(d, steps);
   LayoutRun r;
   for (const auto& e : d.effects())
@@ -227,19 +229,21 @@ TEST(Neighbors, PassLayoutFollowsIndexOrderAndChangesNoBits) {
 }
 
 namespace {
-// 600 steps of the lattice bed of layout_run on `threads` threads, read through a const
-// Simulation every 97 steps and changed through particles() at step 300 (all particles given
-// +1 cm/s upwards); returns the state, what the reads saw, and whether the contacts' state was
-// resident during the run.
+// 600 steps of the lattice bed of layout_run on `threads` threads (its index order shuffled
+// when `shuffled`: split passes), read through a const Simulation every 97 steps and changed
+// through particles() at step 300 (all particles given +1 cm/s upwards); returns the state,
+// what the reads saw, whether the contacts' state was resident during the run and whether the
+// passes were split.
 struct ResidentRun {
   std::vector<Vec3> state, seen;
-  bool was_resident = false;
+  bool was_resident = false, split = false;
 };
-ResidentRun resident_run(bool resident, int threads) {
+ResidentRun resident_run(bool resident, int threads, bool shuffled = false) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   ContactEffect::set_resident(resident);
-  Simulation d(bed_2400("lattice"));
+  const Scene s = bed_2400("lattice");
+  Simulation d(s, shuffled ? shuffled_lattice(s) : Simulation(s).particles());
   const ContactEffect* contacts = nullptr;
   for (const auto& e : d.effects())
     if (auto* c = dynamic_cast<const ContactEffect*>(e.get())) contacts = c;
@@ -247,6 +251,7 @@ ResidentRun resident_run(bool resident, int threads) {
   for (int k = 0; k < 600; ++k) {
     d.step();
     r.was_resident = r.was_resident || contacts->resident_now();
+    r.split = contacts->split_passes();
     const Simulation& c = d;
     if (k % 97 == 0)
       for (std::size_t i = 0; i < c.particles().size(); i += 50) r.seen.push_back(c.particles().vel[i]);
@@ -263,12 +268,16 @@ ResidentRun resident_run(bool resident, int threads) {
 
 // The resident state (particle arrays written only when read, or when the list is rebuilt)
 // gives the very bits of writing them every step, on one thread and on two, through reads and
-// a change made between steps.
+// a change made between steps; and on two threads with the index order shuffled (a bed mixed
+// by fluidisation, whose passes are split).
 TEST(Neighbors, ResidentStateChangesNoBits) {
-  for (int threads : {1, 2}) {
-    const ResidentRun a = resident_run(true, threads), b = resident_run(false, threads);
+  const std::pair<int, bool> cases[] = {{1, false}, {2, false}, {2, true}};  // threads, shuffled
+  for (const auto& [threads, shuffled] : cases) {
+    const ResidentRun a = resident_run(true, threads, shuffled), b = resident_run(false, threads, shuffled);
     EXPECT_TRUE(a.was_resident) << threads;
     EXPECT_FALSE(b.was_resident) << threads;
+    EXPECT_EQ(a.split, shuffled) << threads;
+    EXPECT_EQ(b.split, shuffled) << threads;
     ASSERT_EQ(a.seen.size(), b.seen.size());
     for (std::size_t i = 0; i < a.seen.size(); ++i) {
       ASSERT_EQ(a.seen[i].x, b.seen[i].x) << i;
