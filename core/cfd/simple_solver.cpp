@@ -32,6 +32,7 @@ SimpleSolver::SimpleSolver(const Grid& g, double rho, double mu, const SimpleSet
     }
   }
   build_pressure_pattern();
+  build_momentum_cvs();
 }
 
 double SimpleSolver::flux_of(const GasState& s, int a, int f) const {

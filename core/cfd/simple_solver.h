@@ -72,6 +72,31 @@ class SimpleSolver {
     int lo = -1, hi = -1;
     FaceKind kind = FaceKind::interior;
   };
+  // The momentum CV of a solved face and its six links (-a, +a, -b, +b, -c, +c), from the grid
+  // and the wall setting alone: built once, so assembly does only the arithmetic.
+  enum class Link : char {
+    none,        // full-slip wall: no flux, no shear
+    axis_lo,     // along a, to the face below (cell L's centre)
+    axis_hi,     // along a, to the face above (cell R's centre)
+    axis_out,    // along a, above an outlet face: zero-gradient outflow
+    tan_inlet,   // across, at the inlet: tangential velocity 0 half a cell away
+    tan_outlet,  // across, at the outlet: zero gradient
+    tan_wall,    // across, at a no-slip wall
+    tan_inner    // across, to the neighbouring face of the same axis
+  };
+  struct LinkAt {
+    Link kind = Link::none;
+    bool nb_solved = false;        // the neighbour face is an unknown (else a fixed value)
+    int nbf = -1;                  // neighbour face (axis a)
+    int flux_l = -1, flux_r = -1;  // across: the b-faces of cells L and R on that side
+    int cell_l = -1, cell_r = -1;  // tan_inner: the cells beside L and R across it
+  };
+  struct MomentumCv {
+    int f = -1, cL = -1, cR = -1;
+    bool outlet = false;
+    std::array<LinkAt, 6> link;
+  };
+  void build_momentum_cvs();
   // eps_f u_f of face f (the arithmetic of superficial_face_velocity, without the index maths).
   double flux_of(const GasState& s, int a, int f) const;
   void fill_flux(const GasState& s);  // flux_ for every face
@@ -84,6 +109,7 @@ class SimpleSolver {
   double rho_, mu_;
   SimpleSettings set_;
   std::array<std::vector<Row>, 3> rows_;
+  std::array<std::vector<MomentumCv>, 3> cvs_;  // the solved faces of each axis, in face order
   std::array<std::vector<char>, 3> solved_;
   std::array<std::vector<double>, 3> d_;  // d = eps_f A / a_P (Patankar eq. 6.25)
   std::array<std::vector<double>, 3> flux_;  // superficial face velocity of the present iterate
