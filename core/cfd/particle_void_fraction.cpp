@@ -1,5 +1,7 @@
 #include "cfd/particle_void_fraction.h"
 
+#include <omp.h>
+
 #include <numbers>
 #include <algorithm>
 #include <cmath>
@@ -19,10 +21,21 @@ struct AxisBins {
   int first = 0, n = 0;
   std::array<double, 8> w{};
 };
+int first_bin(double x, double r, double h, int nbin) {
+  return std::clamp(static_cast<int>(std::floor((x - r) / h)), 0, nbin - 1);
+}
+int last_bin(double x, double r, double h, int nbin, int lo) {
+  return std::clamp(static_cast<int>(std::floor((x + r) / h)), lo, std::min(nbin - 1, lo + 7));
+}
+// Whether the sphere's bins along the axis meet [b0, b1).
+bool reaches(double x, double r, double h, int nbin, int b0, int b1) {
+  const int lo = first_bin(x, r, h, nbin);
+  return lo < b1 && last_bin(x, r, h, nbin, lo) >= b0;
+}
 AxisBins axis_bins(double x, double r, double h, int nbin) {
   AxisBins s;
-  const int lo = std::clamp(static_cast<int>(std::floor((x - r) / h)), 0, nbin - 1);
-  const int hi = std::clamp(static_cast<int>(std::floor((x + r) / h)), lo, std::min(nbin - 1, lo + 7));
+  const int lo = first_bin(x, r, h, nbin);
+  const int hi = last_bin(x, r, h, nbin, lo);
   s.first = lo;
   s.n = hi - lo + 1;
   double below = 0;  // share below the lower edge of the current bin
@@ -72,7 +85,6 @@ double BoxVoidFraction::prefix(double x, double y, double z) const {
 }
 
 void BoxVoidFraction::compute(const Particles& p, double eps_min, std::vector<double>& eps, bool exclude_self) {
-  std::fill(bins_.begin(), bins_.end(), 0.0);
   const std::size_t np = p.n_local;
   const int nx = nb_[0], nxy = nb_[0] * nb_[1];
   auto inside = [&](const Vec3& x) {
@@ -80,24 +92,40 @@ void BoxVoidFraction::compute(const Particles& p, double eps_min, std::vector<do
       if (!(x[a] >= 0 && x[a] <= g_.length(a))) return false;
     return true;
   };
-  for (std::size_t i = 0; i < np; ++i) {
-    const Vec3& x = p.pos[i];
-    if (!inside(x)) continue;
-    const double r = p.radius[i];
-    const double vp = 4.0 / 3.0 * kPi * r * r * r;
-    const AxisBins bx = axis_bins(x.x, r, hb_[0], nb_[0]), by = axis_bins(x.y, r, hb_[1], nb_[1]),
-                   bz = axis_bins(x.z, r, hb_[2], nb_[2]);
-    for (int k = 0; k < bz.n; ++k)
-      for (int j = 0; j < by.n; ++j) {
-        const double wjk = vp * by.w[j] * bz.w[k];
-        double* row = bins_.data() + (bz.first + k) * nxy + (by.first + j) * nx + bx.first;
-        for (int ii = 0; ii < bx.n; ++ii) row[ii] += wjk * bx.w[ii];
-      }
+  // Only the bin rows (along y) that a particle or its box reaches are filled and summed: the
+  // freeboard above them is never read (each box's top lies below y_max + half a cell).
+  double y_top = 0;
+  for (std::size_t i = 0; i < np; ++i)
+    if (inside(p.pos[i])) y_top = std::max(y_top, p.pos[i].y + p.radius[i]);
+  const double e_y = std::min(g_.h[1], g_.length(1));
+  const int rows = std::min(nb_[1], static_cast<int>((std::max(y_top, 0.5 * e_y) + 0.5 * e_y) / hb_[1]) + 2);
+  for (int k = 0; k < nb_[2]; ++k) std::fill_n(bins_.begin() + static_cast<std::ptrdiff_t>(k) * nxy, rows * nx, 0.0);
+  // Deposit: each thread adds into its own range of x bins, every particle in index order, so
+  // each bin receives its particles' shares in the same order on any number of threads.
+#pragma omp parallel if (loops::parallel(long(np)))
+  {
+    const int th = omp_get_thread_num(), nth = omp_get_num_threads();
+    const int x0 = nx * th / nth, x1 = nx * (th + 1) / nth;
+    for (std::size_t i = 0; i < np; ++i) {
+      const Vec3& x = p.pos[i];
+      const double r = p.radius[i];
+      if (!inside(x) || !reaches(x.x, r, hb_[0], nx, x0, x1)) continue;
+      const double vp = 4.0 / 3.0 * kPi * r * r * r;
+      const AxisBins bx = axis_bins(x.x, r, hb_[0], nb_[0]), by = axis_bins(x.y, r, hb_[1], nb_[1]),
+                     bz = axis_bins(x.z, r, hb_[2], nb_[2]);
+      const int ia = std::max(0, x0 - bx.first), ib = std::min(bx.n, x1 - bx.first);
+      for (int k = 0; k < bz.n; ++k)
+        for (int j = 0; j < by.n; ++j) {
+          const double wjk = vp * by.w[j] * bz.w[k];
+          double* row = bins_.data() + (bz.first + k) * nxy + (by.first + j) * nx + bx.first;
+          for (int ii = ia; ii < ib; ++ii) row[ii] += wjk * bx.w[ii];
+        }
+    }
   }
   // table(i, j, k) = solid volume of bins [0, i) x [0, j) x [0, k).
   const int sy = nb_[0] + 1, sz = (nb_[0] + 1) * (nb_[1] + 1);
   for (int k = 0; k < nb_[2]; ++k)
-    for (int j = 0; j < nb_[1]; ++j)
+    for (int j = 0; j < rows; ++j)
       for (int i = 0; i < nb_[0]; ++i) {
         double* T = table_.data() + (i + 1) + (j + 1) * sy + (k + 1) * sz;
         *T = bins_[k * nxy + j * nx + i] + T[-1] + T[-sy] + T[-sz] - T[-1 - sy] - T[-1 - sz] - T[-sy - sz] + T[-1 - sy - sz];

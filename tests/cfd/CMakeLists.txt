@@ -1,4 +1,4 @@
-add_executable(test_cfd test_drag_laws.cpp test_void_fraction.cpp test_cfd_params.cpp test_empty_column.cpp
+add_executable(test_cfd test_drag_laws.cpp test_void_fraction.cpp test_box_void_fraction.cpp test_cfd_params.cpp test_empty_column.cpp
                test_packed_bed.cpp
                test_hovering.cpp)
 target_link_libraries(test_cfd PRIVATE bedlab_cfd GTest::gtest_main)
