@@ -174,14 +174,22 @@ std::string run_dem_benchmark(int threads, long steps, const std::string& lammps
   omp_set_num_threads(threads);
   Simulation sim(dem_peers_scene());
   nlohmann::ordered_json out;
+  auto finish = [&] {
+    if (!lammps.empty()) {  // the peer's figures of the same run: ratios per phase timed here
+      const auto peer = nlohmann::ordered_json::parse(lammps);
+      out["lammps_same_run"] = peer;
+      for (const char* ph : {"settling", "settled"})
+        if (out.contains(ph) && peer.contains(ph) && peer[ph].get<double>() > 0)
+          out["ratio_vs_lammps"][ph] = out[ph]["particle_steps_per_s"].get<double>() / peer[ph].get<double>();
+    }
+    omp_set_num_threads(saved);
+    return out.dump();
+  };
   out["threads"] = threads;
   out["steps"] = steps;
   out["particles"] = sim.particles().size();
   if (want("settling")) out["settling"] = timed(sim, steps);
-  if (!want("settled") && !want("fluidised")) {
-    omp_set_num_threads(saved);
-    return out.dump();
-  }
+  if (!want("settled") && !want("fluidised")) return finish();
   Particles bed = sim.particles();
   if (!o.settled_cache.empty() && load_bed(o.settled_cache, bed)) {
     sim.restore(bed, 0.2, 100000);
@@ -194,10 +202,7 @@ std::string run_dem_benchmark(int threads, long steps, const std::string& lammps
   out["top_centre_m"] = m.top_centre_m;
   out["bed_height_m"] = m.bed_height_m;
   out["bed_void_fraction"] = m.bed_void_fraction;
-  if (!want("fluidised")) {
-    omp_set_num_threads(saved);
-    return out.dump();
-  }
+  if (!want("fluidised")) return finish();
   // Fluidised: the settled bed under the prescribed gas at kFluidisedU, untimed for 0.05 s
   // (the bed expands and keeps moving), then timed.
   PrescribedGasDrag drag(sim.scene(), kFluidisedU);
@@ -209,15 +214,7 @@ std::string run_dem_benchmark(int threads, long steps, const std::string& lammps
     out["fluidised"] = timed(sim, steps, &drag);
     out["fluidised"]["superficial_gas_velocity_m_per_s"] = kFluidisedU;
   }
-  if (!lammps.empty()) {  // the peer's figures of the same run: ratios per phase
-    const auto peer = nlohmann::ordered_json::parse(lammps);
-    out["lammps_same_run"] = peer;
-    for (const char* ph : {"settling", "settled"})
-      if (out.contains(ph) && peer.contains(ph) && peer[ph].get<double>() > 0)
-        out["ratio_vs_lammps"][ph] = out[ph]["particle_steps_per_s"].get<double>() / peer[ph].get<double>();
-  }
-  omp_set_num_threads(saved);
-  return out.dump();
+  return finish();
 }
 
 }  // namespace bedlab::bench
