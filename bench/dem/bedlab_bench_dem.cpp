@@ -1,5 +1,5 @@
 // bedlab-bench-dem [--threads N[,M...]] [--steps S] [--lammps JSON] [--phases LIST]
-// [--settled-cache FILE] [--scalar]: prints one JSON line per thread count (JSON: the peer's figures of the
+// [--settled-cache FILE] [--scalar] [--no-balance]: prints one JSON line per thread count (JSON: the peer's figures of the
 // same run; phases and cache: DemBenchOptions, see dem_benchmark.h).
 #include <cstdio>
 #include <cstdlib>
@@ -20,11 +20,15 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       std::puts("usage: bedlab-bench-dem [--threads 1,2] [--steps 20000] [--lammps '{\"procs\":1,\"settling\":X,\"settled\":Y}']\n"
-                "       [--phases settling,settled,fluidised] [--settled-cache FILE] [--scalar]");
+                "       [--phases settling,settled,fluidised] [--settled-cache FILE] [--scalar] [--no-balance]");
       return 0;
     }
     if (a == "--scalar") {  // the scalar pair kernel instead of the AVX-512 one (comparison)
       bedlab::dem::ContactEffect::set_simd(false);
+      continue;
+    }
+    if (a == "--no-balance") {  // the threads' row chunks fixed at each list build (comparison)
+      bedlab::dem::ContactEffect::set_balance(false);
       continue;
     }
     if (i + 1 >= argc) { std::fprintf(stderr, "%s needs a value\n", a.c_str()); return 2; }

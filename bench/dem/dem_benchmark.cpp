@@ -92,6 +92,11 @@ const E* find_effect(const Simulation& sim) {
   return nullptr;
 }
 
+long long chunk_moves(const Simulation& sim) {  // the threads' row chunks moved by their speed
+  const auto* c = find_effect<dem::ContactEffect>(sim);
+  return c ? c->chunk_moves() : 0;
+}
+
 long long builds(const Simulation& sim) {
   const auto* c = find_effect<dem::ContactEffect>(sim);
   return c ? c->neighbors().builds() : 0;
@@ -112,7 +117,7 @@ struct ContactTally {
 // between steps and not timed).
 nlohmann::ordered_json timed(Simulation& sim, long steps, PrescribedGasDrag* drag = nullptr) {
   using clock = std::chrono::steady_clock;
-  const long long b0 = builds(sim);
+  const long long b0 = builds(sim), m0 = chunk_moves(sim);
   ContactTally tally;
   constexpr int kSamples = 10;
   double wall = 0;
@@ -132,6 +137,7 @@ nlohmann::ordered_json timed(Simulation& sim, long steps, PrescribedGasDrag* dra
   return {{"particle_steps_per_s", n * steps / wall},
           {"wall_s", wall},
           {"neighbour_builds", builds(sim) - b0},
+          {"chunk_moves", chunk_moves(sim) - m0},
           {"pair_contacts_per_particle", 2 * tally.pairs / tally.samples / n},
           {"wall_contacts", tally.walls / tally.samples},
           {"bed_height_m", m.bed_height_m}};

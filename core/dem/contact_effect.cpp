@@ -135,14 +135,10 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
     }
   touch_.resize(threads);
   was_touching_.resize(threads);
-  was_valid_.assign(threads, 0);
   res_.resize(threads);
-  for (int t = 0; t < threads; ++t) {
-    const std::size_t m = static_cast<std::size_t>(nl_.row_start[nl_.chunk[t + 1]] - nl_.row_start[nl_.chunk[t]]) + 8;
-    touch_[t].resize(3 * m);
-    was_touching_[t].clear();  // a new list: the next step clears every non-touching history
-    res_[t].resize(11 * m);
-  }
+  if (balance_.threads() != threads) balance_.reset(threads);
+  busy_.assign(static_cast<std::size_t>(threads) * 8, 0.0);
+  if (threads > 1 && balance_on_) balance_.apply(nl_.cost_prefix, nl_.chunk);  // the shares learnt so far
   index_range_.resize(threads + 1);
   for (int t = 0; t <= threads; ++t) index_range_[t] = static_cast<int>(static_cast<long long>(n) * t / threads);
   split_passes_ = threads > 1 && (pass_layout_ == PassLayout::kAuto
@@ -150,17 +146,89 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
                                       : pass_layout_ == PassLayout::kSplit);
   fbuf_.resize(threads);
   tbuf_.resize(threads);
-  lo_.assign(threads, 0);
-  hi_.assign(threads, 0);
   for (int t = 0; t < threads; ++t) {
     fbuf_[t].assign(n, Vec3{});
     if (rotation_) tbuf_[t].assign(n, Vec3{});
-    const int a0 = nl_.chunk[t], a1 = nl_.chunk[t + 1];
-    int hi = a1;
-    for (int a = a0; a < a1; ++a)
-      for (int k = nl_.row_start[a]; k < nl_.row_start[a + 1]; ++k) hi = std::max(hi, nl_.nbr[k] + 1);
-    lo_[t] = a0;
-    hi_[t] = a1 > a0 ? hi : a0;
+  }
+  pf_.assign(nl_.pair_count(), Vec3{});
+  if (rotation_) pq_.assign(nl_.pair_count(), Vec3{});
+  chunks_changed();
+}
+
+void ContactEffect::chunks_changed() {
+  const int threads = threads_;
+  const int n = static_cast<int>(nl_.size());
+  const int* chunk = nl_.chunk.data();
+  const int* start = nl_.row_start.data();
+  const int* nbr = nl_.nbr.data();
+  lo_.assign(threads, 0);
+  hi_.assign(threads, 0);
+  was_valid_.assign(threads, 0);  // the next step clears every non-touching history
+  for (int t = 0; t < threads; ++t) {
+    const std::size_t m = static_cast<std::size_t>(start[chunk[t + 1]] - start[chunk[t]]) + 8;
+    if (touch_[t].size() < 3 * m) touch_[t].resize(3 * m);
+    if (res_[t].size() < 11 * m) res_[t].resize(11 * m);
+    was_touching_[t].clear();
+  }
+  // Boundary slots: partners b of a row in a lower chunk (b > a, so b lies at or above a's
+  // chunk); low_[b] is the lowest such chunk, whose thread sums b's pairs in its own buffer.
+  low_.assign(n, -1);
+  for (int t = 0; t < threads; ++t) {
+    lo_[t] = chunk[t];
+    int hi = chunk[t + 1];
+    for (int k = start[chunk[t]]; k < start[chunk[t + 1]]; ++k) {
+      const int b = nbr[k];
+      if (b >= chunk[t + 1] && low_[b] < 0) {
+        low_[b] = t;
+        hi = std::max(hi, b + 1);
+      }
+    }
+    hi_[t] = chunk[t + 1] > chunk[t] ? hi : chunk[t];
+  }
+  bslot_.clear();
+  std::vector<int> index(n, -1);
+  for (int b = 0; b < n; ++b)
+    if (low_[b] >= 0) {
+      index[b] = static_cast<int>(bslot_.size());
+      bslot_.push_back(b);
+    }
+  bchunk_.assign(threads + 1, 0);
+  for (int t = 0; t <= threads; ++t)
+    bchunk_[t] = static_cast<int>(std::lower_bound(bslot_.begin(), bslot_.end(), chunk[t]) - bslot_.begin());
+  // Each boundary slot's pairs from chunks above low_[b] (its owner's own among them), ascending.
+  bin_start_.assign(bslot_.size() + 1, 0);
+  auto per_pair = [&](int t, int k) { return index[nbr[k]] >= 0 && low_[nbr[k]] != t; };
+  for (int t = 0; t < threads; ++t)
+    for (int k = start[chunk[t]]; k < start[chunk[t + 1]]; ++k)
+      if (per_pair(t, k)) ++bin_start_[index[nbr[k]] + 1];
+  for (std::size_t i = 0; i < bslot_.size(); ++i) bin_start_[i + 1] += bin_start_[i];
+  bin_pair_.resize(bin_start_.back());
+  std::vector<int> fill(bin_start_.begin(), bin_start_.end() - 1);
+  for (int t = 0; t < threads; ++t)
+    for (int k = start[chunk[t]]; k < start[chunk[t + 1]]; ++k)
+      if (per_pair(t, k)) bin_pair_[fill[index[nbr[k]]]++] = k;
+}
+
+void ContactEffect::gather_boundary(int t, Vec3* F, Vec3* T) {
+  const double* r = rs_.data();
+  for (int i = bchunk_[t]; i < bchunk_[t + 1]; ++i) {
+    const int b = bslot_[i];
+    const int low = low_[b];
+    // The lowest chunk's pairs, summed in its thread's buffer (they come first in pair order),
+    // then the others' one by one, as the kernels' F[b] -= f (a pair not touching adds zero: exact).
+    Vec3 f = fbuf_[low][b], q;
+    if (T) q = tbuf_[low][b];
+    for (int j = bin_start_[i]; j < bin_start_[i + 1]; ++j) {
+      const int k = bin_pair_[j];
+      f -= pf_[k];
+      pf_[k] = Vec3{};
+      if (T) {
+        q -= r[b] * pq_[k];
+        pq_[k] = Vec3{};
+      }
+    }
+    F[b] = f + F[b];  // F[b]: the row's own sum (or zero)
+    if (T) T[b] = q + T[b];
   }
 }
 
@@ -230,6 +298,7 @@ bool ContactEffect::step_region(Particles& p, double dt, bool check) {
   const double lim2 = 0.25 * nl_.skin() * nl_.skin();
   const bool rot = rotation_;
   int moved = 0;
+  to_slots_ = false;
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
 #pragma omp for schedule(static) reduction(| : moved)
@@ -247,15 +316,18 @@ bool ContactEffect::step_region(Particles& p, double dt, bool check) {
     // (the loop's barrier: every slot gathered, `moved` reduced)
     const bool stale = moved != 0;
     if (!stale) {
-      (this->*kernel_)(dt, omp_get_thread_num());
+      const int t = omp_get_thread_num();
+      (this->*kernel_)(dt, t);
 #pragma omp barrier
-      // Fixed-order reduction over threads (deterministic for a given thread count); the
-      // region's end is the only barrier after it.
+      gather_boundary(t, fbuf_[t].data(), rot ? tbuf_[t].data() : nullptr);
+#pragma omp barrier
+      // Each slot from the buffer of the thread that owns it; the region's end is the only
+      // barrier after it.
 #pragma omp for schedule(static) nowait
       for (int k = 0; k < n; ++k) {
         Vec3 f, tq;
         for (int th = 0; th < threads_; ++th)
-          if (k >= lo_[th] && k < hi_[th]) {
+          if (k >= nl_.chunk[th] && k < nl_.chunk[th + 1]) {
             f += fbuf_[th][k];
             if (rot) tq += tbuf_[th][k];
           }
@@ -271,6 +343,8 @@ bool ContactEffect::step_region(Particles& p, double dt, bool check) {
 bool ContactEffect::simd_ = kAvx512;
 ContactEffect::PassLayout ContactEffect::pass_layout_ = ContactEffect::PassLayout::kAuto;
 bool ContactEffect::resident_on_ = true;
+bool ContactEffect::balance_on_ = true;
+int ContactEffect::jitter_every_ = 0;
 
 // The pair kernel on AVX-512: (1) the thread's listed pairs 8 at a time, distance test, the
 // touching ones' pair index, particles, separation and radii compressed into touch_[t] and
@@ -278,7 +352,7 @@ bool ContactEffect::resident_on_ = true;
 // contact_force8, the new delta_t scattered back, force and n x F_t stored per pair; (3) a
 // scalar pass adds them to both particles in pair order.
 template <bool Fric, bool Rot, bool TDash, bool PairMass>
-void ContactEffect::kernel_simd(double dt, int t) {
+void ContactEffect::kernel_simd(double dt, int t, Vec3* F, Vec3* T, Vec3* Ff, Vec3* Tf) {
 #if defined(BEDLAB_DEM_AVX512)
   using namespace simd;
   const ContactParams c = params_;
@@ -292,8 +366,6 @@ void ContactEffect::kernel_simd(double dt, int t) {
   Vec3* shear = nl_.shear.data();
   const double* psm = PairMass ? pair_sqrt_m_.data() : nullptr;
   const double sm_nom = std::sqrt(0.5 * c.m_nominal);
-  Vec3* F = fbuf_[t].data();
-  Vec3* T = Rot ? tbuf_[t].data() : nullptr;
   const std::size_t ms = touch_[t].size() / 3;  // capacity: the thread's listed pairs + 8
   int* tk = touch_[t].data();   // touching pairs: pair index, row a, partner b
   int* tia = tk + ms;
@@ -394,16 +466,26 @@ void ContactEffect::kernel_simd(double dt, int t) {
   }
   // As the scalar kernel sums: the pairs of row a into registers, added to F[a] at the row's
   // end (touching pairs are in row order); each partner's share at once.
+  // A boundary slot's pair from above its lowest chunk is stored per pair (gather_boundary).
+  const int* low = low_.data();
+  const bool any_bnd = !bslot_.empty();  // (one thread: none)
+  Vec3* pf = pf_.data();
+  Vec3* pq = Rot ? pq_.data() : nullptr;
   Vec3 fa, ta;
   for (int j = 0; j < nt; ++j) {
     const int a = tia[j], b = tib[j];
     const Vec3 f{tfx[j], tfy[j], tfz[j]};
     fa += f;
-    F[b] -= f;
-    if constexpr (Rot) {
-      const Vec3 q{tqx[j], tqy[j], tqz[j]};
-      ta -= tra[j] * q;
-      T[b] -= trb[j] * q;
+    if constexpr (Rot) ta -= tra[j] * Vec3{tqx[j], tqy[j], tqz[j]};
+    if (!any_bnd || low[b] < 0) {
+      F[b] -= f;
+      if constexpr (Rot) T[b] -= trb[j] * Vec3{tqx[j], tqy[j], tqz[j]};
+    } else if (low[b] == t) {
+      Ff[b] -= f;
+      if constexpr (Rot) Tf[b] -= trb[j] * Vec3{tqx[j], tqy[j], tqz[j]};
+    } else {
+      pf[tk[j]] = f;
+      if constexpr (Rot) pq[tk[j]] = Vec3{tqx[j], tqy[j], tqz[j]};
     }
     if (j + 1 == nt || tia[j + 1] != a) {
       F[a] += fa;
@@ -417,6 +499,10 @@ void ContactEffect::kernel_simd(double dt, int t) {
 #else
   (void)dt;
   (void)t;
+  (void)F;
+  (void)T;
+  (void)Ff;
+  (void)Tf;
 #endif
 }
 
@@ -433,18 +519,28 @@ void ContactEffect::kernel(double dt, int t) {
   const double* psm = PairMass ? pair_sqrt_m_.data() : nullptr;
   // Damping mass "nominal": the nominal sphere pair, m_ij = m/2 (the peers' fixed gamma_n).
   const double sm_nom = std::sqrt(0.5 * c.m_nominal);
-  Vec3* F = fbuf_[t].data();
-  Vec3* T = Rot ? tbuf_[t].data() : nullptr;
-  for (int k = lo_[t]; k < hi_[t]; ++k) F[k] = Vec3{};
-  if constexpr (Rot)
-    for (int k = lo_[t]; k < hi_[t]; ++k) T[k] = Vec3{};
+  Vec3* F = to_slots_ ? fs_.data() : fbuf_[t].data();  // the chunk's own slots
+  Vec3* T = Rot ? (to_slots_ ? ts_.data() : tbuf_[t].data()) : nullptr;
+  Vec3* Ff = fbuf_[t].data();  // slots above the chunk whose lowest reaching chunk this is
+  Vec3* Tf = Rot ? tbuf_[t].data() : nullptr;
+  const int c1 = nl_.chunk[t + 1];
+  for (int k = lo_[t]; k < c1; ++k) F[k] = Vec3{};
+  for (int k = c1; k < hi_[t]; ++k) Ff[k] = Vec3{};
+  if constexpr (Rot) {
+    for (int k = lo_[t]; k < c1; ++k) T[k] = Vec3{};
+    for (int k = c1; k < hi_[t]; ++k) Tf[k] = Vec3{};
+  }
   if constexpr (kAvx512) {
     if (simd_) {
-      kernel_simd<Fric, Rot, TDash, PairMass>(dt, t);
+      kernel_simd<Fric, Rot, TDash, PairMass>(dt, t, F, T, Ff, Tf);
       return;
     }
   }
   const Vec3 zero{};
+  const int* low = low_.data();
+  const bool any_bnd = !bslot_.empty();  // (one thread: none)
+  Vec3* pf = pf_.data();
+  Vec3* pq = Rot ? pq_.data() : nullptr;
   for (int a = nl_.chunk[t]; a < nl_.chunk[t + 1]; ++a) {
     const Vec3 xa = x[a], va = v[a];
     const Vec3 wa = Rot ? w[a] : zero;
@@ -467,10 +563,16 @@ void ContactEffect::kernel(double dt, int t) {
           c, nrm, cut - dist, ra, r[b], va - v[b], wa, Rot ? w[b] : zero, c.damp_n_per_sqrt_kg * sm,
           c.damp_t_per_sqrt_kg * sm, shear[k], dt);
       fa += res.f;
-      F[b] -= res.f;
-      if constexpr (Rot) {
-        ta -= ra * res.n_cross_ft;
-        T[b] -= r[b] * res.n_cross_ft;
+      if constexpr (Rot) ta -= ra * res.n_cross_ft;
+      if (!any_bnd || low[b] < 0) {  // b's pairs all in this chunk
+        F[b] -= res.f;
+        if constexpr (Rot) T[b] -= r[b] * res.n_cross_ft;
+      } else if (low[b] == t) {  // this chunk reaches b first: its partial sum
+        Ff[b] -= res.f;
+        if constexpr (Rot) Tf[b] -= r[b] * res.n_cross_ft;
+      } else {  // a boundary slot's later pair: summed in order by gather_boundary
+        pf[k] = res.f;
+        if constexpr (Rot) pq[k] = res.n_cross_ft;
       }
     }
     F[a] += fa;

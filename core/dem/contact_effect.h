@@ -2,8 +2,10 @@
 // Friction and rotation are chosen at construction and select a kernel instantiation with no
 // tangential / rotational code path when off.
 #pragma once
+#include <cstdint>
 #include <vector>
 
+#include "dem/chunk_balance.h"
 #include "dem/contact_law.h"
 #include "dem/contact_simd.h"
 #include "dem/neighbor_list.h"
@@ -31,8 +33,17 @@ class ContactEffect : public Effect {
   double max_stable_dt_s() const override { return dt_limit_s_; }
   // Checkpoint: "contacts/build_positions" (the positions the neighbour list was built at, n x 3)
   // and "contacts/history" (NeighborList::history_records()). A resumed run rebuilds the very
-  // same list (pairs, order, thread chunks, rebuild schedule) before its first step, so it sums
-  // the same pairs in the same order as the run that went on (bitwise, fixed thread count).
+  // same list (pairs, order, rebuild schedule) before its first step, so it sums the same pairs
+  // in the same order as the run that went on (bitwise).
+  //
+  // The sums do not depend on the threads' row chunks, nor so on the thread count: a slot's
+  // force is (0 - the pair forces of the rows before it, in row order) + its own row's sum, then
+  // walls, gravity, held forces. A thread adds a partner's share at once in its own buffer where
+  // the partner's listed pairs all lie in the thread's rows, or where the thread's chunk is the
+  // lowest that reaches the partner (those pairs come first in row order); a boundary slot's
+  // other pairs are stored per pair (pf_, pq_) and summed in pair order by its owner after the
+  // kernels (gather_boundary). So the chunks may follow the threads' measured speed
+  // (chunk_balance.h) without changing a bit.
   void save_state(EffectState& s) override;
   void load_state(const EffectState& s) override;
 
@@ -54,6 +65,13 @@ class ContactEffect : public Effect {
   // chosen per list build (kAuto), or forced, for tests and benchmarks that compare the two.
   enum class PassLayout { kAuto, kSplit, kJoined };
   static void set_pass_layout(PassLayout l) { pass_layout_ = l; }
+  // Feedback balancing of the row chunks by the threads' busy time (chunk_balance.h; default
+  // on). Process-wide, for tests and benchmarks; set_rebalance_every(n) > 0 instead moves the
+  // boundaries every n steps by a pseudo-random amount (tests: the sums must not change).
+  static void set_balance(bool on) { balance_on_ = on; }
+  static void set_rebalance_every(int n) { jitter_every_ = n; }
+  const std::vector<int>& row_chunks() const { return nl_.chunk; }
+  long long chunk_moves() const { return chunk_moves_; }
   // Whether the current list's passes over particles (index space) and over its sorted slots
   // are separate (see fused_region); false on one thread.
   bool split_passes() const { return split_passes_; }
@@ -105,9 +123,30 @@ class ContactEffect : public Effect {
   // when the list is stale.
   bool step_region(Particles& p, double dt, bool check);
   template <bool Fric, bool Rot, bool TDash, bool PairMass>
-  void kernel_simd(double dt, int thread);
+  void kernel_simd(double dt, int thread, Vec3* F, Vec3* T, Vec3* Ff, Vec3* Tf);
+  // The kernels' output: the fused step's slot arrays fs_, ts_ (true) or the thread's buffer
+  // fbuf_[t] (add_forces). The sums a thread's chunk makes for slots above it go to fbuf_[t].
+  bool to_slots_ = false;
   static bool simd_;
   static PassLayout pass_layout_;
+  static bool balance_on_;
+  static int jitter_every_;
+  ChunkBalance balance_;
+  long long chunk_moves_ = 0;
+  long long jitter_steps_ = 0;
+  std::vector<double> busy_;  // per thread (padded): this step's busy seconds
+  // The chunks moved (or were set by a build): per-thread capacities, kernel ranges, boundary
+  // slots and their incoming pairs.
+  void chunks_changed();
+  void after_fused_step();  // the balancer's update, or the test jitter
+  // Thread t's boundary slots: F[b] = (0 - their incoming pair forces in pair order) + F[b].
+  void gather_boundary(int t, Vec3* F, Vec3* T);
+  std::vector<int> low_;            // per slot: the lowest other chunk listing a pair to it, or -1
+  std::vector<int> bslot_;          // the boundary slots, ascending
+  std::vector<int> bchunk_;         // thread t's: bslot_[bchunk_[t] .. bchunk_[t+1])
+  std::vector<int> bin_start_, bin_pair_;  // CSR: each boundary slot's pairs from above low_, ascending
+  std::vector<Vec3> pf_, pq_;       // per listed pair: force on a, n x F_t of a boundary slot's pair
+                                    // from above its lowest chunk (zero unless touching; reset by the gather)
   static bool resident_on_;
   bool resident_ok_ = false;
   bool sorted_current_ = false;  // xs_, vs_, ws_, fs_, ts_ hold the current state
@@ -145,13 +184,13 @@ class ContactEffect : public Effect {
   std::vector<Vec3> mg_;  // gravity's force m g per slot
   // The resident passes' constants per component (3 n, resident_passes.h): im dt/2, the drift
   // step (dt, 0 when frozen), ii dt/2; for the step consts_dt_.
-  std::vector<double> imh3_, step3_, iih3_;
+  std::vector<double> imh3_, iih3_;
   double consts_dt_ = -1;
   void expand_constants(double dt);
   std::vector<int> slot_;        // particle index -> sorted slot
   std::vector<Vec3> fs_, ts_;    // reduced force / torque per slot (split passes, resident state)
   std::vector<double> pair_sqrt_m_;  // sqrt(m_ij) per pair (damping mass "pair")
-  std::vector<std::vector<Vec3>> fbuf_, tbuf_;  // per-thread force / torque, sorted space
+  std::vector<std::vector<Vec3>> fbuf_, tbuf_;  // per-thread force / torque, sorted space (see to_slots_)
   std::vector<int> lo_, hi_;                    // slots thread t's kernel writes: [lo_[t], hi_[t])
   std::vector<int> index_range_;                // split passes: thread t's particles [r[t], r[t+1])
 };

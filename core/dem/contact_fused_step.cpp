@@ -42,19 +42,42 @@ double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* ex
     rebuild(p, threads_);
     fused_region(p, dt, false, false, kick, extra, sum);
   }
+  if (threads_ > 1) after_fused_step();
   return sum;
+}
+
+void ContactEffect::after_fused_step() {
+  bool moved = false;
+  if (jitter_every_ > 0) {  // tests: boundaries anywhere, every n steps
+    if (++jitter_steps_ % jitter_every_ == 0) {
+      const int n = static_cast<int>(nl_.size());
+      unsigned h = static_cast<unsigned>(jitter_steps_) * 2654435761u;
+      for (int t = 1; t < threads_; ++t) {
+        h ^= h >> 13;
+        h *= 0x5bd1e995u;
+        const int lo = nl_.chunk[t - 1], hi = (t + 1 < threads_) ? nl_.chunk[t + 1] : n;
+        nl_.chunk[t] = lo + static_cast<int>(h % static_cast<unsigned>(hi - lo + 1));
+      }
+      moved = true;
+    }
+  } else if (balance_on_) {
+    for (int t = 0; t < threads_; ++t) balance_.add(t, busy_[static_cast<std::size_t>(t) * 8]);
+    moved = balance_.end_step(nl_.cost_prefix, nl_.chunk);
+  }
+  if (!moved) return;
+  ++chunk_moves_;
+  chunks_changed();
+  if (fused_.walls) fused_.walls->rechunk_sorted(nl_.chunk);
 }
 
 void ContactEffect::expand_constants(double dt) {
   const std::size_t n = nl_.size();
   const double h = 0.5 * dt;
   imh3_.resize(3 * n);
-  step3_.resize(3 * n);
   iih3_.resize(3 * n);
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t c = 0; c < 3; ++c) {
       imh3_[3 * k + c] = ims_[k] * h;
-      step3_[3 * k + c] = ims_[k] > 0 ? dt : 0.0;
       iih3_[3 * k + c] = iis_[k] * h;
     }
   consts_dt_ = dt;
@@ -103,9 +126,19 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   Vec3* fs = fs_.data();
   Vec3* ts = ts_.data();
   bool stale = false;
+  to_slots_ = true;  // the kernels sum into fs_, ts_
+  const bool timed = threads_ > 1;  // each thread's busy time, for the chunks' balance
+  double* busy = busy_.data();
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
     const int t = omp_get_thread_num();
+    double t_mark = timed ? omp_get_wtime() : 0, t_busy = 0;
+    auto work_ends = [&] {  // before a barrier
+      if (timed) t_busy += omp_get_wtime() - t_mark;
+    };
+    auto work_starts = [&] {  // after it
+      if (timed) t_mark = omp_get_wtime();
+    };
     const int k0 = chunk[t], k1 = chunk[t + 1];  // the thread's slots: its kernel's rows too
     const int i0 = index_range_[t], i1 = index_range_[t + 1];  // split passes: its particles
     int moved = 0;
@@ -117,7 +150,9 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
           pos[i] += (im_i[i] > 0 ? dt : 0.0) * v;
           if (rot_i) om[i] += (ii_i[i] * h) * torque[i];
         }
+        work_ends();
 #pragma omp barrier
+        work_starts();
       }
       for (int k = k0; k < k1; ++k) {  // gather and rebuild test of the thread's slots
         const int i = perm[k];
@@ -132,7 +167,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
       }
     } else if (from_sorted) {  // first half kick and drift in sorted space, rebuild test
       if (drift) {
-        resident::kick_drift(flat(xs_), flat(vs_), flat(fs_), imh3_.data(), step3_.data(), 3 * k0, 3 * k1);
+        resident::kick_drift(flat(xs_), flat(vs_), flat(fs_), imh3_.data(), dt, 3 * k0, 3 * k1);
         if (rot_i) resident::spin(flat(ws_), flat(ts_), iih3_.data(), 3 * k0, 3 * k1);
       }
       if (check)
@@ -161,20 +196,24 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
       }
     }
     flag_[t * kPad] = moved;
+    work_ends();
 #pragma omp barrier
+    work_starts();
     int any = 0;
     for (int th = 0; th < threads_; ++th) any |= flag_[th * kPad];
     if (!any) {
       (this->*kernel_)(dt, t);
+      work_ends();
+#pragma omp barrier
+      work_starts();
+      // Each slot: its owner's buffer (the boundary slots' pair forces gathered in pair order
+      // first), then the walls, gravity and `extra`: the same sums whatever the chunks.
+      gather_boundary(t, fs, rot_k ? ts : nullptr);
       if (walls) {
         const WallEffect::WallInputs in{xs_.data(), vs_.data(), rot_k ? ws_.data() : nullptr, rs_.data(), ms_.data(),
                                         ims_.data(), nullptr};
-        walls->fused_kernel(in, dt, t, fbuf_[t].data(), rot_k ? tbuf_[t].data() : nullptr);
+        walls->fused_kernel(in, dt, t, fs, rot_k ? ts : nullptr);
       }
-#pragma omp barrier
-      // Each slot: the buffer of the thread whose kernel rows hold it (its owner o), then the
-      // lower threads' (partners b > a of their rows), in thread order (deterministic for a
-      // given thread count, whichever thread sums it); then gravity, then `extra`.
       double s = 0;
       auto kick_one = [&](int i, const Vec3& f, const Vec3& tq) {
         const Vec3 v = vel[i] + (im_i[i] * h) * f;
@@ -187,21 +226,13 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
           s += w.x + w.y + w.z;
         }
       };
-      if (resident) {  // force, torque and the second half kick in sorted space
+      if (resident && kick && !extra) {  // gravity and the second half kick in one pass
+        s += resident::force_kick(flat(xs_), flat(vs_), flat(fs_), grav ? flat(mg_) : nullptr, imh3_.data(), 3 * k0,
+                                  3 * k1);
+        if (rot_k) s += resident::spin(flat(ws_), flat(ts_), iih3_.data(), 3 * k0, 3 * k1);
+      } else if (resident) {  // force, torque and the second half kick in sorted space
         double* F = flat(fs_);
         double* T = rot_k ? flat(ts_) : nullptr;
-        for (int o = 0; o < threads_; ++o) {
-          const int a = std::max(k0, chunk[o]), b = std::min(k1, chunk[o + 1]);
-          if (a >= b) continue;
-          resident::copy(F, flat(fbuf_[o]), 3 * a, 3 * b);
-          if (T) resident::copy(T, flat(tbuf_[o]), 3 * a, 3 * b);
-          for (int th = 0; th < o; ++th) {
-            const int c = std::min(b, hi_[th]);
-            if (a >= c) continue;
-            resident::add(F, flat(fbuf_[th]), 3 * a, 3 * c);
-            if (T) resident::add(T, flat(tbuf_[th]), 3 * a, 3 * c);
-          }
-        }
         if (grav) resident::add(F, flat(mg_), 3 * k0, 3 * k1);
         if (extra)
           for (int k = k0; k < k1; ++k) fs[k] += extra[perm[k]];
@@ -210,15 +241,9 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
           if (rot_i) s += resident::spin(flat(ws_), T, iih3_.data(), 3 * k0, 3 * k1);
         }
       }
-      for (int k = resident ? k1 : k0, o = 0; k < k1; ++k) {
-        while (k >= chunk[o + 1]) ++o;
-        Vec3 f = fbuf_[o][k], tq;
-        if (rot_k) tq = tbuf_[o][k];
-        for (int th = 0; th < o; ++th)
-          if (k < hi_[th]) {
-            f += fbuf_[th][k];
-            if (rot_k) tq += tbuf_[th][k];
-          }
+      for (int k = resident ? k1 : k0; k < k1; ++k) {
+        Vec3 f = fs[k], tq;
+        if (rot_k) tq = ts[k];
         if (grav) f += mg[k];
         if (split) {
           fs[k] = f;
@@ -232,7 +257,9 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
         if (kick && i < n_owned) kick_one(i, f, tq);
       }
       if (split && !resident) {
+        work_ends();
 #pragma omp barrier
+        work_starts();
         for (int i = i0; i < i1; ++i) {
           Vec3 f = fs[slot[i]];
           const Vec3 tq = ts[slot[i]];
@@ -244,6 +271,8 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
       }
       part_sum_[t * 8] = s;
     }
+    work_ends();
+    if (timed) busy[t * 8] = t_busy;
 #pragma omp master
     stale = any != 0;
   }

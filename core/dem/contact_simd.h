@@ -80,12 +80,13 @@ inline void contact_force8(const ContactParams& c, const V3& n, D delta, D ri, D
     const D cap = mul(set1(c.mu), fn_el);
     const D ft2 = dot(ft, ft);
     const M slide = gt(ft2, mul(cap, cap));
-    const D fac = sel(slide, div(cap, sqrt(sel(slide, ft2, one))), one);
+    // (no lane sliding, as in most steps of a resting bed: the factor is 1 without the division)
+    const D fac = slide ? sel(slide, div(cap, sqrt(sel(slide, ft2, one))), one) : one;
     ft = scale(fac, ft);
     if constexpr (TangentialDashpot) {
       const D sl2 = dot(s, s);
       const M sp = slide & gt(sl2, zero);
-      s = scale(sel(sp, div(cap, mul(set1(c.kt), sqrt(sel(sp, sl2, one)))), one), s);
+      if (sp) s = scale(sel(sp, div(cap, mul(set1(c.kt), sqrt(sel(sp, sl2, one)))), one), s);
     } else {
       s = scale(fac, s);
     }

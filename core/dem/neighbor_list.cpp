@@ -234,7 +234,8 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   chunk.assign(threads + 1, n);
   chunk[0] = 0;
   if (threads > 1) {
-    std::vector<double> cum(n + 1, 0.0);
+    std::vector<double>& cum = cost_prefix;
+    cum.assign(n + 1, 0.0);
     for (int a = 0; a < n; ++a) {
       double faces = 0;
       if (walls_in_cost_) {
@@ -248,6 +249,8 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
       while (a < n && cum[a] < target) ++a;
       chunk[t] = a;
     }
+  } else {
+    cost_prefix.clear();
   }
 
   sorted_ids_.resize(n);

@@ -54,6 +54,9 @@ class NeighborList {
   std::vector<int> nbr;         // partner b (> a) of each pair, sorted space
   std::vector<Vec3> shear;      // delta_t per pair (m), zero when not touching
   std::vector<int> chunk;       // rows of thread t: [chunk[t], chunk[t+1])
+  // Several threads: the rows' balancing cost summed up to each row (n + 1 values, see build),
+  // from which the contacts move the chunks by the threads' measured speed (chunk_balance.h).
+  std::vector<double> cost_prefix;
 
  private:
   struct HistoryEntry {

@@ -104,19 +104,26 @@ void WallEffect::list(const Particles& p, int threads, const int* perm, const in
   const int nc = static_cast<int>(cand_i_.size());
   chunk_.assign(threads_ + 1, nc);
   chunk_[0] = 0;
-  for (int t = 1; t < threads_; ++t) {
-    int c;
-    if (slot_chunk) {  // the candidates of the slots thread t owns
-      c = static_cast<int>(std::lower_bound(cand_dst_.begin(), cand_dst_.end(), slot_chunk[t]) - cand_dst_.begin());
-    } else {
-      c = static_cast<int>(static_cast<long long>(nc) * t / threads_);
+  if (slot_chunk) {
+    rechunk_sorted(std::vector<int>(slot_chunk, slot_chunk + threads + 1));
+  } else {
+    for (int t = 1; t < threads_; ++t) {
+      int c = static_cast<int>(static_cast<long long>(nc) * t / threads_);
       c = std::max(c, chunk_[t - 1]);
       while (c > 0 && c < nc && cand_i_[c] == cand_i_[c - 1]) ++c;  // one particle, one thread
+      chunk_[t] = c;
     }
-    chunk_[t] = c;
   }
   if (!perm) pos_at_build_ = p.pos;
   ids_at_build_ = p.id;
+}
+
+void WallEffect::rechunk_sorted(const std::vector<int>& slot_chunk) {
+  const int nc = static_cast<int>(cand_dst_.size());
+  chunk_.assign(threads_ + 1, nc);
+  chunk_[0] = 0;
+  for (int t = 1; t < threads_; ++t)  // the candidates of the slots thread t owns (cand_dst_ ascends)
+    chunk_[t] = static_cast<int>(std::lower_bound(cand_dst_.begin(), cand_dst_.end(), slot_chunk[t]) - cand_dst_.begin());
 }
 
 void WallEffect::setup(World& w) {

@@ -47,6 +47,9 @@ class WallEffect : public Effect {
   // (slot_chunk, the list's row chunks), and add_forces / setup are not used.
   void set_fused(bool on) { fused_ = on; }
   void list_sorted(const Particles& p, const std::vector<int>& perm, const std::vector<int>& slot_chunk, int threads);
+  // The contacts' row chunks moved (ContactEffect's balancing): the same candidates, each
+  // thread again taking those of its slots.
+  void rechunk_sorted(const std::vector<int>& slot_chunk);
   void fused_kernel(const WallInputs& sorted, double dt, int thread, Vec3* F_sorted, Vec3* T_sorted) {
     WallInputs in = sorted;
     in.src = cand_dst_.data();

@@ -118,18 +118,20 @@ std::vector<Vec3> run_with_threads(int threads, int steps) {
 }
 }  // namespace
 
-TEST(Neighbors, DeterministicForFixedThreadCount) {
-  const auto a = run_with_threads(2, 1000), b = run_with_threads(2, 1000);
+// Repeatable on two threads, and the same bits on one: the contact sums do not depend on the
+// threads' chunks (contact_effect.h), which move with the threads' measured speed.
+TEST(Neighbors, SameBitsOnOneAndTwoThreads) {
+  const auto a = run_with_threads(2, 1000), b = run_with_threads(2, 1000), c = run_with_threads(1, 1000);
   ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), c.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a[i].x, b[i].x);
     ASSERT_EQ(a[i].y, b[i].y);
     ASSERT_EQ(a[i].z, b[i].z);
+    ASSERT_EQ(a[i].x, c[i].x) << i;
+    ASSERT_EQ(a[i].y, c[i].y) << i;
+    ASSERT_EQ(a[i].z, c[i].z) << i;
   }
-  // A different thread count only changes the summation order (round-off, chaotic growth is
-  // still small after 1000 steps): positions agree to 1e-9 m.
-  const auto c = run_with_threads(1, 1000);
-  for (std::size_t i = 0; i < a.size() / 2; ++i) EXPECT_NEAR(a[i].y, c[i].y, 1e-9);
 }
 
 namespace {
@@ -288,6 +290,58 @@ TEST(Neighbors, ResidentStateChangesNoBits) {
       ASSERT_EQ(a.state[i].x, b.state[i].x) << threads << " threads, value " << i;
       ASSERT_EQ(a.state[i].y, b.state[i].y) << threads << " threads, value " << i;
       ASSERT_EQ(a.state[i].z, b.state[i].z) << threads << " threads, value " << i;
+    }
+  }
+}
+
+namespace {
+// 500 steps of bed_2400 (gravity, walls, friction, rotation, tangential dashpot) from a lattice,
+// its index order shuffled when `shuffled` (split passes on two threads), on `threads` threads
+// with the row chunks moved to pseudo-random places every `jitter` steps (0: balanced by the
+// threads' speed, as a run does); the kernel `simd` or scalar. Returns position, velocity,
+// angular velocity, force and torque of every particle, and the number of chunk moves.
+std::pair<std::vector<Vec3>, long long> chunk_run(int threads, int jitter, bool shuffled, bool simd) {
+  const int saved = omp_get_max_threads();
+  const bool saved_simd = ContactEffect::simd();
+  omp_set_num_threads(threads);
+  ContactEffect::set_rebalance_every(jitter);
+  ContactEffect::set_simd(simd);
+  const Scene s = bed_2400("lattice");
+  Simulation d(s, shuffled ? shuffled_lattice(s) : Simulation(s).particles());
+  test::run(d, 500);
+  long long moves = 0;
+  for (const auto& e : d.effects())
+    if (auto* c = dynamic_cast<const ContactEffect*>(e.get())) moves = c->chunk_moves();
+  ContactEffect::set_rebalance_every(0);
+  ContactEffect::set_simd(saved_simd);
+  omp_set_num_threads(saved);
+  std::vector<Vec3> out;
+  const Particles& p = d.particles();
+  for (const auto* a : {&p.pos, &p.vel, &p.omega, &p.force, &p.torque}) out.insert(out.end(), a->begin(), a->end());
+  return {out, moves};
+}
+}  // namespace
+
+// Moving the threads' row chunks between steps (every step, anywhere) changes no bit against
+// one thread, with the vector and the scalar kernel, joined and split passes alike.
+TEST(Neighbors, MovingTheChunksChangesNoBits) {
+  for (const bool simd : {true, false}) {
+    if (simd && !kAvx512) continue;
+    for (const bool shuffled : {false, true}) {
+      const auto one = chunk_run(1, 0, shuffled, simd);
+      const auto moved = chunk_run(2, 1, shuffled, simd);
+      EXPECT_EQ(one.second, 0);
+      EXPECT_GE(moved.second, 490) << "the test's chunks did not move";
+      ASSERT_EQ(one.first.size(), moved.first.size());
+      double fmax = 0;
+      for (std::size_t i = 3 * one.first.size() / 5; i < 4 * one.first.size() / 5; ++i)
+        fmax = std::max(fmax, norm(one.first[i]));
+      ASSERT_GT(fmax, 0) << "no forces";
+      for (std::size_t i = 0; i < one.first.size(); ++i) {
+        ASSERT_EQ(one.first[i].x, moved.first[i].x) << "simd " << simd << " shuffled " << shuffled << " value " << i;
+        ASSERT_EQ(one.first[i].y, moved.first[i].y) << "simd " << simd << " shuffled " << shuffled << " value " << i;
+        ASSERT_EQ(one.first[i].z, moved.first[i].z) << "simd " << simd << " shuffled " << shuffled << " value " << i;
+      }
     }
   }
 }
