@@ -53,6 +53,7 @@ void ContactEffect::restore_at(const Particles& p, const std::vector<double>& re
 
 void ContactEffect::after_build(const Particles& p, int threads) {
   sorted_current_ = index_stale_ = false;  // a new list: its sorted copies are gathered from p
+  shift_ = Vec3{};
   setup_buffers(p, threads);
   if (fused_on_ && fused_.walls) fused_.walls->list_sorted(p, nl_.perm, nl_.chunk, threads);
 }
@@ -245,10 +246,12 @@ void ContactEffect::save_state(EffectState& s) {
   if (restore_pending_) {  // saved again before any step: what was loaded is still the state
     s["contacts/build_positions"] = flatten(restore_pos_);
     s["contacts/history"] = restore_history_;
+    s["contacts/rebuild_shift"] = {restore_shift_.x, restore_shift_.y, restore_shift_.z};
     return;
   }
   s["contacts/build_positions"] = flatten(nl_.build_positions());
   s["contacts/history"] = nl_.history_records();
+  s["contacts/rebuild_shift"] = {shift_.x, shift_.y, shift_.z};
 }
 
 void ContactEffect::load_state(const EffectState& s) {
@@ -262,6 +265,14 @@ void ContactEffect::load_state(const EffectState& s) {
   for (std::size_t i = 0; i < restore_pos_.size(); ++i)
     restore_pos_[i] = {pos->second[3 * i], pos->second[3 * i + 1], pos->second[3 * i + 2]};
   restore_history_ = hist->second;
+  restore_shift_ = Vec3{};  // (a checkpoint without it: the test's shift starts at zero)
+  auto shift = s.find("contacts/rebuild_shift");
+  if (shift != s.end()) {
+    if (shift->second.size() != 3)
+      throw InputError("checkpoint", "\"contacts/rebuild_shift\" holds " + std::to_string(shift->second.size()) +
+                                         " values, it needs 3");
+    restore_shift_ = {shift->second[0], shift->second[1], shift->second[2]};
+  }
   restore_pending_ = true;
 }
 
@@ -271,6 +282,7 @@ void ContactEffect::restore_if_pending(const Particles& p, int threads) {
   restore_pending_ = false;
   nl_.restore(p, restore_pos_, restore_history_, threads);
   after_build(p, threads);
+  shift_ = restore_shift_;  // the rebuild test's shift as the run had it
   restore_pos_.clear();
   restore_history_.clear();
 }

@@ -31,10 +31,11 @@ class ContactEffect : public Effect {
   void add_forces(World& w) override;
   // pair_stable_dt_limit_s (time_step.h).
   double max_stable_dt_s() const override { return dt_limit_s_; }
-  // Checkpoint: "contacts/build_positions" (the positions the neighbour list was built at, n x 3)
-  // and "contacts/history" (NeighborList::history_records()). A resumed run rebuilds the very
-  // same list (pairs, order, rebuild schedule) before its first step, so it sums the same pairs
-  // in the same order as the run that went on (bitwise).
+  // Checkpoint: "contacts/build_positions" (the positions the neighbour list was built at, n x 3),
+  // "contacts/history" (NeighborList::history_records()) and "contacts/rebuild_shift" (the
+  // rebuild test's common shift, 3). A resumed run rebuilds the very same list (pairs, order,
+  // rebuild schedule) before its first step, so it sums the same pairs in the same order as the
+  // run that went on (bitwise).
   //
   // The sums do not depend on the threads' row chunks, nor so on the thread count: a slot's
   // force is (0 - the pair forces of the rows before it, in row order) + its own row's sum, then
@@ -163,6 +164,8 @@ class ContactEffect : public Effect {
   bool fused_on_ = false;
   bool split_passes_ = true;  // fused_region: particle and slot passes apart (setup_buffers)
   std::vector<int> flag_;     // per thread (padded): moved / stale
+  std::vector<double> shift_sum_;  // per thread (padded): least, greatest displacement per axis
+  Vec3 shift_;                // the rebuild test's common shift (fused_region); zero at a build
   std::vector<double> part_sum_;
   using Kernel = void (ContactEffect::*)(double, int);
   ContactParams params_;
@@ -173,6 +176,7 @@ class ContactEffect : public Effect {
   int threads_ = 0;
   std::vector<Vec3> restore_pos_;       // load_state: list to rebuild at the next add_forces
   std::vector<double> restore_history_;
+  Vec3 restore_shift_;
   bool restore_pending_ = false;
   // Sorted-space copies (slot k = particle perm[k]).
   std::vector<Vec3> xs_, vs_, ws_;

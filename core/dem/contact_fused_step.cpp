@@ -89,7 +89,12 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   const int* perm = nl_.perm.data();
   const int* chunk = nl_.chunk.data();  // each thread's rows (slots)
   const Vec3* x0 = x0s_.data();  // sorted space, as the constants below
-  const double lim2 = 0.25 * nl_.skin() * nl_.skin();
+  // The list is stale when some particle moved more than skin/2 relative to the common shift
+  // c (then two particles may have closed the skin between them), or more than the skin itself
+  // (then it may have reached a wall it was not listed at). Any c will do; the midrange of the
+  // last step's displacements since the build follows a bed that falls or rises as a whole.
+  const double lim2 = 0.25 * nl_.skin() * nl_.skin(), wall2 = nl_.skin() * nl_.skin();
+  const Vec3 c = shift_;
   const double h = 0.5 * dt;
   const bool rot_k = rotation_;          // contact torques
   const bool rot_i = fused_.rotation;    // omega integrated
@@ -97,6 +102,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   WallEffect* walls = fused_.walls;
   constexpr int kPad = 16;  // ints per cache line: one flag per line
   flag_.assign(static_cast<std::size_t>(threads_) * kPad, 0);
+  shift_sum_.assign(static_cast<std::size_t>(threads_) * kPad, 0.0);
   part_sum_.assign(static_cast<std::size_t>(threads_) * 8, 0.0);
   Vec3* pos = p.pos.data();
   Vec3* vel = p.vel.data();
@@ -140,6 +146,19 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
       if (timed) t_mark = omp_get_wtime();
     };
     const int k0 = chunk[t], k1 = chunk[t + 1];  // the thread's slots: its kernel's rows too
+    // The thread's displacements since the build, their least and greatest per axis (for the
+    // next step's c: the midrange, the centre of the box that holds them all).
+    double lx = 1e300, ly = 1e300, lz = 1e300, hx = -1e300, hy = -1e300, hz = -1e300;
+    auto stale_at = [&](const Vec3& d) {
+      lx = std::min(lx, d.x);
+      ly = std::min(ly, d.y);
+      lz = std::min(lz, d.z);
+      hx = std::max(hx, d.x);
+      hy = std::max(hy, d.y);
+      hz = std::max(hz, d.z);
+      const Vec3 e = d - c;
+      return (dot(e, e) > lim2 || dot(d, d) > wall2) ? 1 : 0;
+    };
     const int i0 = index_range_[t], i1 = index_range_[t + 1];  // split passes: its particles
     int moved = 0;
     if (split && !from_sorted) {
@@ -160,21 +179,28 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
         xs_[k] = x;
         vs_[k] = vel[i];
         if (rot_k) ws_[k] = om[i];
-        if (check) {
-          const Vec3 d = x - x0[k];
-          moved |= dot(d, d) > lim2 ? 1 : 0;
-        }
+        if (check) moved |= stale_at(x - x0[k]);
       }
     } else if (from_sorted) {  // first half kick and drift in sorted space, rebuild test
       if (drift) {
         resident::kick_drift(flat(xs_), flat(vs_), flat(fs_), imh3_.data(), dt, 3 * k0, 3 * k1);
         if (rot_i) resident::spin(flat(ws_), flat(ts_), iih3_.data(), 3 * k0, 3 * k1);
       }
-      if (check)
+      if (check) {
+        const Vec3* xs = xs_.data();
+#pragma omp simd reduction(min : lx, ly, lz) reduction(max : hx, hy, hz) reduction(| : moved)
         for (int k = k0; k < k1; ++k) {
-          const Vec3 d = xs_[k] - x0[k];
-          moved |= dot(d, d) > lim2 ? 1 : 0;
+          const Vec3 d = xs[k] - x0[k];
+          lx = std::min(lx, d.x);
+          ly = std::min(ly, d.y);
+          lz = std::min(lz, d.z);
+          hx = std::max(hx, d.x);
+          hy = std::max(hy, d.y);
+          hz = std::max(hz, d.z);
+          const Vec3 e = d - c;
+          moved |= (dot(e, e) > lim2 || dot(d, d) > wall2) ? 1 : 0;
         }
+      }
     } else {
       for (int k = k0; k < k1; ++k) {  // first half kick, drift, gather, rebuild test
         const int i = perm[k];
@@ -189,13 +215,14 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
         xs_[k] = x;
         vs_[k] = v;
         if (rot_k) ws_[k] = om[i];
-        if (check) {
-          const Vec3 d = x - x0[k];
-          moved |= dot(d, d) > lim2 ? 1 : 0;
-        }
+        if (check) moved |= stale_at(x - x0[k]);
       }
     }
     flag_[t * kPad] = moved;
+    if (check) {
+      double* m = &shift_sum_[t * kPad];
+      m[0] = lx, m[1] = ly, m[2] = lz, m[3] = hx, m[4] = hy, m[5] = hz;
+    }
     work_ends();
 #pragma omp barrier
     work_starts();
@@ -275,6 +302,16 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
     if (timed) busy[t * 8] = t_busy;
 #pragma omp master
     stale = any != 0;
+  }
+  if (check && !stale && p.n_local == p.size() && p.size() > 0) {  // the next step's common shift
+    for (int a = 0; a < 3; ++a) {
+      double lo = 1e300, hi = -1e300;
+      for (int th = 0; th < threads_; ++th) {
+        lo = std::min(lo, shift_sum_[th * kPad + a]);
+        hi = std::max(hi, shift_sum_[th * kPad + 3 + a]);
+      }
+      shift_[a] = lo <= hi ? 0.5 * (lo + hi) : 0.0;
+    }
   }
   if (resident) {
     // After the drift the sorted copies are ahead of p; after the forces they hold all of it.

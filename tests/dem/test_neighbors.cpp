@@ -10,6 +10,7 @@
 #include "dem/packing.h"
 #include "dem/parallel.h"
 #include "dem/py_random.h"
+#include "dem/wall_effect.h"
 #include "scene/scene.h"
 
 using namespace bedlab;
@@ -344,4 +345,73 @@ TEST(Neighbors, MovingTheChunksChangesNoBits) {
       }
     }
   }
+}
+
+// The rebuild test measures each particle's displacement since the build against a common
+// shift (contact_fused_step.cpp), so that a bed moving as a whole rebuilds less often. 250
+// spheres of a random fill (shot at 0.1 m/s) in the lower 12 mm of a 32 mm box, under 5 g,
+// thrown up as a whole (+0.5 m/s at the start) and then down (-0.8 m/s at step 1500): at every
+// step each touching pair is in the list, and the walls' candidates hold every particle touching
+// a wall (their count against a brute-force count). The list gets rebuilt, the bed moves many
+// skins, and fewer lists are built than the plain test (no particle moved more than skin/2)
+// would build.
+TEST(Neighbors, ShiftedRebuildTestMissesNoContact) {
+  Scene s = dense_scene();
+  s.particles.count = 250;
+  s.box_m = {8e-3, 32e-3, 4e-3};
+  s.packing.fill_height_m = 12e-3;
+  s.gravity_m_per_s2 = {0, -5 * 9.81, 0};
+  Simulation d(s);
+  const ContactEffect* contacts = nullptr;
+  const WallEffect* walls = nullptr;
+  for (const auto& e : d.effects()) {
+    if (auto* c = dynamic_cast<const ContactEffect*>(e.get())) contacts = c;
+    if (auto* w = dynamic_cast<const WallEffect*>(e.get())) walls = w;
+  }
+  ASSERT_NE(contacts, nullptr);
+  ASSERT_NE(walls, nullptr);
+  auto mean_y = [&] {
+    double m = 0;
+    for (const Vec3& x : static_cast<const Simulation&>(d).particles().pos) m += x.y;
+    return m / static_cast<double>(s.particles.count);
+  };
+  const double skin = contacts->neighbors().skin();
+  double y_min = mean_y(), y_max = y_min;
+  long touching_seen = 0, wall_seen = 0, plain_builds = 0;
+  std::vector<Vec3> since_build = static_cast<const Simulation&>(d).particles().pos;  // the plain test's build positions
+  const long long builds0 = contacts->neighbors().builds();
+  for (int k = 0; k < 3000; ++k) {
+    if (k == 0 || k == 1500)
+      for (Vec3& v : d.particles().vel) v.y += k == 0 ? 0.5 : -0.8;
+    d.step();
+    const Simulation& c = d;
+    const Particles& p = c.particles();
+    const auto in_list = listed(contacts->neighbors(), p);
+    for (const auto& pr : brute(p, 0.0)) {
+      ASSERT_TRUE(in_list.count(pr)) << "touching pair " << pr.first << "-" << pr.second << " not listed at step " << k;
+      ++touching_seen;
+    }
+    long wall_touch = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (int a = 0; a < 3; ++a)
+        wall_touch += (p.pos[i][a] < p.radius[i]) + (p.pos[i][a] > s.box_m[a] - p.radius[i]);
+    ASSERT_EQ(walls->touching(p), wall_touch) << "a wall contact not listed at step " << k;
+    wall_seen += wall_touch;
+    bool moved = false;  // the plain test, followed alongside
+    for (std::size_t i = 0; i < p.size(); ++i) moved = moved || norm(p.pos[i] - since_build[i]) > 0.5 * skin;
+    if (moved) {
+      ++plain_builds;
+      since_build = p.pos;
+    }
+    y_min = std::min(y_min, mean_y());
+    y_max = std::max(y_max, mean_y());
+  }
+  const long long builds = contacts->neighbors().builds() - builds0;
+  EXPECT_GT(touching_seen, 3000);  // (pair contacts summed over the steps)
+  EXPECT_GT(wall_seen, 1000);
+  std::printf("builds %lld, plain test %ld; bed's mean height range %.2f skins\n", builds, plain_builds,
+              (y_max - y_min) / skin);
+  EXPECT_GT(y_max - y_min, 5 * skin) << "the bed did not move as a whole";
+  EXPECT_GT(builds, 5);
+  EXPECT_LT(builds, plain_builds) << "the shift saved no build";
 }
