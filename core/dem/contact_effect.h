@@ -114,6 +114,10 @@ class ContactEffect : public Effect {
   // that migrating particles brought); restore_at() lists them at the current positions with
   // exactly the history in `records` (a checkpoint's). Both as history_records() formats them.
   void rebuild_with(const Particles& p, const std::vector<double>& extra);
+  // The rebuild test's common shift (RebuildTest, neighbor_list.h): a decomposed DEM sets it
+  // from all ranks' displacements (on one rank fused_step does, from the step's own).
+  const Vec3& rebuild_shift() const { return shift_; }
+  void set_rebuild_shift(const Vec3& c) { shift_ = c; }
   void restore_at(const Particles& p, const std::vector<double>& records);
 
  private:

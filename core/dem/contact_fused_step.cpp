@@ -89,12 +89,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   const int* perm = nl_.perm.data();
   const int* chunk = nl_.chunk.data();  // each thread's rows (slots)
   const Vec3* x0 = x0s_.data();  // sorted space, as the constants below
-  // The list is stale when some particle moved more than skin/2 relative to the common shift
-  // c (then two particles may have closed the skin between them), or more than the skin itself
-  // (then it may have reached a wall it was not listed at). Any c will do; the midrange of the
-  // last step's displacements since the build follows a bed that falls or rises as a whole.
-  const double lim2 = 0.25 * nl_.skin() * nl_.skin(), wall2 = nl_.skin() * nl_.skin();
-  const Vec3 c = shift_;
+  const RebuildTest test(shift_, nl_.skin());  // (neighbor_list.h)
   const double h = 0.5 * dt;
   const bool rot_k = rotation_;          // contact torques
   const bool rot_i = fused_.rotation;    // omega integrated
@@ -156,8 +151,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
       hx = std::max(hx, d.x);
       hy = std::max(hy, d.y);
       hz = std::max(hz, d.z);
-      const Vec3 e = d - c;
-      return (dot(e, e) > lim2 || dot(d, d) > wall2) ? 1 : 0;
+      return test.stale(d) ? 1 : 0;
     };
     const int i0 = index_range_[t], i1 = index_range_[t + 1];  // split passes: its particles
     int moved = 0;
@@ -197,8 +191,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
           hx = std::max(hx, d.x);
           hy = std::max(hy, d.y);
           hz = std::max(hz, d.z);
-          const Vec3 e = d - c;
-          moved |= (dot(e, e) > lim2 || dot(d, d) > wall2) ? 1 : 0;
+          moved |= test.stale(d) ? 1 : 0;
         }
       }
     } else {

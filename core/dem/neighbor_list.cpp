@@ -60,6 +60,23 @@ bool NeighborList::needs_rebuild(const Particles& p) const {
   return moved != 0;
 }
 
+bool NeighborList::stale_against(const Particles& p, std::size_t n, const Vec3& shift, Vec3& lo, Vec3& hi) const {
+  lo = {1e300, 1e300, 1e300};
+  hi = {-1e300, -1e300, -1e300};
+  if (builds_ == 0 || p.size() != pos_at_build_.size()) return true;
+  const RebuildTest test(shift, skin_);
+  bool stale = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 d = p.pos[i] - pos_at_build_[i];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], d[a]);
+      hi[a] = std::max(hi[a], d[a]);
+    }
+    stale = stale || test.stale(d);
+  }
+  return stale;
+}
+
 void NeighborList::build(const Particles& p, int threads, const std::vector<double>& extra) {
   std::vector<HistoryEntry> old = history_entries();
   if (!extra.empty()) {  // merge: the list's own entry first, so it wins over a carried one

@@ -16,6 +16,21 @@
 
 namespace bedlab::dem {
 
+// The fused step's rebuild test: the list is stale when some particle moved more than skin/2
+// relative to a common shift c (then two particles may have closed the skin between them), or
+// more than the skin itself (then it may have reached a wall it was not listed at). Any c will do;
+// the midrange of the last step's displacements since the build follows a bed that falls or
+// rises as a whole.
+struct RebuildTest {
+  Vec3 c;
+  double lim2, wall2;
+  RebuildTest(const Vec3& shift, double skin) : c(shift), lim2(0.25 * skin * skin), wall2(skin * skin) {}
+  bool stale(const Vec3& d) const {
+    const Vec3 e = d - c;
+    return dot(e, e) > lim2 || dot(d, d) > wall2;
+  }
+};
+
 class NeighborList {
  public:
   // box: domain size (origin at 0; particles outside are binned into the edge cells).
@@ -27,6 +42,9 @@ class NeighborList {
 
   // Never built, particle count changed, or some particle moved > skin/2 since the build.
   bool needs_rebuild(const Particles& p) const;
+  // RebuildTest(shift, skin) over particles [0, n) (a decomposed DEM: the owned ones); lo, hi:
+  // their least and greatest displacement since the build per axis (for the next shift).
+  bool stale_against(const Particles& p, std::size_t n, const Vec3& shift, Vec3& lo, Vec3& hi) const;
   // Sort, bin, find pairs; carry the history of pairs that existed before (by particle id).
   // `threads`: number of row chunks for the kernels (balanced by pair count). Particles from
   // p.n_local on are ghosts (a decomposed DEM): no pair of two ghosts is listed.

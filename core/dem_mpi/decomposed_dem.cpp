@@ -60,20 +60,29 @@ void DecomposedDem::start(Particles& p) {
 
 bool DecomposedDem::after_drift(Particles& p) {
   const double t0 = wall_clock();
-  double vote = (std::isfinite(last_sum_) ? 0.0 : 2.0) + (contacts_->neighbors().needs_rebuild(p) ? 1.0 : 0.0);
-  // The vote travels with the forward exchange (one wait for both); on a rebuild the ghosts'
-  // new state comes with the new ghost lists instead.
+  // The rebuild test of one rank's run (RebuildTest) over every rank's owned particles: the
+  // vote and the next step's shift (the midrange of all displacements) travel with the forward
+  // exchange (one wait for all); on a rebuild the ghosts' new state comes with the new ghost
+  // lists instead.
+  Vec3 lo, hi;
+  const bool stale = contacts_->neighbors().stale_against(p, p.n_local, contacts_->rebuild_shift(), lo, hi);
+  double v[7] = {(std::isfinite(last_sum_) ? 0.0 : 2.0) + (stale ? 1.0 : 0.0), -lo.x, -lo.y, -lo.z, hi.x, hi.y, hi.z};
   {
     parallel::Exchange x;
-    x.reduce_max(&vote);
+    x.reduce_max(v, 7);
     ex_.forward_start(p, x);
     x.wait();
   }
+  const double vote = v[0];
+  // (set after this step's force pass, whose own test must use the shift the vote used)
+  next_shift_ = Vec3{0.5 * (v[4] - v[1]), 0.5 * (v[5] - v[2]), 0.5 * (v[6] - v[3])};
+  if (!(v[4] >= -v[1])) next_shift_ = Vec3{};  // (no particle anywhere)
   if (vote >= 2) return false;
   if (vote > 0) {
     const std::vector<double> carried = ex_.migrate(p, contacts_->neighbors().history_records());
     ex_.borders(p);
     contacts_->rebuild_with(p, carried);
+    next_shift_ = Vec3{};  // a new list: displacements start again from zero
     carried_ += static_cast<long long>(carried.size() / 5);
     ++rebuilds_;
   } else {
@@ -81,6 +90,11 @@ bool DecomposedDem::after_drift(Particles& p) {
   }
   exchange_s_ += wall_clock() - t0;
   return true;
+}
+
+void DecomposedDem::end_step(double local_sum) {
+  last_sum_ = local_sum;
+  contacts_->set_rebuild_shift(next_shift_);
 }
 
 bool DecomposedDem::all_finite() const { return parallel::allreduce_max(std::isfinite(last_sum_) ? 0.0 : 1.0) == 0; }

@@ -4,8 +4,8 @@
 // owned ones, Particles::n_local).
 //
 // Per step (Simulation): kick + drift of the owned particles; then after_drift(): the rebuild
-// vote (some particle of ANY rank moved more than skin / 2 since the last build: one decision
-// for all, a non-blocking allreduce completed together with the forward exchange of the
+// vote (the rebuild test of one rank's run, dem/neighbor_list.h's RebuildTest, over the particles
+// of ALL ranks: one decision for all, a non-blocking allreduce completed together with the forward exchange of the
 // ghosts' drifted positions and half-kicked velocities), and on a rebuild migrate + borders + a
 // new neighbour list; then the fused force pass and kick.
 // Newton off: a pair of an owned particle and a ghost is evaluated on both ranks (its force is
@@ -53,7 +53,7 @@ class DecomposedDem {
   // state is not finite. Collective.
   bool after_drift(Particles& p);
   // This rank's sum of the step's positions and velocities (ContactEffect::fused_step).
-  void end_step(double local_sum) { last_sum_ = local_sum; }
+  void end_step(double local_sum);
   // The finite test of the last step alone (before an output). Collective.
   bool all_finite() const;
 
@@ -89,6 +89,7 @@ class DecomposedDem {
   long long carried_ = 0;
   mutable double exchange_s_ = 0;
   double last_sum_ = 0;
+  Vec3 next_shift_;  // the rebuild test's shift for the next step (after_drift)
 };
 
 }  // namespace bedlab::dem_mpi

@@ -130,10 +130,10 @@ void Exchange::receive(void* buf, std::size_t bytes, int src, int tag) {
   impl_->req.emplace_back();
   MPI_Irecv(buf, int(bytes), MPI_BYTE, src, tag, MPI_COMM_WORLD, &impl_->req.back());
 }
-void Exchange::reduce_max(double* v) {
+void Exchange::reduce_max(double* v, int n) {
   if (g_size == 1) return;
   impl_->req.emplace_back();
-  MPI_Iallreduce(MPI_IN_PLACE, v, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD, &impl_->req.back());
+  MPI_Iallreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD, &impl_->req.back());
 }
 void Exchange::wait() {
   if (impl_->req.empty()) return;
@@ -147,7 +147,7 @@ Exchange::Exchange() : impl_(new Impl) {}
 Exchange::~Exchange() { delete impl_; }
 void Exchange::send(const void*, std::size_t, int, int) {}
 void Exchange::receive(void*, std::size_t, int, int) {}
-void Exchange::reduce_max(double*) {}
+void Exchange::reduce_max(double*, int) {}
 void Exchange::wait() {}
 bool Exchange::pending() const { return false; }
 bool compiled_with_mpi() { return false; }

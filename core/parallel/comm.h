@@ -45,9 +45,9 @@ class Exchange {
   Exchange& operator=(const Exchange&) = delete;
   void send(const void* buf, std::size_t bytes, int dest, int tag);
   void receive(void* buf, std::size_t bytes, int src, int tag);
-  // *v becomes the largest *v over the group (collective: every rank starts it in the same order
-  // among its collectives), completed with the messages.
-  void reduce_max(double* v);
+  // v[0..n) become the largest over the group, element by element (collective: every rank starts
+  // it in the same order among its collectives), completed with the messages.
+  void reduce_max(double* v, int n = 1);
   void wait();
   bool pending() const;
 

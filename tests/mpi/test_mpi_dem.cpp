@@ -150,9 +150,10 @@ TEST(MpiDem, CollidingStreamsAcrossTheCut) {
 }
 
 // A wedge on the floor: 8 spheres in a row with 7 resting in their grooves (friction 0.5, so the
-// row holds them), all sliding at +0.3 m/s from left of the cut: the floor's friction stops the
-// bottom row first, so the diagonal contacts shear and load their tangential springs while the
-// particles cross the cut one after another. The contact history (the canonical records of all
+// row holds them), sliding from left of the cut, the bottom row at +0.3 m/s and the top one at
+// +0.33 m/s: the diagonal contacts shear from the start (and more when the floor's friction stops
+// the bottom row), loading their tangential springs while the particles cross the cut one after
+// another. The contact history (the canonical records of all
 // ranks) equals the one-rank run's within round-off at every check, and some records did travel
 // with migrating particles.
 TEST(MpiDem, ContactHistoryCrossesTheCutWithItsParticles) {
@@ -169,7 +170,7 @@ TEST(MpiDem, ContactHistoryCrossesTheCutWithItsParticles) {
     const bool top = i >= 8;
     const double x = half - 9.5 * d + (top ? (i - 8) + 0.5 : i) * d * 0.9999;
     p.pos[i] = {x, top ? r + d * std::sqrt(3.0) / 2 * 0.9999 : r * 0.9999, z};
-    p.vel[i] = {0.3, 0, 0};
+    p.vel[i] = {top ? 0.33 : 0.3, 0, 0};
   }
   Pair run(s, p);
   ASSERT_NE(run.dd->decomposed_dem(), nullptr);
