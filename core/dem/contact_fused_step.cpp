@@ -15,6 +15,15 @@ namespace bedlab::dem {
 namespace {
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat doubles");
 double* flat(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
+// The box of the displacements seen: least (l) and greatest (h) per axis.
+inline void widen(double& lx, double& ly, double& lz, double& hx, double& hy, double& hz, const Vec3& d) {
+  lx = std::min(lx, d.x);
+  ly = std::min(ly, d.y);
+  lz = std::min(lz, d.z);
+  hx = std::max(hx, d.x);
+  hy = std::max(hy, d.y);
+  hz = std::max(hz, d.z);
+}
 }  // namespace
 
 double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* extra) {
@@ -145,12 +154,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
     // next step's c: the midrange, the centre of the box that holds them all).
     double lx = 1e300, ly = 1e300, lz = 1e300, hx = -1e300, hy = -1e300, hz = -1e300;
     auto stale_at = [&](const Vec3& d) {
-      lx = std::min(lx, d.x);
-      ly = std::min(ly, d.y);
-      lz = std::min(lz, d.z);
-      hx = std::max(hx, d.x);
-      hy = std::max(hy, d.y);
-      hz = std::max(hz, d.z);
+      widen(lx, ly, lz, hx, hy, hz, d);
       return test.stale(d) ? 1 : 0;
     };
     const int i0 = index_range_[t], i1 = index_range_[t + 1];  // split passes: its particles
@@ -185,12 +189,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
 #pragma omp simd reduction(min : lx, ly, lz) reduction(max : hx, hy, hz) reduction(| : moved)
         for (int k = k0; k < k1; ++k) {
           const Vec3 d = xs[k] - x0[k];
-          lx = std::min(lx, d.x);
-          ly = std::min(ly, d.y);
-          lz = std::min(lz, d.z);
-          hx = std::max(hx, d.x);
-          hy = std::max(hy, d.y);
-          hz = std::max(hz, d.z);
+          widen(lx, ly, lz, hx, hy, hz, d);
           moved |= test.stale(d) ? 1 : 0;
         }
       }
