@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "common/errors.h"
 #include "engine/simulation.h"
 #include "engine_test_util.h"
 #include "io/checkpoint.h"
@@ -113,6 +114,27 @@ TEST(Resume, DemWithFrictionIsBitwiseEqualToTheUninterruptedRun) {
   // positions) does not reproduce A.
   const Resumed c = run_resumed(j, T / 2, T, false);
   EXPECT_GT(differing(a.particles(), c.particles), 10);
+}
+
+// A checkpoint whose contact arrays have the wrong size is refused naming the key (the
+// neighbour list's build positions, the rebuild test's shift); nothing is half restored.
+TEST(Resume, MalformedContactStateIsRefusedNamingTheKey) {
+  omp_set_num_threads(1);
+  Simulation a(parse_scene(friction_scene(0.002)));
+  a.advance_to(0.001);
+  const EffectState full = a.save_state();
+  for (const char* key : {"contacts/build_positions", "contacts/rebuild_shift"}) {
+    ASSERT_TRUE(full.count(key)) << key;
+    EffectState state = full;
+    state[key].pop_back();
+    Simulation b(parse_scene(friction_scene(0.002)));
+    try {
+      b.restore_checkpoint(a.particles(), a.time_s(), a.step_count(), state);
+      ADD_FAILURE() << "a checkpoint with a short " << key << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
 }
 
 // The threaded kernels (>= 2048 particles: per-thread force buffers, pair-balanced row chunks,
