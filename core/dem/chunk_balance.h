@@ -24,7 +24,6 @@ class ChunkBalance {
   bool end_step(const std::vector<double>& cost_prefix, std::vector<int>& chunk);
   // A new list (equal-cost chunks): the boundaries for the learnt shares; false when they stay.
   bool apply(const std::vector<double>& cost_prefix, std::vector<int>& chunk) const;
-  const std::vector<double>& shares() const { return share_; }
 
  private:
   static constexpr int kPad = 8;             // doubles per cache line

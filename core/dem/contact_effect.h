@@ -71,7 +71,6 @@ class ContactEffect : public Effect {
   // boundaries every n steps by a pseudo-random amount (tests: the sums must not change).
   static void set_balance(bool on) { balance_on_ = on; }
   static void set_rebalance_every(int n) { jitter_every_ = n; }
-  const std::vector<int>& row_chunks() const { return nl_.chunk; }
   long long chunk_moves() const { return chunk_moves_; }
   // Whether the current list's passes over particles (index space) and over its sorted slots
   // are separate (see fused_region); false on one thread.
