@@ -38,10 +38,14 @@ bool moved_enough(const std::vector<int>& a, const std::vector<int>& b, int min_
 bool ChunkBalance::apply(const std::vector<double>& cost_prefix, std::vector<int>& chunk) const {
   const int threads = static_cast<int>(share_.size());
   if (threads < 2 || static_cast<int>(chunk.size()) != threads + 1 || cost_prefix.size() < 2) return false;
-  std::vector<int> c = boundaries(cost_prefix, share_);
+  std::vector<int> c = split(cost_prefix);
   if (!moved_enough(c, chunk, kMinMove)) return false;
   chunk = c;
   return true;
+}
+
+std::vector<int> ChunkBalance::split(const std::vector<double>& cost_prefix) const {
+  return boundaries(cost_prefix, share_);
 }
 
 bool ChunkBalance::end_step(const std::vector<double>& cost_prefix, std::vector<int>& chunk) {

@@ -24,6 +24,8 @@ class ChunkBalance {
   bool end_step(const std::vector<double>& cost_prefix, std::vector<int>& chunk);
   // A new list (equal-cost chunks): the boundaries for the learnt shares; false when they stay.
   bool apply(const std::vector<double>& cost_prefix, std::vector<int>& chunk) const;
+  // The boundaries that give each thread its learnt share of the cost (equal after reset()).
+  std::vector<int> split(const std::vector<double>& cost_prefix) const;
 
  private:
   static constexpr int kPad = 8;             // doubles per cache line

@@ -1,6 +1,7 @@
 // The contacts' row chunks (ContactEffect, contact_effect.h): each thread's kernel ranges and
 // the boundary slots, whose pairs from above their lowest reaching chunk are summed in pair order
-// after the kernels, so that the sums do not depend on where the chunks lie.
+// after the kernels (by the thread whose pass chunk holds the slot), so that the sums do not
+// depend on where the chunks lie.
 #include <algorithm>
 
 #include "dem/contact_effect.h"
@@ -44,9 +45,6 @@ void ContactEffect::chunks_changed() {
       index[b] = static_cast<int>(bslot_.size());
       bslot_.push_back(b);
     }
-  bchunk_.assign(threads + 1, 0);
-  for (int t = 0; t <= threads; ++t)
-    bchunk_[t] = static_cast<int>(std::lower_bound(bslot_.begin(), bslot_.end(), chunk[t]) - bslot_.begin());
   // Each boundary slot's pairs from chunks above low_[b] (its owner's own among them), ascending.
   bin_start_.assign(bslot_.size() + 1, 0);
   auto per_pair = [&](int t, int k) { return index[nbr[k]] >= 0 && low_[nbr[k]] != t; };
@@ -59,6 +57,14 @@ void ContactEffect::chunks_changed() {
   for (int t = 0; t < threads; ++t)
     for (int k = start[chunk[t]]; k < start[chunk[t + 1]]; ++k)
       if (per_pair(t, k)) bin_pair_[fill[index[nbr[k]]]++] = k;
+  passes_changed();
+}
+
+void ContactEffect::passes_changed() {
+  const int threads = threads_;
+  bchunk_.assign(threads + 1, 0);
+  for (int t = 0; t <= threads; ++t)
+    bchunk_[t] = static_cast<int>(std::lower_bound(bslot_.begin(), bslot_.end(), pchunk_[t]) - bslot_.begin());
 }
 
 void ContactEffect::gather_boundary(int t, Vec3* F, Vec3* T) {

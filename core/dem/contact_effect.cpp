@@ -55,7 +55,7 @@ void ContactEffect::after_build(const Particles& p, int threads) {
   sorted_current_ = index_stale_ = false;  // a new list: its sorted copies are gathered from p
   shift_ = Vec3{};
   setup_buffers(p, threads);
-  if (fused_on_ && fused_.walls) fused_.walls->list_sorted(p, nl_.perm, nl_.chunk, threads);
+  if (fused_on_ && fused_.walls) fused_.walls->list_sorted(p, nl_.perm, pchunk_, threads);
 }
 
 void ContactEffect::attach_fused(const FusedDem& f) {
@@ -138,12 +138,20 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
   was_touching_.resize(threads);
   res_.resize(threads);
   if (balance_.threads() != threads) balance_.reset(threads);
-  busy_.assign(static_cast<std::size_t>(threads) * 8, 0.0);
-  if (threads > 1 && balance_on_) balance_.apply(nl_.cost_prefix, nl_.chunk);  // the shares learnt so far
+  if (pbalance_.threads() != threads) pbalance_.reset(threads);
+  busy_.assign(static_cast<std::size_t>(threads) * 16, 0.0);
+  pchunk_ = {0, static_cast<int>(n)};
+  if (!fused_on_) pchunk_ = nl_.chunk;  // (step_region's passes and gathers take the row chunks)
+  else if (threads > 1) {
+    if (balance_on_) balance_.apply(nl_.cost_prefix, nl_.chunk);  // the shares learnt so far
+    ChunkBalance equal;
+    equal.reset(threads);
+    pchunk_ = (balance_on_ ? pbalance_ : equal).split(nl_.pass_cost_prefix);
+  }
   index_range_.resize(threads + 1);
   for (int t = 0; t <= threads; ++t) index_range_[t] = static_cast<int>(static_cast<long long>(n) * t / threads);
   split_passes_ = threads > 1 && (pass_layout_ == PassLayout::kAuto
-                                      ? shared_line_fraction(nl_.perm, nl_.chunk, threads) > kMaxSharedLines
+                                      ? shared_line_fraction(nl_.perm, pchunk_, threads) > kMaxSharedLines
                                       : pass_layout_ == PassLayout::kSplit);
   fbuf_.resize(threads);
   tbuf_.resize(threads);

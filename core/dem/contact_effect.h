@@ -66,9 +66,10 @@ class ContactEffect : public Effect {
   // chosen per list build (kAuto), or forced, for tests and benchmarks that compare the two.
   enum class PassLayout { kAuto, kSplit, kJoined };
   static void set_pass_layout(PassLayout l) { pass_layout_ = l; }
-  // Feedback balancing of the row chunks by the threads' busy time (chunk_balance.h; default
-  // on). Process-wide, for tests and benchmarks; set_rebalance_every(n) > 0 instead moves the
-  // boundaries every n steps by a pseudo-random amount (tests: the sums must not change).
+  // Feedback balancing of the row and pass chunks by the threads' busy time (chunk_balance.h;
+  // default on). Process-wide, for tests and benchmarks; set_rebalance_every(n) > 0 instead
+  // moves both kinds of boundaries every n steps by pseudo-random amounts (tests: the sums must
+  // not change).
   static void set_balance(bool on) { balance_on_ = on; }
   static void set_rebalance_every(int n) { jitter_every_ = n; }
   long long chunk_moves() const { return chunk_moves_; }
@@ -79,8 +80,8 @@ class ContactEffect : public Effect {
   // Fused DEM step: the engine steps gravity, contacts, walls and velocity Verlet's kicks and
   // drift in one parallel region per step (two on a step that rebuilds the list). Every
   // per-particle pass runs in the list's sorted order and thread t always takes the slots of
-  // its row chunk [chunk[t], chunk[t+1]), so a particle's data stays with one thread (core)
-  // from one rebuild to the next. add_forces() is then not used.
+  // its pass chunk (pchunk_, near its row chunk), so a particle's data mostly stays with one
+  // thread (core) from one rebuild to the next. add_forces() is then not used.
   void attach_fused(const FusedDem& f);
   bool fused() const { return fused_on_; }
   // One step's DEM part: when `drift`, the first half kick with F(t) and the drift; then
@@ -135,10 +136,16 @@ class ContactEffect : public Effect {
   static PassLayout pass_layout_;
   static bool balance_on_;
   static int jitter_every_;
-  ChunkBalance balance_;
+  ChunkBalance balance_;   // the kernels' row chunks (nl_.chunk)
+  ChunkBalance pbalance_;  // the per-particle passes' slot chunks (pchunk_)
   long long chunk_moves_ = 0;
   long long jitter_steps_ = 0;
-  std::vector<double> busy_;  // per thread (padded): this step's busy seconds
+  std::vector<double> busy_;  // per thread (padded): this step's busy seconds, kernels and passes
+  // The fused step's per-particle passes (kicks, drift, rebuild test, walls, boundary gathers):
+  // thread t's slots [pchunk_[t], pchunk_[t+1]). Apart from the kernels' rows, as the two kinds
+  // of work are apart between barriers: each is balanced on its own.
+  std::vector<int> pchunk_;
+  void passes_changed();  // pchunk_ moved or the boundary slots changed: bchunk_
   // The chunks moved (or were set by a build): per-thread capacities, kernel ranges, boundary
   // slots and their incoming pairs.
   void chunks_changed();
@@ -147,7 +154,7 @@ class ContactEffect : public Effect {
   void gather_boundary(int t, Vec3* F, Vec3* T);
   std::vector<int> low_;            // per slot: the lowest other chunk listing a pair to it, or -1
   std::vector<int> bslot_;          // the boundary slots, ascending
-  std::vector<int> bchunk_;         // thread t's: bslot_[bchunk_[t] .. bchunk_[t+1])
+  std::vector<int> bchunk_;         // thread t's (pchunk_): bslot_[bchunk_[t] .. bchunk_[t+1])
   std::vector<int> bin_start_, bin_pair_;  // CSR: each boundary slot's pairs from above low_, ascending
   std::vector<Vec3> pf_, pq_;       // per listed pair: force on a, n x F_t of a boundary slot's pair
                                     // from above its lowest chunk (zero unless touching; reset by the gather)

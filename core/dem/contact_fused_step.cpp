@@ -56,7 +56,7 @@ double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* ex
 }
 
 void ContactEffect::after_fused_step() {
-  bool moved = false;
+  bool moved = false, moved_p = false;
   if (jitter_every_ > 0) {  // tests: boundaries anywhere, every n steps
     if (++jitter_steps_ % jitter_every_ == 0) {
       const int n = static_cast<int>(nl_.size());
@@ -67,16 +67,26 @@ void ContactEffect::after_fused_step() {
         const int lo = nl_.chunk[t - 1], hi = (t + 1 < threads_) ? nl_.chunk[t + 1] : n;
         nl_.chunk[t] = lo + static_cast<int>(h % static_cast<unsigned>(hi - lo + 1));
       }
-      moved = true;
+      for (int t = 1; t < threads_; ++t) {  // and the passes' chunks, elsewhere
+        h ^= h >> 13;
+        h *= 0x5bd1e995u;
+        const int lo = pchunk_[t - 1], hi = (t + 1 < threads_) ? pchunk_[t + 1] : n;
+        pchunk_[t] = lo + static_cast<int>(h % static_cast<unsigned>(hi - lo + 1));
+      }
+      moved = moved_p = true;
     }
   } else if (balance_on_) {
-    for (int t = 0; t < threads_; ++t) balance_.add(t, busy_[static_cast<std::size_t>(t) * 8]);
+    for (int t = 0; t < threads_; ++t) {
+      balance_.add(t, busy_[static_cast<std::size_t>(t) * 16]);
+      pbalance_.add(t, busy_[static_cast<std::size_t>(t) * 16 + 8]);
+    }
     moved = balance_.end_step(nl_.cost_prefix, nl_.chunk);
+    moved_p = pbalance_.end_step(nl_.pass_cost_prefix, pchunk_);
   }
-  if (!moved) return;
-  ++chunk_moves_;
-  chunks_changed();
-  if (fused_.walls) fused_.walls->rechunk_sorted(nl_.chunk);
+  if (moved || moved_p) ++chunk_moves_;
+  if (moved) chunks_changed();  // (passes_changed() too)
+  else if (moved_p) passes_changed();
+  if (moved_p && fused_.walls) fused_.walls->rechunk_sorted(pchunk_);
 }
 
 void ContactEffect::expand_constants(double dt) {
@@ -96,7 +106,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
                                  double& sum) {
   if (dt != consts_dt_) expand_constants(dt);
   const int* perm = nl_.perm.data();
-  const int* chunk = nl_.chunk.data();  // each thread's rows (slots)
+  const int* chunk = pchunk_.data();  // each thread's slots of the per-particle passes
   const Vec3* x0 = x0s_.data();  // sorted space, as the constants below
   const RebuildTest test(shift_, nl_.skin());  // (neighbor_list.h)
   const double h = 0.5 * dt;
@@ -142,14 +152,14 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
     const int t = omp_get_thread_num();
-    double t_mark = timed ? omp_get_wtime() : 0, t_busy = 0;
+    double t_mark = timed ? omp_get_wtime() : 0, t_busy = 0, t_kernel = 0;
     auto work_ends = [&] {  // before a barrier
       if (timed) t_busy += omp_get_wtime() - t_mark;
     };
     auto work_starts = [&] {  // after it
       if (timed) t_mark = omp_get_wtime();
     };
-    const int k0 = chunk[t], k1 = chunk[t + 1];  // the thread's slots: its kernel's rows too
+    const int k0 = chunk[t], k1 = chunk[t + 1];  // the thread's slots (its kernel's rows: nl_.chunk)
     // The thread's displacements since the build, their least and greatest per axis (for the
     // next step's c: the midrange, the centre of the box that holds them all).
     double lx = 1e300, ly = 1e300, lz = 1e300, hx = -1e300, hy = -1e300, hz = -1e300;
@@ -222,7 +232,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
     for (int th = 0; th < threads_; ++th) any |= flag_[th * kPad];
     if (!any) {
       (this->*kernel_)(dt, t);
-      work_ends();
+      if (timed) t_kernel = omp_get_wtime() - t_mark;
 #pragma omp barrier
       work_starts();
       // Each slot: its owner's buffer (the boundary slots' pair forces gathered in pair order
@@ -291,7 +301,10 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
       part_sum_[t * 8] = s;
     }
     work_ends();
-    if (timed) busy[t * 8] = t_busy;
+    if (timed) {
+      busy[t * 16] = t_kernel;
+      busy[t * 16 + 8] = t_busy;
+    }
 #pragma omp master
     stale = any != 0;
   }
@@ -350,7 +363,7 @@ double ContactEffect::fused_kick(Particles& p, double dt) {
     // As fused_region's kicks: split passes take the thread's index range, joined ones its
     // slots (sorted order).
     const bool split = split_passes_;
-    const int a0 = split ? index_range_[t] : nl_.chunk[t], a1 = split ? index_range_[t + 1] : nl_.chunk[t + 1];
+    const int a0 = split ? index_range_[t] : pchunk_[t], a1 = split ? index_range_[t + 1] : pchunk_[t + 1];
     for (int k = a0; k < a1; ++k) {
       const int i = split ? k : perm[k];
       const Vec3 v = p.vel[i] + (p.inv_mass[i] * h) * p.force[i];

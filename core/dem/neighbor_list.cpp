@@ -243,23 +243,25 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   for (int t = 0; t < threads; ++t) nbr.insert(nbr.end(), part_[t].begin(), part_[t].end());
   shear.assign(nbr.size(), Vec3{});
 
-  // Row chunks for the threads (a thread's pair kernel and its per-particle passes take the
-  // same slots, so a particle's data stays on one core), balanced by their cost as measured on
-  // a settling and a settled bed: a listed pair 1, a touching one 3 more, with walls 3 for each
-  // box face within half a skin of the particle, and a row 1.5 (0.25 in the kernels, the rest
-  // in the per-particle passes).
+  // Row chunks for the threads' pair kernels, balanced by their cost as measured on a settling
+  // and a settled bed: a listed pair 1, a touching one 3 more, a row 0.25. The per-particle
+  // passes (kicks, drift, rebuild test, walls) take their own slot chunks (ContactEffect), by
+  // pass_cost_prefix: a slot 1, with walls 2 more for each box face within half a skin.
   chunk.assign(threads + 1, n);
   chunk[0] = 0;
   if (threads > 1) {
     std::vector<double>& cum = cost_prefix;
+    std::vector<double>& pass = pass_cost_prefix;
     cum.assign(n + 1, 0.0);
+    pass.assign(n + 1, 0.0);
     for (int a = 0; a < n; ++a) {
       double faces = 0;
       if (walls_in_cost_) {
         const double reach = rs[a] + 0.5 * skin_;
         for (int c = 0; c < 3; ++c) faces += (xs[a][c] < reach) + (xs[a][c] > box_[c] - reach);
       }
-      cum[a + 1] = cum[a] + (row_start[a + 1] - row_start[a]) + 3.0 * (touching[a] + faces) + 1.5;
+      cum[a + 1] = cum[a] + (row_start[a + 1] - row_start[a]) + 3.0 * touching[a] + 0.25;
+      pass[a + 1] = pass[a] + 1.0 + 2.0 * faces;
     }
     for (int t = 1, a = 0; t < threads; ++t) {
       const double target = cum[n] * t / threads;
@@ -268,6 +270,7 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
     }
   } else {
     cost_prefix.clear();
+    pass_cost_prefix.clear();
   }
 
   sorted_ids_.resize(n);

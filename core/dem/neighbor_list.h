@@ -75,6 +75,7 @@ class NeighborList {
   // Several threads: the rows' balancing cost summed up to each row (n + 1 values, see build),
   // from which the contacts move the chunks by the threads' measured speed (chunk_balance.h).
   std::vector<double> cost_prefix;
+  std::vector<double> pass_cost_prefix;  // the same for the per-particle passes' slot chunks
 
  private:
   struct HistoryEntry {
