@@ -95,6 +95,7 @@ double shared_line_fraction(const std::vector<int>& perm, const std::vector<int>
 
 void ContactEffect::setup_buffers(const Particles& p, int threads) {
   threads_ = threads;
+  bar_.reset(threads);
   const std::size_t n = nl_.size();
   rs_.resize(n);
   ims_.resize(n);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dem/chunk_balance.h"
+#include "model/spin_barrier.h"
 #include "dem/contact_law.h"
 #include "dem/contact_simd.h"
 #include "dem/neighbor_list.h"
@@ -145,6 +146,7 @@ class ContactEffect : public Effect {
   // thread t's slots [pchunk_[t], pchunk_[t+1]). Apart from the kernels' rows, as the two kinds
   // of work are apart between barriers: each is balanced on its own.
   std::vector<int> pchunk_;
+  loops::SpinBarrier bar_;  // fused_region's barriers (threads_)
   void passes_changed();  // pchunk_ moved or the boundary slots changed: bchunk_
   // The chunks moved (or were set by a build): per-thread capacities, kernel ranges, boundary
   // slots and their incoming pairs.

@@ -4,6 +4,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <string>
+
+#include "common/errors.h"
 
 #include "dem/contact_effect.h"
 #include "dem/parallel.h"
@@ -147,6 +150,11 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   Vec3* ts = ts_.data();
   bool stale = false;
   to_slots_ = true;  // the kernels sum into fs_, ts_
+  // Inside another parallel region the team would be smaller than the chunks (and bar_ wait
+  // for threads that never come).
+  if (threads_ > 1 && omp_in_parallel())
+    throw NumericalError("DEM: the fused step was called inside a parallel region (it needs a team of " +
+                         std::to_string(threads_) + " threads)");
   const bool timed = threads_ > 1;  // each thread's busy time, for the chunks' balance
   double* busy = busy_.data();
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
@@ -178,7 +186,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
           if (rot_i) om[i] += (ii_i[i] * h) * torque[i];
         }
         work_ends();
-#pragma omp barrier
+        bar_.wait();  // (SpinBarrier: model/spin_barrier.h)
         work_starts();
       }
       for (int k = k0; k < k1; ++k) {  // gather and rebuild test of the thread's slots
@@ -226,14 +234,14 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
       m[0] = lx, m[1] = ly, m[2] = lz, m[3] = hx, m[4] = hy, m[5] = hz;
     }
     work_ends();
-#pragma omp barrier
+    bar_.wait();
     work_starts();
     int any = 0;
     for (int th = 0; th < threads_; ++th) any |= flag_[th * kPad];
     if (!any) {
       (this->*kernel_)(dt, t);
       if (timed) t_kernel = omp_get_wtime() - t_mark;
-#pragma omp barrier
+      bar_.wait();
       work_starts();
       // Each slot: its owner's buffer (the boundary slots' pair forces gathered in pair order
       // first), then the walls, gravity and `extra`: the same sums whatever the chunks.
@@ -287,7 +295,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
       }
       if (split && !resident) {
         work_ends();
-#pragma omp barrier
+        bar_.wait();
         work_starts();
         for (int i = i0; i < i1; ++i) {
           Vec3 f = fs[slot[i]];
