@@ -108,33 +108,46 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
   slot_.resize(n);
   fs_.resize(n);
   ts_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const int i = nl_.perm[k];
-    rs_[k] = p.radius[i];
-    ims_[k] = p.inv_mass[i];
-    iis_[k] = p.inv_inertia[i];
-    ms_[k] = p.mass[i];
-    x0s_[k] = nl_.build_positions()[i];
-    slot_[i] = static_cast<int>(k);
-  }
   mg_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) mg_[k] = ms_[k] * fused_.g;
-  consts_dt_ = -1;  // expand_constants() at the next step
-  if (!params_.nominal_mass) {
-    pair_sqrt_m_.resize(nl_.pair_count());
-    for (std::size_t a = 0; a < n; ++a)
-      for (int k = nl_.row_start[a]; k < nl_.row_start[a + 1]; ++k) {
-        const double is = ims_[a] + ims_[nl_.nbr[k]];   // 1/m_ij = 1/m_i + 1/m_j (frozen: 0)
-        pair_sqrt_m_[k] = is > 0 ? std::sqrt(1.0 / is) : 0.0;
-      }
-  }
+  const bool pair_mass = !params_.nominal_mass;
+  if (pair_mass) pair_sqrt_m_.resize(nl_.pair_count());
   pair_row_.resize(nl_.pair_count());
   pair_cut_.resize(nl_.pair_count());
-  for (std::size_t a = 0; a < n; ++a)
-    for (int k = nl_.row_start[a]; k < nl_.row_start[a + 1]; ++k) {
-      pair_row_[k] = static_cast<int>(a);
-      pair_cut_[k] = rs_[a] + rs_[nl_.nbr[k]];
+  pf_.resize(nl_.pair_count());
+  if (rotation_) pq_.resize(nl_.pair_count());
+  const int ni = static_cast<int>(n);
+  const int* perm = nl_.perm.data();
+  const int* start = nl_.row_start.data();
+  const int* nbr = nl_.nbr.data();
+#pragma omp parallel if (parallel(ni))
+  {
+#pragma omp for schedule(static)
+    for (int k = 0; k < ni; ++k) {
+      const int i = perm[k];
+      rs_[k] = p.radius[i];
+      ims_[k] = p.inv_mass[i];
+      iis_[k] = p.inv_inertia[i];
+      ms_[k] = p.mass[i];
+      mg_[k] = ms_[k] * fused_.g;
+      x0s_[k] = nl_.build_positions()[i];
+      slot_[i] = k;
     }
+    // (the loop's barrier: rs_, ims_ complete)
+#pragma omp for schedule(static)
+    for (int a = 0; a < ni; ++a)
+      for (int k = start[a]; k < start[a + 1]; ++k) {
+        const int b = nbr[k];
+        if (pair_mass) {
+          const double is = ims_[a] + ims_[b];  // 1/m_ij = 1/m_i + 1/m_j (frozen: 0)
+          pair_sqrt_m_[k] = is > 0 ? std::sqrt(1.0 / is) : 0.0;
+        }
+        pair_row_[k] = a;
+        pair_cut_[k] = rs_[a] + rs_[b];
+        pf_[k] = Vec3{};
+        if (rotation_) pq_[k] = Vec3{};
+      }
+  }
+  consts_dt_ = -1;  // expand_constants() at the next step
   touch_.resize(threads);
   was_touching_.resize(threads);
   res_.resize(threads);
@@ -160,8 +173,6 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
     fbuf_[t].assign(n, Vec3{});
     if (rotation_) tbuf_[t].assign(n, Vec3{});
   }
-  pf_.assign(nl_.pair_count(), Vec3{});
-  if (rotation_) pq_.assign(nl_.pair_count(), Vec3{});
   chunks_changed();
 }
 

@@ -77,7 +77,24 @@ bool NeighborList::stale_against(const Particles& p, std::size_t n, const Vec3& 
   return stale;
 }
 
+bool NeighborList::same_particles(const Particles& p) const {
+  const std::size_t n = p.size();
+  if (builds_ == 0 || n != sorted_ids_.size() || n != perm.size()) return false;
+  for (std::size_t k = 0; k < n; ++k)
+    if (p.id[perm[k]] != sorted_ids_[k]) return false;
+  return true;
+}
+
 void NeighborList::build(const Particles& p, int threads, const std::vector<double>& extra) {
+  if (extra.empty() && same_particles(p)) {  // the particle array as at the last build
+    std::swap(perm, old_perm_);
+    std::swap(row_start, old_row_start_);
+    std::swap(nbr, old_nbr_);
+    std::swap(shear, old_shear_);
+    build_from(p, p.pos, threads, {});
+    carry_by_slot();
+    return;
+  }
   std::vector<HistoryEntry> old = history_entries();
   if (!extra.empty()) {  // merge: the list's own entry first, so it wins over a carried one
     std::vector<HistoryEntry> add = parse_records(extra), merged;
@@ -195,17 +212,19 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   const int n_owned = static_cast<int>(p.n_local);
 
   // Pairs b > a within r_a + r_b + skin, over the 27-cell stencil walked in slot order (so
-  // each row's partners ascend). Rows are split into `threads` static pieces built in parallel
-  // and concatenated in order (deterministic).
-  if (static_cast<int>(part_.size()) < threads) part_.resize(threads);
+  // each row's partners ascend). Rows are split into blocks built in parallel, taken by the
+  // threads as they come free (a bed is denser below), and concatenated in order (deterministic).
+  constexpr int kBlockRows = 256;
+  const int blocks = threads > 1 ? std::max(threads, (n + kBlockRows - 1) / kBlockRows) : 1;
+  if (static_cast<int>(part_.size()) < blocks) part_.resize(blocks);
   count_.assign(n + 1, 0);
   touching_.assign(n, 0);
   int* count = count_.data();
   int* touching = touching_.data();
-#pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
-  for (int t = 0; t < threads; ++t) {
-    const int a0 = static_cast<int>(static_cast<long long>(n) * t / threads);
-    const int a1 = static_cast<int>(static_cast<long long>(n) * (t + 1) / threads);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
+  for (int t = 0; t < blocks; ++t) {
+    const int a0 = static_cast<int>(static_cast<long long>(n) * t / blocks);
+    const int a1 = static_cast<int>(static_cast<long long>(n) * (t + 1) / blocks);
     std::vector<int>& out = part_[t];
     out.clear();
     out.reserve(static_cast<std::size_t>(a1 - a0) * 8);
@@ -240,7 +259,7 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   for (int a = 0; a < n; ++a) row_start[a + 1] = row_start[a] + count[a + 1];
   nbr.clear();
   nbr.reserve(row_start[n]);
-  for (int t = 0; t < threads; ++t) nbr.insert(nbr.end(), part_[t].begin(), part_[t].end());
+  for (int t = 0; t < blocks; ++t) nbr.insert(nbr.end(), part_[t].begin(), part_[t].end());
   shear.assign(nbr.size(), Vec3{});
 
   // Row chunks for the threads' pair kernels, balanced by their cost as measured on a settling
@@ -278,6 +297,31 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   carry_history(std::move(old), sorted_ids_);
   pos_at_build_ = X;
   ++builds_;
+}
+
+void NeighborList::carry_by_slot() {
+  // As carry_history, with the particles' old slots for their ids: a pair's record is in the old
+  // row of its lower old slot, oriented from that slot's particle.
+  const int n = static_cast<int>(perm.size());
+  old_slot_.resize(n);
+  for (int k = 0; k < n; ++k) old_slot_[old_perm_[k]] = k;
+  const int* os = old_slot_.data();
+  const int* ostart = old_row_start_.data();
+  const int* onbr = old_nbr_.data();
+  const Vec3* oshear = old_shear_.data();
+#pragma omp parallel for schedule(static) if (parallel(n))
+  for (int a = 0; a < n; ++a) {
+    const int oa = os[perm[a]];
+    for (int k = row_start[a]; k < row_start[a + 1]; ++k) {
+      const int ob = os[perm[nbr[k]]];
+      const int lo = std::min(oa, ob), hi = std::max(oa, ob);
+      const int* q = std::lower_bound(onbr + ostart[lo], onbr + ostart[lo + 1], hi);
+      if (q == onbr + ostart[lo + 1] || *q != hi) continue;
+      const Vec3& s = oshear[q - onbr];
+      if (s.x == 0 && s.y == 0 && s.z == 0) continue;  // (as history_entries: no record)
+      shear[k] = oa < ob ? s : -s;
+    }
+  }
 }
 
 std::vector<NeighborList::HistoryEntry> NeighborList::history_entries() const {

@@ -88,6 +88,12 @@ class NeighborList {
   static std::vector<HistoryEntry> parse_records(const std::vector<double>& r);
   void build_from(const Particles& p, const std::vector<Vec3>& X, int threads, std::vector<HistoryEntry> old);
   void carry_history(std::vector<HistoryEntry> old, const std::vector<std::int64_t>& ids);
+  // The particle array holds the particles of the last build at the same indices.
+  bool same_particles(const Particles& p) const;
+  // carry_history's result, by the particles' slots in the list before (old_*, swapped out by build).
+  void carry_by_slot();
+  std::vector<int> old_perm_, old_row_start_, old_nbr_, old_slot_;
+  std::vector<Vec3> old_shear_;
   Vec3 box_;
   double skin_ = 0;
   int layer_axis_ = -1;
