@@ -176,8 +176,19 @@ int drive(Simulation& sim, const DriveOptions& o) {
   int stopped_by = 0;  // SIGINT / SIGTERM / SIGUSR1: stop after this step with a checkpoint
   try {
     if (!o.resumed) emit(false);
+    // The steps up to the next one that emits something or checks for signals (every 64, as
+    // stop_requested asks), made in one call: with no gas several share a parallel region.
+    auto steps_to_next_event = [&] {
+      double next = std::min({next_sample, next_snap, next_ckpt, t_end});
+      if (o.png_every_s > 0) next = std::min(next, next_png);
+      const long long s0 = sim.step_count();
+      const long cap = 64 - static_cast<long>(s0 % 64);
+      long k = 1;
+      while (k < cap && static_cast<double>(s0 + k) * dt < next - eps) ++k;
+      return k;
+    };
     while (sim.time_s() < t_end - eps) {
-      sim.step();
+      sim.steps(steps_to_next_event());
       const bool last = sim.time_s() >= t_end - eps;
       emit(last);
       progress.update(sim.time_s());

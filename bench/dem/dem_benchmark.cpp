@@ -121,13 +121,17 @@ nlohmann::ordered_json timed(Simulation& sim, long steps, PrescribedGasDrag* dra
   ContactTally tally;
   constexpr int kSamples = 10;
   double wall = 0;
+  const long every = std::max(1L, steps / kSamples);
   auto t0 = clock::now();
-  for (long k = 0; k < steps; ++k) {
-    sim.step();
-    if (drag || (k + 1) % std::max(1L, steps / kSamples) == 0) {
+  for (long k = 0; k < steps;) {
+    // With no drag, the steps up to the next sample in one call (several to a parallel region).
+    const long n = drag ? 1 : std::min(steps - k, every - k % every);
+    sim.steps(n);
+    k += n;
+    if (drag || k % every == 0) {
       wall += std::chrono::duration<double>(clock::now() - t0).count();
       if (drag) drag->kick(sim.particles(), sim.dt_s());
-      if ((k + 1) % std::max(1L, steps / kSamples) == 0) tally.add(sim);
+      if (k % every == 0) tally.add(sim);
       t0 = clock::now();
     }
   }

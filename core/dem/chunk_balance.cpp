@@ -48,9 +48,9 @@ std::vector<int> ChunkBalance::split(const std::vector<double>& cost_prefix) con
   return boundaries(cost_prefix, share_);
 }
 
-bool ChunkBalance::end_step(const std::vector<double>& cost_prefix, std::vector<int>& chunk) {
+bool ChunkBalance::end_steps(int steps, const std::vector<double>& cost_prefix, std::vector<int>& chunk) {
   const int threads = static_cast<int>(share_.size());
-  if (threads < 2 || ++steps_ < kSteps) return false;
+  if (threads < 2 || (steps_ += steps) < kSteps) return false;
   steps_ = 0;
   if (static_cast<int>(chunk.size()) != threads + 1 || cost_prefix.size() < 2) return false;
   // speed_t = modelled cost of the chunk / busy time; the new share moves halfway toward the

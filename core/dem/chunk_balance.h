@@ -21,7 +21,13 @@ class ChunkBalance {
   void add(int t, double busy_s) { busy_[static_cast<std::size_t>(t) * kPad] += busy_s; }
   // After a step: true (and `chunk` moved) when an update is due and a boundary moves by at
   // least kMinMove rows. cost_prefix: NeighborList::cost_prefix.
-  bool end_step(const std::vector<double>& cost_prefix, std::vector<int>& chunk);
+  bool end_step(const std::vector<double>& cost_prefix, std::vector<int>& chunk) {
+    return end_steps(1, cost_prefix, chunk);
+  }
+  // The same after `steps` steps (each thread's busy time added for each); steps_left() steps
+  // at most, so that an update falls where it is due.
+  bool end_steps(int steps, const std::vector<double>& cost_prefix, std::vector<int>& chunk);
+  int steps_left() const { return kSteps - steps_; }
   // A new list (equal-cost chunks): the boundaries for the learnt shares; false when they stay.
   bool apply(const std::vector<double>& cost_prefix, std::vector<int>& chunk) const;
   // The boundaries that give each thread its learnt share of the cost (equal after reset()).

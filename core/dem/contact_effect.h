@@ -95,6 +95,12 @@ class ContactEffect : public Effect {
   double fused_step(World& w, bool drift, bool kick, const Vec3* extra = nullptr);
   // The second half kick alone (after other effects added their forces); returns that sum.
   double fused_kick(Particles& p, double dt);
+  // `steps` calls of fused_step(w, true, true), bit for bit, with several steps in one parallel
+  // region where the state is resident (contact_fused_batch.cpp): there one step's second half
+  // kick and the next step's first half kick and drift are one pass over the thread's slots, and
+  // there is no fork or join between the steps. Returns the steps made: `steps`, or fewer when
+  // a step's state was not finite (then sum is not finite). sum: the last step's (fused_step).
+  long fused_steps(World& w, long steps, double& sum);
   // Resident state: with the passes joined or split alike, the state lives in the sorted
   // copies between list builds, and fused_step
   // writes the particle arrays only when a list is built. The engine allows it where nothing
@@ -151,7 +157,10 @@ class ContactEffect : public Effect {
   // The chunks moved (or were set by a build): per-thread capacities, kernel ranges, boundary
   // slots and their incoming pairs.
   void chunks_changed();
-  void after_fused_step();  // the balancer's update, or the test jitter
+  // After `steps` fused steps (at most steps_to_rebalance()): the balancer's update, or the
+  // test jitter.
+  void after_fused_steps(int steps);
+  int steps_to_rebalance() const;
   // Thread t's boundary slots: F[b] = (0 - their incoming pair forces in pair order) + F[b].
   void gather_boundary(int t, Vec3* F, Vec3* T);
   std::vector<int> low_;            // per slot: the lowest other chunk listing a pair to it, or -1
@@ -172,6 +181,12 @@ class ContactEffect : public Effect {
   std::vector<char> was_valid_;                 // ... listed since the last build
   void after_build(const Particles& p, int threads);  // buffers, fused walls
   bool fused_region(Particles& p, double dt, bool drift, bool check, bool kick, const Vec3* extra, double& sum);
+  // fused_steps: whether the next steps may run as a batch; one batch of at most len steps, of
+  // which `made` completed; returns kBatchDone, kBatchStale (step made + 1 drifted onto a stale
+  // list: to be rebuilt and its forces and kick made) or kBatchNotFinite.
+  bool batch_ready(const Particles& p) const;
+  static constexpr int kBatchDone = 0, kBatchStale = 1, kBatchNotFinite = 2;
+  int batch_region(Particles& p, double dt, long len, long& made, double& sum);
   FusedDem fused_;
   bool fused_on_ = false;
   bool split_passes_ = true;  // fused_region: particle and slot passes apart (setup_buffers)

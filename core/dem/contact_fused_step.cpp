@@ -54,14 +54,30 @@ double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* ex
     rebuild(p, threads_);
     fused_region(p, dt, false, false, kick, extra, sum);
   }
-  if (threads_ > 1) after_fused_step();
+  if (threads_ > 1) {
+    if (balance_on_ && jitter_every_ == 0)
+      for (int t = 0; t < threads_; ++t) {
+        balance_.add(t, busy_[static_cast<std::size_t>(t) * 16]);
+        pbalance_.add(t, busy_[static_cast<std::size_t>(t) * 16 + 8]);
+      }
+    after_fused_steps(1);
+  }
   return sum;
 }
 
-void ContactEffect::after_fused_step() {
+int ContactEffect::steps_to_rebalance() const {
+  if (threads_ < 2) return 1 << 30;
+  if (jitter_every_ > 0) return static_cast<int>(jitter_every_ - jitter_steps_ % jitter_every_);
+  if (balance_on_) return std::max(1, std::min(balance_.steps_left(), pbalance_.steps_left()));
+  return 1 << 30;
+}
+
+void ContactEffect::after_fused_steps(int steps) {
   bool moved = false, moved_p = false;
   if (jitter_every_ > 0) {  // tests: boundaries anywhere, every n steps
-    if (++jitter_steps_ % jitter_every_ == 0) {
+    const long long before = jitter_steps_;
+    jitter_steps_ += steps;
+    if (jitter_steps_ / jitter_every_ != before / jitter_every_) {
       const int n = static_cast<int>(nl_.size());
       unsigned h = static_cast<unsigned>(jitter_steps_) * 2654435761u;
       for (int t = 1; t < threads_; ++t) {
@@ -78,13 +94,9 @@ void ContactEffect::after_fused_step() {
       }
       moved = moved_p = true;
     }
-  } else if (balance_on_) {
-    for (int t = 0; t < threads_; ++t) {
-      balance_.add(t, busy_[static_cast<std::size_t>(t) * 16]);
-      pbalance_.add(t, busy_[static_cast<std::size_t>(t) * 16 + 8]);
-    }
-    moved = balance_.end_step(nl_.cost_prefix, nl_.chunk);
-    moved_p = pbalance_.end_step(nl_.pass_cost_prefix, pchunk_);
+  } else if (balance_on_) {  // (the threads' busy times were added)
+    moved = balance_.end_steps(steps, nl_.cost_prefix, nl_.chunk);
+    moved_p = pbalance_.end_steps(steps, nl_.pass_cost_prefix, pchunk_);
   }
   if (moved || moved_p) ++chunk_moves_;
   if (moved) chunks_changed();  // (passes_changed() too)

@@ -4,6 +4,7 @@
 // times dt / 2) are expanded to 3 n at each list build. The operations are the
 // per-slot passes' own, in their order, so the bits agree with them.
 #pragma once
+#include <cmath>
 
 namespace bedlab::dem::resident {
 
@@ -11,9 +12,9 @@ namespace bedlab::dem::resident {
 inline void kick_drift(double* __restrict x, double* __restrict v, const double* __restrict f,
                        const double* __restrict imh, double dt, int j0, int j1) {
   for (int j = j0; j < j1; ++j) {
-    const double vj = v[j] + imh[j] * f[j];
+    const double vj = std::fma(imh[j], f[j], v[j]);
     v[j] = vj;
-    x[j] += (imh[j] > 0 ? dt : 0.0) * vj;
+    x[j] = std::fma(imh[j] > 0 ? dt : 0.0, vj, x[j]);
   }
 }
 
@@ -23,7 +24,7 @@ inline double kick(const double* __restrict x, double* __restrict v, const doubl
   double s = 0;  // (finiteness only: the order of the sum does not matter)
 #pragma omp simd reduction(+ : s)
   for (int j = j0; j < j1; ++j) {
-    const double vj = v[j] + imh[j] * f[j];
+    const double vj = std::fma(imh[j], f[j], v[j]);
     v[j] = vj;
     s += x[j] + vj;
   }
@@ -35,7 +36,7 @@ inline double spin(double* __restrict w, const double* __restrict t, const doubl
   double s = 0;
 #pragma omp simd reduction(+ : s)
   for (int j = j0; j < j1; ++j) {
-    const double wj = w[j] + iih[j] * t[j];
+    const double wj = std::fma(iih[j], t[j], w[j]);
     w[j] = wj;
     s += wj;
   }
@@ -52,13 +53,45 @@ inline double force_kick(const double* __restrict x, double* __restrict v, doubl
     for (int j = j0; j < j1; ++j) {
       const double fj = f[j] + g[j];
       f[j] = fj;
-      const double vj = v[j] + imh[j] * fj;
+      const double vj = std::fma(imh[j], fj, v[j]);
       v[j] = vj;
       s += x[j] + vj;
     }
     return s;
   }
   return kick(x, v, f, imh, j0, j1);
+}
+
+// One step's gravity and second half kick (force_kick) and the next step's first half kick and
+// drift (kick_drift) in one pass, with their operations in their order (the same bits); returns
+// force_kick's sum.
+inline double kick_kick_drift(double* __restrict x, double* __restrict v, double* __restrict f,
+                              const double* __restrict g, const double* __restrict imh, double dt, int j0, int j1) {
+  double s = 0;
+#pragma omp simd reduction(+ : s)
+  for (int j = j0; j < j1; ++j) {
+    const double fj = g ? f[j] + g[j] : f[j];
+    f[j] = fj;
+    const double vj = std::fma(imh[j], fj, v[j]);
+    s += x[j] + vj;
+    const double vk = std::fma(imh[j], fj, vj);
+    v[j] = vk;
+    x[j] = std::fma(imh[j] > 0 ? dt : 0.0, vk, x[j]);
+  }
+  return s;
+}
+
+// spin twice: one step's second half kick of the angular velocity and the next step's first;
+// returns the first's sum.
+inline double spin_spin(double* __restrict w, const double* __restrict t, const double* __restrict iih, int j0, int j1) {
+  double s = 0;
+#pragma omp simd reduction(+ : s)
+  for (int j = j0; j < j1; ++j) {
+    const double wj = std::fma(iih[j], t[j], w[j]);
+    s += wj;
+    w[j] = std::fma(iih[j], t[j], wj);
+  }
+  return s;
 }
 
 inline void copy(double* __restrict a, const double* __restrict b, int j0, int j1) {

@@ -171,7 +171,6 @@ void Simulation::step_fused() {
     others();
     sum = contacts->fused_kick(particles_, dt_);
   }
-  for (auto& e : effects_) e->end_step(w);
   ++step_;
   time_ = step_ * dt_;
   if (!std::isfinite(sum)) {  // check_finite names the field and particle
@@ -204,14 +203,51 @@ void Simulation::step() {
   dem::kick_drift(particles_, dt_, rotation_);
   compute_forces();
   dem::kick(particles_, dt_, rotation_);
-  for (auto& e : effects_) e->end_step(w);
   ++step_;
   time_ = step_ * dt_;  // no accumulated round-off: time is exactly step * dt
   check_finite();
 }
 
+void Simulation::steps(long n) {
+  if (!fused_ || ddem_ || !others_.empty()) {
+    for (long k = 0; k < n; ++k) step();
+    return;
+  }
+  if (n > 0 && !forces_valid_) {  // F(t0) and the first step
+    step();
+    --n;
+  }
+  if (n <= 0) return;
+  using clock = std::chrono::steady_clock;
+  World& w = *world_;
+  w.time_s = time_;
+  w.step = step_;
+  w.dt_s = dt_;
+  w.inlet_velocity_m_per_s = inlet_velocity_m_per_s();
+  auto* contacts = static_cast<dem::ContactEffect*>(fused_);
+  double sum = 0;
+  auto t0 = clock::now();
+  const long made = contacts->fused_steps(w, n, sum);
+  fused_->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+  step_ += made;
+  time_ = step_ * dt_;
+  if (!std::isfinite(sum)) {  // as step_fused
+    check_finite();
+    throw NumericalError("particle state overflowed (|x| or |v| ~ 1e308) at t = " + std::to_string(time_) + " s");
+  }
+}
+
 void Simulation::advance_to(double t_s) {
-  while (time_ < t_s - 0.5 * dt_) step();
+  // The steps step() would make while time() < t_s - dt/2 (time = step * dt exactly).
+  const double lim = t_s - 0.5 * dt_;
+  long n = 0;
+  if (time_ < lim) {
+    const double last = std::floor(lim / dt_);
+    if (!(last < 1e15)) throw InputError("t_s", "= " + std::to_string(t_s) + " s is more than 1e15 steps away");
+    n = std::max(0L, static_cast<long>(last) - static_cast<long>(step_) - 1);
+    while (static_cast<double>(step_ + n) * dt_ < lim) ++n;
+  }
+  steps(n);
 }
 
 void Simulation::check_finite() const {

@@ -29,7 +29,6 @@ void Simulation::step_decomposed() {
   if (!ddem_->after_drift(particles_)) check_finite_all();
   ddem_->end_step(contacts->fused_step(w, false, true));
   fused_->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
-  for (auto& e : effects_) e->end_step(w);
   ++step_;
   time_ = step_ * dt_;
 }

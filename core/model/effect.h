@@ -8,7 +8,6 @@
 //   zero forces
 //   for each effect: add_forces(world)     <- effects accumulate into particles.force/torque
 //   kick half                    (dem/integrator)
-//   for each effect: end_step(world)
 // A gas model advances its fluid inside add_forces every `coupling interval` DEM steps and
 // re-applies its held particle forces on the steps in between (DEM sub-cycling).
 #pragma once
@@ -47,7 +46,6 @@ class Effect {
   // Called once after all effects are built and particles exist.
   virtual void setup(World&) {}
   virtual void add_forces(World& w) = 0;
-  virtual void end_step(World&) {}
   // Gas models add their slice/field and diagnostics to outgoing frames.
   virtual void fill_frame(Frame&) const {}
   // Largest dt this effect tolerates (s); the engine refuses a scene whose dt exceeds it.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
 #include <set>
 
 #include "dem/contact_effect.h"
@@ -414,4 +415,102 @@ TEST(Neighbors, ShiftedRebuildTestMissesNoContact) {
   EXPECT_GT(y_max - y_min, 5 * skin) << "the bed did not move as a whole";
   EXPECT_GT(builds, 5);
   EXPECT_LT(builds, plain_builds) << "the shift saved no build";
+}
+
+// A list rebuilt over the same particle array carries each pair's history by the particles'
+// old slots: every pair listed before keeps its value (oriented by the new row), a new pair
+// starts at zero, and a pair whose history was zero stays +0 (as the carry by ids does).
+TEST(Neighbors, HistoryCarriedBySlotsKeepsEveryListedPair) {
+  Scene s = dense_scene();
+  Particles p;
+  build_packing(s, p);
+  const double skin = 0.15 * 0.9e-3;
+  NeighborList nl;
+  nl.configure(s.box_m, skin);
+  nl.build(p, 2);
+  auto mark = [&](std::int64_t lo, std::int64_t hi) { return Vec3{double(lo), double(hi), (lo + hi) % 3 == 0 ? 0.0 : 1.0}; };
+  std::set<std::pair<std::int64_t, std::int64_t>> before;
+  for (std::size_t a = 0; a < nl.size(); ++a)
+    for (int k = nl.row_start[a]; k < nl.row_start[a + 1]; ++k) {
+      const auto i = p.id[nl.perm[a]], j = p.id[nl.perm[nl.nbr[k]]];
+      const Vec3 m = mark(std::min(i, j), std::max(i, j));
+      nl.shear[k] = m.z == 0 ? Vec3{} : (i < j ? m : -m);  // a third with no history
+      before.insert({std::min(i, j), std::max(i, j)});
+    }
+  // Move everything by up to 1.5 skins: the sorted order changes, pairs leave and come.
+  PyRandom rng(7);
+  for (Vec3& x : p.pos) x += Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)} * (1.5 * skin);
+  nl.build(p, 2);
+  int kept = 0, fresh = 0;
+  for (std::size_t a = 0; a < nl.size(); ++a)
+    for (int k = nl.row_start[a]; k < nl.row_start[a + 1]; ++k) {
+      const auto i = p.id[nl.perm[a]], j = p.id[nl.perm[nl.nbr[k]]];
+      const auto key = std::make_pair(std::min(i, j), std::max(i, j));
+      const Vec3 m = mark(key.first, key.second);
+      const Vec3 want = before.count(key) && m.z != 0 ? (i < j ? m : -m) : Vec3{};
+      ASSERT_EQ(nl.shear[k].x, want.x);
+      ASSERT_EQ(nl.shear[k].y, want.y);
+      ASSERT_EQ(nl.shear[k].z, want.z);
+      ASSERT_FALSE(std::signbit(nl.shear[k].x) && want.x == 0) << "a carried zero is -0";
+      kept += want.z != 0;
+      fresh += !before.count(key);
+    }
+  EXPECT_GT(kept, 100);
+  EXPECT_GT(fresh, 20);
+}
+
+namespace {
+// 3000 steps of bed_2400 settling from a lattice (gravity, walls, friction, rotation, the
+// tangential dashpot) on `threads` threads: one step() at a time, or by Simulation::steps in
+// calls of `batch` steps, the particles read between the calls. Returns
+// position, velocity and angular velocity of every particle, and the list builds.
+std::pair<std::vector<Vec3>, long long> batch_run(int threads, long batch, int jitter) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  ContactEffect::set_rebalance_every(jitter);
+  Simulation d(bed_2400("lattice"));
+  constexpr long kSteps = 3000;
+  double probe = 0;
+  for (long k = 0; k < kSteps; k += batch) {
+    if (batch == 1) d.step();
+    else d.steps(std::min(batch, kSteps - k));
+    // A read between the calls: of the const particles (written back, the state stays
+    // resident) or of the mutable ones (the next step gathers from them).
+    const Simulation& cd = d;
+    probe += (k / batch) % 3 == 2 ? d.particles().pos[0].y : cd.particles().pos[0].y;
+  }
+  long long builds = 0;
+  for (const auto& e : d.effects())
+    if (auto* c = dynamic_cast<const ContactEffect*>(e.get())) builds = c->neighbors().builds();
+  ContactEffect::set_rebalance_every(0);
+  omp_set_num_threads(saved);
+  EXPECT_EQ(d.step_count(), kSteps);
+  std::vector<Vec3> out;
+  const Particles& p = d.particles();
+  for (const auto* a : {&p.pos, &p.vel, &p.omega}) out.insert(out.end(), a->begin(), a->end());
+  return {out, builds};
+}
+}  // namespace
+
+// Several steps to one parallel region (one step's second half kick joined with the next
+// step's first half kick and drift, list rebuilds inside the calls, the balancer moving the
+// chunks between regions or the test's jitter) give the same bits as one step at a time.
+TEST(Neighbors, SeveralStepsToARegionGiveTheSameBitsAsOneAtATime) {
+  const auto one = batch_run(1, 1, 0);
+  EXPECT_GT(one.second, 5) << "too few list builds to test the rebuild inside a call";
+  struct Case {
+    int threads;
+    long batch;
+    int jitter;
+  };
+  for (const Case c : {Case{1, 3000, 0}, Case{2, 1, 0}, Case{2, 3000, 0}, Case{2, 97, 0}, Case{2, 500, 7}}) {
+    const auto r = batch_run(c.threads, c.batch, c.jitter);
+    EXPECT_EQ(r.second, one.second);
+    ASSERT_EQ(r.first.size(), one.first.size());
+    for (std::size_t i = 0; i < r.first.size(); ++i) {
+      ASSERT_EQ(r.first[i].x, one.first[i].x) << c.threads << " threads, steps of " << c.batch << ", value " << i;
+      ASSERT_EQ(r.first[i].y, one.first[i].y) << c.threads << " threads, steps of " << c.batch << ", value " << i;
+      ASSERT_EQ(r.first[i].z, one.first[i].z) << c.threads << " threads, steps of " << c.batch << ", value " << i;
+    }
+  }
 }

@@ -1,0 +1,191 @@
+// Several fused DEM steps in one parallel region (ContactEffect::fused_steps, contact_effect.h):
+// one step's second half kick and the next step's first half kick and drift in one pass over
+// the thread's slots, and no fork or join between the steps.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/errors.h"
+
+#include "dem/contact_effect.h"
+#include "dem/parallel.h"
+#include "dem/resident_passes.h"
+#include "dem/wall_effect.h"
+
+namespace bedlab::dem {
+
+namespace {
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat doubles");
+double* flat(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
+}  // namespace
+
+bool ContactEffect::batch_ready(const Particles& p) const {
+  return fused_on_ && resident_ok_ && resident_on_ && fused_.rotation == rotation_ && p.n_local == p.size() &&
+         sorted_current_ && !restore_pending_ && nl_.builds() > 0 && p.size() == nl_.size() &&
+         kernel_threads(static_cast<long>(p.size())) == threads_;
+}
+
+long ContactEffect::fused_steps(World& w, long steps, double& sum) {
+  Particles& p = w.particles;
+  long done = 0;
+  sum = 0;
+  while (done < steps) {
+    if (!batch_ready(p) || steps - done == 1) {  // (the first step after a build gathers from p)
+      sum = fused_step(w, true, true);
+      ++done;
+      if (!std::isfinite(sum)) return done;
+      continue;
+    }
+    const long len = std::min<long>(steps - done, steps_to_rebalance());
+    long made = 0;
+    const int outcome = batch_region(p, w.dt_s, len, made, sum);
+    done += made;
+    if (threads_ > 1 && made > 0) after_fused_steps(static_cast<int>(made));
+    if (outcome == kBatchNotFinite) return done;
+    if (outcome == kBatchStale) {  // the next step drifted, its list is stale: as fused_step
+      write_back(p);
+      rebuild(p, threads_);
+      fused_region(p, w.dt_s, false, false, true, nullptr, sum);
+      if (threads_ > 1) {
+        if (balance_on_ && jitter_every_ == 0)
+          for (int t = 0; t < threads_; ++t) {
+            balance_.add(t, busy_[static_cast<std::size_t>(t) * 16]);
+            pbalance_.add(t, busy_[static_cast<std::size_t>(t) * 16 + 8]);
+          }
+        after_fused_steps(1);
+      }
+      ++done;
+      if (!std::isfinite(sum)) return done;
+    }
+  }
+  return done;
+}
+
+int ContactEffect::batch_region(Particles& p, double dt, long len, long& made, double& sum) {
+  if (threads_ > 1 && omp_in_parallel())
+    throw NumericalError("DEM: the fused step was called inside a parallel region (it needs a team of " +
+                         std::to_string(threads_) + " threads)");
+  if (dt != consts_dt_) expand_constants(dt);
+  const int* chunk = pchunk_.data();  // (no chunk moves inside: len <= steps_to_rebalance())
+  const Vec3* x0 = x0s_.data();
+  const double skin = nl_.skin();
+  const bool rot = rotation_;
+  const bool grav = fused_.gravity;
+  WallEffect* walls = fused_.walls;
+  constexpr int kPad = 16;
+  flag_.assign(static_cast<std::size_t>(threads_) * kPad, 0);
+  shift_sum_.assign(static_cast<std::size_t>(threads_) * kPad, 0.0);
+  part_sum_.assign(static_cast<std::size_t>(threads_) * 8, 0.0);
+  Vec3* fs = fs_.data();
+  Vec3* ts = ts_.data();
+  double* X = flat(xs_);
+  double* V = flat(vs_);
+  double* F = flat(fs_);
+  double* W = rot ? flat(ws_) : nullptr;
+  double* T = rot ? flat(ts_) : nullptr;
+  const double* G = grav ? flat(mg_) : nullptr;
+  const double* imh = imh3_.data();
+  const double* iih = iih3_.data();
+  const bool timed = threads_ > 1 && balance_on_ && jitter_every_ == 0;
+  to_slots_ = true;
+  long steps_made = 0;
+  int outcome = kBatchDone;
+  Vec3 shift = shift_;
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+    const int t = omp_get_thread_num();
+    const int k0 = chunk[t], k1 = chunk[t + 1];
+    double t_mark = timed ? omp_get_wtime() : 0, t_pass = 0, t_kernel = 0;
+    Vec3 c = shift_;  // the rebuild test's common shift, as every thread computes it
+    // The rebuild test of the thread's slots (as fused_region's), into flag_ and shift_sum_.
+    auto test_slots = [&](int extra_flags) {
+      const RebuildTest test(c, skin);
+      double lx = 1e300, ly = 1e300, lz = 1e300, hx = -1e300, hy = -1e300, hz = -1e300;
+      int moved = 0;
+      const Vec3* xs = xs_.data();
+#pragma omp simd reduction(min : lx, ly, lz) reduction(max : hx, hy, hz) reduction(| : moved)
+      for (int k = k0; k < k1; ++k) {
+        const Vec3 d = xs[k] - x0[k];
+        lx = std::min(lx, d.x);
+        ly = std::min(ly, d.y);
+        lz = std::min(lz, d.z);
+        hx = std::max(hx, d.x);
+        hy = std::max(hy, d.y);
+        hz = std::max(hz, d.z);
+        moved |= test.stale(d) ? 1 : 0;
+      }
+      flag_[t * kPad] = moved | extra_flags;
+      double* m = &shift_sum_[t * kPad];
+      m[0] = lx, m[1] = ly, m[2] = lz, m[3] = hx, m[4] = hy, m[5] = hz;
+    };
+    // The first step's first half kick and drift.
+    resident::kick_drift(X, V, F, imh, dt, 3 * k0, 3 * k1);
+    if (rot) resident::spin(W, T, iih, 3 * k0, 3 * k1);
+    test_slots(0);
+    long j = 0;  // steps completed
+    for (;;) {
+      if (timed) t_pass += omp_get_wtime() - t_mark;
+      bar_.wait();
+      int any = 0;
+      for (int th = 0; th < threads_; ++th) any |= flag_[th * kPad];
+      if (any) {  // step j + 1 drifted onto a stale list (1), or step j's state is not finite (2)
+#pragma omp master
+        outcome = (any & 2) ? kBatchNotFinite : kBatchStale;
+        break;
+      }
+      for (int a = 0; a < 3; ++a) {  // the next step's shift: the midrange of this one's displacements
+        double lo = 1e300, hi = -1e300;
+        for (int th = 0; th < threads_; ++th) {
+          lo = std::min(lo, shift_sum_[th * kPad + a]);
+          hi = std::max(hi, shift_sum_[th * kPad + 3 + a]);
+        }
+        c[a] = lo <= hi ? 0.5 * (lo + hi) : 0.0;
+      }
+      if (timed) t_mark = omp_get_wtime();
+      (this->*kernel_)(dt, t);
+      if (timed) t_kernel += omp_get_wtime() - t_mark;
+      bar_.wait();
+      if (timed) t_mark = omp_get_wtime();
+      gather_boundary(t, fs, rot ? ts : nullptr);
+      if (walls) {
+        const WallEffect::WallInputs in{xs_.data(), vs_.data(), rot ? ws_.data() : nullptr, rs_.data(), ms_.data(),
+                                        ims_.data(), nullptr};
+        walls->fused_kernel(in, dt, t, fs, rot ? ts : nullptr);
+      }
+      double s;
+      if (j + 1 == len) {  // the last step: its second half kick only
+        s = resident::force_kick(X, V, F, G, imh, 3 * k0, 3 * k1);
+        if (rot) s += resident::spin(W, T, iih, 3 * k0, 3 * k1);
+        part_sum_[t * 8] = s;
+        ++j;
+        if (timed) t_pass += omp_get_wtime() - t_mark;
+        break;
+      }
+      s = resident::kick_kick_drift(X, V, F, G, imh, dt, 3 * k0, 3 * k1);
+      if (rot) s += resident::spin_spin(W, T, iih, 3 * k0, 3 * k1);
+      part_sum_[t * 8] = s;
+      ++j;
+      test_slots(std::isfinite(s) ? 0 : 2);
+    }
+    if (timed) {
+      balance_.add(t, t_kernel);
+      pbalance_.add(t, t_pass);
+    }
+#pragma omp master
+    {
+      steps_made = j;
+      shift = c;
+    }
+  }
+  made = steps_made;
+  index_stale_ = true;  // the sorted copies are ahead of p
+  sum = 0;
+  for (int th = 0; th < threads_; ++th) sum += part_sum_[th * 8];
+  if (outcome == kBatchNotFinite) sum = std::nan("");
+  if (outcome == kBatchDone) shift_ = shift;  // (a stale list is rebuilt: its shift starts at zero)
+  return outcome;
+}
+
+}  // namespace bedlab::dem
