@@ -217,6 +217,7 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   constexpr int kBlockRows = 256;
   const int blocks = threads > 1 ? std::max(threads, (n + kBlockRows - 1) / kBlockRows) : 1;
   if (static_cast<int>(part_.size()) < blocks) part_.resize(blocks);
+  part_used_.resize(part_.size());
   count_.assign(n + 1, 0);
   touching_.assign(n, 0);
   int* count = count_.data();
@@ -225,41 +226,53 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   for (int t = 0; t < blocks; ++t) {
     const int a0 = static_cast<int>(static_cast<long long>(n) * t / blocks);
     const int a1 = static_cast<int>(static_cast<long long>(n) * (t + 1) / blocks);
+    // Each candidate is written and kept by a count (no branch on the distance test).
     std::vector<int>& out = part_[t];
-    out.clear();
-    out.reserve(static_cast<std::size_t>(a1 - a0) * 8);
+    std::size_t used = 0;
+    if (out.size() < static_cast<std::size_t>(a1 - a0) * 8) out.resize(static_cast<std::size_t>(a1 - a0) * 8);
     int c[3];
     for (int a = a0; a < a1; ++a) {
       key_of(xs[a], c);
       const bool ghost_a = perm[a] >= n_owned;  // then only owned partners b
-      const std::size_t before = out.size();
       const Vec3 xa = xs[a];
       const double ra = rs[a];
+      int lo[9], hi[9], m = 0;  // the stencil's slot ranges: 3 x 3 rows of 3 fast-axis cells
+      std::size_t room = 0;
       for (int cs = std::max(0, c[0] - 1); cs <= std::min(ns - 1, c[0] + 1); ++cs)
         for (int cm = std::max(0, c[1] - 1); cm <= std::min(nm - 1, c[1] + 1); ++cm) {
           const int row = (cs * nm + cm) * nf;
-          const int b0 = std::max(a + 1, cell_start_[row + std::max(0, c[2] - 1)]);
-          const int b1 = cell_start_[row + std::min(nf - 1, c[2] + 1) + 1];
-          for (int b = b0; b < b1; ++b) {
-            if (ghost_a && perm[b] >= n_owned) continue;
-            const Vec3 d = xa - xs[b];
-            const double cut = ra + rs[b] + skin_, touch = ra + rs[b];
-            const double r2 = dot(d, d);
-            if (r2 < cut * cut) {
-              out.push_back(b);
-              touching[a] += r2 < touch * touch;
-            }
-          }
+          lo[m] = std::max(a + 1, cell_start_[row + std::max(0, c[2] - 1)]);
+          hi[m] = cell_start_[row + std::min(nf - 1, c[2] + 1) + 1];
+          room += static_cast<std::size_t>(std::max(0, hi[m] - lo[m]));
+          ++m;
         }
-      count[a + 1] = static_cast<int>(out.size() - before);
+      if (used + room > out.size()) out.resize(std::max(2 * out.size(), used + room));
+      int* o = out.data() + used;
+      int cnt = 0, tch = 0;
+      for (int r = 0; r < m; ++r)
+        for (int b = lo[r]; b < hi[r]; ++b) {
+          const Vec3 d = xa - xs[b];
+          const double touch = ra + rs[b];
+          const double cut = touch + skin_;
+          const double r2 = dot(d, d);
+          const bool in = (r2 < cut * cut) & !(ghost_a && perm[b] >= n_owned);
+          o[cnt] = b;
+          cnt += in;
+          tch += in & (r2 < touch * touch);
+        }
+      touching[a] = tch;
+      count[a + 1] = cnt;
+      used += static_cast<std::size_t>(cnt);
     }
+    part_used_[t] = used;
   }
   row_start.resize(n + 1);
   row_start[0] = 0;
   for (int a = 0; a < n; ++a) row_start[a + 1] = row_start[a] + count[a + 1];
   nbr.clear();
   nbr.reserve(row_start[n]);
-  for (int t = 0; t < blocks; ++t) nbr.insert(nbr.end(), part_[t].begin(), part_[t].end());
+  for (int t = 0; t < blocks; ++t)
+    nbr.insert(nbr.end(), part_[t].begin(), part_[t].begin() + static_cast<std::ptrdiff_t>(part_used_[t]));
   shear.assign(nbr.size(), Vec3{});
 
   // Row chunks for the threads' pair kernels, balanced by their cost as measured on a settling

@@ -103,7 +103,8 @@ class NeighborList {
   std::vector<int> cell_start_, cell_of_, count_, touching_;
   std::vector<Vec3> xs_;                 // build scratch: sorted positions and radii
   std::vector<double> rs_;
-  std::vector<std::vector<int>> part_;   // build scratch: pairs of each thread's rows
+  std::vector<std::vector<int>> part_;   // build scratch: partners found in each block of rows
+  std::vector<std::size_t> part_used_;   // ... how many of part_[t] are
   long long builds_ = 0;
 };
 
