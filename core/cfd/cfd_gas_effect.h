@@ -73,6 +73,13 @@ class CfdGasEffect : public Effect {
     return coupler_.force().data();
   }
   void held_step() { ++calls_; }  // add_forces() less the addition of the held forces
+  // The steps from this one on that take no fluid step (0 on a fluid step), whose held forces
+  // held_forces_without_fluid_step() gives; held_steps(n) is n held_step() calls.
+  long held_steps_ahead(const World& w) const {
+    if (!held_forces_without_fluid_step(w)) return 0;
+    return static_cast<long>(coupler_.interval() - calls_ % coupler_.interval());
+  }
+  void held_steps(long n) { calls_ += n; }
 
   const GasState& state() const { return state_; }
   const CfdParams& params() const { return params_; }

@@ -95,12 +95,13 @@ class ContactEffect : public Effect {
   double fused_step(World& w, bool drift, bool kick, const Vec3* extra = nullptr);
   // The second half kick alone (after other effects added their forces); returns that sum.
   double fused_kick(Particles& p, double dt);
-  // `steps` calls of fused_step(w, true, true), bit for bit, with several steps in one parallel
-  // region where the state is resident (contact_fused_batch.cpp): there one step's second half
-  // kick and the next step's first half kick and drift are one pass over the thread's slots, and
-  // there is no fork or join between the steps. Returns the steps made: `steps`, or fewer when
+  // `steps` calls of fused_step(w, true, true, extra), bit for bit, with several steps in one
+  // parallel region where the state is resident (contact_fused_batch.cpp): there one step's
+  // second half kick and the next step's first half kick and drift are one pass over the
+  // thread's slots, and there is no fork or join between the steps. `extra`: forces (index
+  // space) held over all the steps, or nullptr. Returns the steps made: `steps`, or fewer when
   // a step's state was not finite (then sum is not finite). sum: the last step's (fused_step).
-  long fused_steps(World& w, long steps, double& sum);
+  long fused_steps(World& w, long steps, double& sum, const Vec3* extra = nullptr);
   // Resident state: with the passes joined or split alike, the state lives in the sorted
   // copies between list builds, and fused_step
   // writes the particle arrays only when a list is built. The engine allows it where nothing
@@ -186,7 +187,9 @@ class ContactEffect : public Effect {
   // list: to be rebuilt and its forces and kick made) or kBatchNotFinite.
   bool batch_ready(const Particles& p) const;
   static constexpr int kBatchDone = 0, kBatchStale = 1, kBatchNotFinite = 2;
-  int batch_region(Particles& p, double dt, long len, long& made, double& sum);
+  // E: the held forces in slot order, 3 n doubles (extra_s_), or nullptr.
+  int batch_region(Particles& p, double dt, long len, long& made, double& sum, const double* E);
+  std::vector<double> extra_s_;
   FusedDem fused_;
   bool fused_on_ = false;
   bool split_passes_ = true;  // fused_region: particle and slot passes apart (setup_buffers)

@@ -1,6 +1,7 @@
 // Several fused DEM steps in one parallel region (ContactEffect::fused_steps, contact_effect.h):
 // one step's second half kick and the next step's first half kick and drift in one pass over
-// the thread's slots, and no fork or join between the steps.
+// the thread's slots, and no fork or join between the steps; with a gas's held forces (the
+// steps between its fluid steps) added before each kick, as fused_step adds them.
 #include <omp.h>
 
 #include <algorithm>
@@ -27,27 +28,37 @@ bool ContactEffect::batch_ready(const Particles& p) const {
          kernel_threads(static_cast<long>(p.size())) == threads_;
 }
 
-long ContactEffect::fused_steps(World& w, long steps, double& sum) {
+long ContactEffect::fused_steps(World& w, long steps, double& sum, const Vec3* extra) {
   Particles& p = w.particles;
   long done = 0;
   sum = 0;
   while (done < steps) {
     if (!batch_ready(p) || steps - done == 1) {  // (the first step after a build gathers from p)
-      sum = fused_step(w, true, true);
+      sum = fused_step(w, true, true, extra);
       ++done;
       if (!std::isfinite(sum)) return done;
       continue;
     }
     const long len = std::min<long>(steps - done, steps_to_rebalance());
+    if (extra) {  // the held forces in slot order, per component (this list's)
+      const int n = static_cast<int>(nl_.size());
+      extra_s_.resize(3 * static_cast<std::size_t>(n));
+      for (int k = 0; k < n; ++k) {
+        const Vec3& e = extra[nl_.perm[k]];
+        extra_s_[3 * k] = e.x;
+        extra_s_[3 * k + 1] = e.y;
+        extra_s_[3 * k + 2] = e.z;
+      }
+    }
     long made = 0;
-    const int outcome = batch_region(p, w.dt_s, len, made, sum);
+    const int outcome = batch_region(p, w.dt_s, len, made, sum, extra ? extra_s_.data() : nullptr);
     done += made;
     if (threads_ > 1 && made > 0) after_fused_steps(static_cast<int>(made));
     if (outcome == kBatchNotFinite) return done;
     if (outcome == kBatchStale) {  // the next step drifted, its list is stale: as fused_step
       write_back(p);
       rebuild(p, threads_);
-      fused_region(p, w.dt_s, false, false, true, nullptr, sum);
+      fused_region(p, w.dt_s, false, false, true, extra, sum);
       if (threads_ > 1) {
         if (balance_on_ && jitter_every_ == 0)
           for (int t = 0; t < threads_; ++t) {
@@ -63,7 +74,7 @@ long ContactEffect::fused_steps(World& w, long steps, double& sum) {
   return done;
 }
 
-int ContactEffect::batch_region(Particles& p, double dt, long len, long& made, double& sum) {
+int ContactEffect::batch_region(Particles& p, double dt, long len, long& made, double& sum, const double* E) {
   if (threads_ > 1 && omp_in_parallel())
     throw NumericalError("DEM: the fused step was called inside a parallel region (it needs a team of " +
                          std::to_string(threads_) + " threads)");
@@ -156,14 +167,14 @@ int ContactEffect::batch_region(Particles& p, double dt, long len, long& made, d
       }
       double s;
       if (j + 1 == len) {  // the last step: its second half kick only
-        s = resident::force_kick(X, V, F, G, imh, 3 * k0, 3 * k1);
+        s = resident::force_kick(X, V, F, G, E, imh, 3 * k0, 3 * k1);
         if (rot) s += resident::spin(W, T, iih, 3 * k0, 3 * k1);
         part_sum_[t * 8] = s;
         ++j;
         if (timed) t_pass += omp_get_wtime() - t_mark;
         break;
       }
-      s = resident::kick_kick_drift(X, V, F, G, imh, dt, 3 * k0, 3 * k1);
+      s = resident::kick_kick_drift(X, V, F, G, E, imh, dt, 3 * k0, 3 * k1);
       if (rot) s += resident::spin_spin(W, T, iih, 3 * k0, 3 * k1);
       part_sum_[t * 8] = s;
       ++j;

@@ -276,7 +276,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
         }
       };
       if (resident && kick && !extra) {  // gravity and the second half kick in one pass
-        s += resident::force_kick(flat(xs_), flat(vs_), flat(fs_), grav ? flat(mg_) : nullptr, imh3_.data(), 3 * k0,
+        s += resident::force_kick(flat(xs_), flat(vs_), flat(fs_), grav ? flat(mg_) : nullptr, nullptr, imh3_.data(), 3 * k0,
                                   3 * k1);
         if (rot_k) s += resident::spin(flat(ws_), flat(ts_), iih3_.data(), 3 * k0, 3 * k1);
       } else if (resident) {  // force, torque and the second half kick in sorted space

@@ -43,34 +43,39 @@ inline double spin(double* __restrict w, const double* __restrict t, const doubl
   return s;
 }
 
-// Gravity and the second half kick in one pass: f += g (g: nullptr, or m g per component), then
-// v += (im dt/2) f; returns the sum of x and the new v.
+// Gravity, held forces and the second half kick in one pass: f += g, then f += e (g, e: nullptr,
+// or per component: m g, held forces in slot order), then v += (im dt/2) f; returns the sum of x
+// and the new v.
 inline double force_kick(const double* __restrict x, double* __restrict v, double* __restrict f,
-                         const double* __restrict g, const double* __restrict imh, int j0, int j1) {
-  double s = 0;
-  if (g) {
-#pragma omp simd reduction(+ : s)
-    for (int j = j0; j < j1; ++j) {
-      const double fj = f[j] + g[j];
-      f[j] = fj;
-      const double vj = std::fma(imh[j], fj, v[j]);
-      v[j] = vj;
-      s += x[j] + vj;
-    }
-    return s;
-  }
-  return kick(x, v, f, imh, j0, j1);
-}
-
-// One step's gravity and second half kick (force_kick) and the next step's first half kick and
-// drift (kick_drift) in one pass, with their operations in their order (the same bits); returns
-// force_kick's sum.
-inline double kick_kick_drift(double* __restrict x, double* __restrict v, double* __restrict f,
-                              const double* __restrict g, const double* __restrict imh, double dt, int j0, int j1) {
+                         const double* __restrict g, const double* __restrict e, const double* __restrict imh,
+                         int j0, int j1) {
+  if (!g && !e) return kick(x, v, f, imh, j0, j1);
   double s = 0;
 #pragma omp simd reduction(+ : s)
   for (int j = j0; j < j1; ++j) {
-    const double fj = g ? f[j] + g[j] : f[j];
+    double fj = f[j];
+    if (g) fj = fj + g[j];
+    if (e) fj = fj + e[j];
+    f[j] = fj;
+    const double vj = std::fma(imh[j], fj, v[j]);
+    v[j] = vj;
+    s += x[j] + vj;
+  }
+  return s;
+}
+
+// One step's gravity, held forces and second half kick (force_kick) and the next step's first
+// half kick and drift (kick_drift) in one pass, with their operations in their order (the same bits); returns
+// force_kick's sum.
+inline double kick_kick_drift(double* __restrict x, double* __restrict v, double* __restrict f,
+                              const double* __restrict g, const double* __restrict e, const double* __restrict imh,
+                              double dt, int j0, int j1) {
+  double s = 0;
+#pragma omp simd reduction(+ : s)
+  for (int j = j0; j < j1; ++j) {
+    double fj = f[j];
+    if (g) fj = fj + g[j];
+    if (e) fj = fj + e[j];
     f[j] = fj;
     const double vj = std::fma(imh[j], fj, v[j]);
     s += x[j] + vj;

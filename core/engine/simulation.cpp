@@ -209,31 +209,42 @@ void Simulation::step() {
 }
 
 void Simulation::steps(long n) {
-  if (!fused_ || ddem_ || !others_.empty()) {
+  // Batched: a DEM with no gas, or with a CFD gas over the steps between its fluid steps.
+  if (!fused_ || ddem_ || !(others_.empty() || cfd_)) {
     for (long k = 0; k < n; ++k) step();
     return;
   }
-  if (n > 0 && !forces_valid_) {  // F(t0) and the first step
-    step();
-    --n;
-  }
-  if (n <= 0) return;
   using clock = std::chrono::steady_clock;
   World& w = *world_;
-  w.time_s = time_;
-  w.step = step_;
-  w.dt_s = dt_;
-  w.inlet_velocity_m_per_s = inlet_velocity_m_per_s();
   auto* contacts = static_cast<dem::ContactEffect*>(fused_);
-  double sum = 0;
-  auto t0 = clock::now();
-  const long made = contacts->fused_steps(w, n, sum);
-  fused_->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
-  step_ += made;
-  time_ = step_ * dt_;
-  if (!std::isfinite(sum)) {  // as step_fused
-    check_finite();
-    throw NumericalError("particle state overflowed (|x| or |v| ~ 1e308) at t = " + std::to_string(time_) + " s");
+  while (n > 0) {
+    w.time_s = time_;
+    w.step = step_;
+    w.dt_s = dt_;
+    w.inlet_velocity_m_per_s = inlet_velocity_m_per_s();
+    long k = n;
+    const Vec3* held = nullptr;
+    if (cfd_ && forces_valid_) {
+      k = std::min(n, cfd_->held_steps_ahead(w));
+      held = cfd_->held_forces_without_fluid_step(w);
+    }
+    if (!forces_valid_ || k < 2) {  // F(t0) first, a fluid step, or a single held step
+      step();
+      --n;
+      continue;
+    }
+    double sum = 0;
+    auto t0 = clock::now();
+    const long made = contacts->fused_steps(w, k, sum, held);
+    fused_->wall_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+    if (cfd_) cfd_->held_steps(made);
+    step_ += made;
+    time_ = step_ * dt_;
+    n -= made;
+    if (!std::isfinite(sum)) {  // as step_fused
+      check_finite();
+      throw NumericalError("particle state overflowed (|x| or |v| ~ 1e308) at t = " + std::to_string(time_) + " s");
+    }
   }
 }
 

@@ -30,8 +30,8 @@ class Simulation {
   ~Simulation();
 
   void step();                       // one DEM step
-  // n DEM steps, as n step() calls bit for bit; a DEM with no gas makes them several to one
-  // parallel region (ContactEffect::fused_steps).
+  // n DEM steps, as n step() calls bit for bit; a DEM with no gas, or with a CFD gas between
+  // its fluid steps, makes them several to one parallel region (ContactEffect::fused_steps).
   void steps(long n);
   void advance_to(double t_s);       // steps until time() >= t_s
   // The particles and diagnostics; with gas_fields also each effect's gas slice and 3-D field

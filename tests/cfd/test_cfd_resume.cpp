@@ -6,6 +6,9 @@
 // history (that part belongs to the DEM checkpoint); the gas is fluidising the bed (U = 0.45).
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -131,6 +134,42 @@ TEST(CfdResume, MissingOrMismatchedKeyIsNamed) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("gas:cfd/dem_substeps"), std::string::npos) << e.what();
   }
+}
+
+// Simulation::steps makes the steps between fluid steps several to one parallel region, the
+// held forces added before each kick: the same bits as one step() at a time (tolerance 0), on
+// one thread (400 particles) and on two (2400, with friction), in calls that start and end
+// anywhere in the coupling cycle (7 DEM steps per fluid step), the particles read between them.
+TEST(CfdResume, SeveralStepsToARegionGiveTheSameBitsAsOneAtATime) {
+  Json big = small_bed();
+  big["domain"]["size_m"] = {0.0288, 0.0576, 0.0054};
+  big["particles"]["count"] = 2400;
+  big["packing"]["fill_height_m"] = 0.03;
+  big["effects"] = {{"friction", true}, {"rotation", true}};
+  const int saved = omp_get_max_threads();
+  for (const auto& [scene, threads] : {std::make_pair(small_bed(), 1), std::make_pair(big, 2)}) {
+    omp_set_num_threads(threads);
+    auto run = [&](long batch) {
+      Simulation s(parse_scene(scene));
+      const Simulation& cs = s;
+      constexpr long kSteps = 1003;
+      double probe = 0;
+      for (long k = 0; k < kSteps; k += batch) {
+        if (batch == 1) s.step();
+        else s.steps(std::min(batch, kSteps - k));
+        probe += cs.particles().pos[0].y;
+      }
+      EXPECT_EQ(s.step_count(), kSteps);
+      return std::make_pair(s.particles().pos, s.particles().vel);
+    };
+    const auto one = run(1);
+    for (const long batch : {1003L, 100L, 13L}) {
+      const auto r = run(batch);
+      EXPECT_TRUE(same_bits(r.first, one.first)) << threads << " threads, steps of " << batch;
+      EXPECT_TRUE(same_bits(r.second, one.second)) << threads << " threads, steps of " << batch;
+    }
+  }
+  omp_set_num_threads(saved);
 }
 
 }  // namespace
