@@ -1,7 +1,7 @@
 // A barrier for the threads of one OpenMP parallel region that spins on a shared generation
-// count. libgomp's barrier makes a futex system call on every round, which costs about 1 us
-// on a virtualised host against a few tens of ns for a spin round (bench/dem/README.md), and
-// the DEM step meets two barriers. A thread that has spun kSpins rounds sleeps on the count
+// count. libgomp's barrier makes a futex system call on every round, slow on a virtualised host,
+// and the DEM step meets two barriers (its gain: docs/performance.md, the DEM levers). A thread
+// that has spun kSpins rounds sleeps on the count
 // (std::atomic::wait), so that an oversubscribed run (more threads than cores) does not burn
 // the core the thread it waits for needs. Every thread of the region must call wait() the same
 // number of times; reset() only outside the region.
