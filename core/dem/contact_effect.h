@@ -161,6 +161,7 @@ class ContactEffect : public Effect {
   // After `steps` fused steps (at most steps_to_rebalance()): the balancer's update, or the
   // test jitter.
   void after_fused_steps(int steps);
+  void after_fused_region();  // a fused_region step's busy times to the balancers, then that
   int steps_to_rebalance() const;
   // Thread t's boundary slots: F[b] = (0 - their incoming pair forces in pair order) + F[b].
   void gather_boundary(int t, Vec3* F, Vec3* T);

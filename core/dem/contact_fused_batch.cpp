@@ -59,14 +59,7 @@ long ContactEffect::fused_steps(World& w, long steps, double& sum, const Vec3* e
       write_back(p);
       rebuild(p, threads_);
       fused_region(p, w.dt_s, false, false, true, extra, sum);
-      if (threads_ > 1) {
-        if (balance_on_ && jitter_every_ == 0)
-          for (int t = 0; t < threads_; ++t) {
-            balance_.add(t, busy_[static_cast<std::size_t>(t) * 16]);
-            pbalance_.add(t, busy_[static_cast<std::size_t>(t) * 16 + 8]);
-          }
-        after_fused_steps(1);
-      }
+      after_fused_region();
       ++done;
       if (!std::isfinite(sum)) return done;
     }

@@ -54,15 +54,18 @@ double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* ex
     rebuild(p, threads_);
     fused_region(p, dt, false, false, kick, extra, sum);
   }
-  if (threads_ > 1) {
-    if (balance_on_ && jitter_every_ == 0)
-      for (int t = 0; t < threads_; ++t) {
-        balance_.add(t, busy_[static_cast<std::size_t>(t) * 16]);
-        pbalance_.add(t, busy_[static_cast<std::size_t>(t) * 16 + 8]);
-      }
-    after_fused_steps(1);
-  }
+  after_fused_region();
   return sum;
+}
+
+void ContactEffect::after_fused_region() {
+  if (threads_ < 2) return;
+  if (balance_on_ && jitter_every_ == 0)
+    for (int t = 0; t < threads_; ++t) {
+      balance_.add(t, busy_[static_cast<std::size_t>(t) * 16]);
+      pbalance_.add(t, busy_[static_cast<std::size_t>(t) * 16 + 8]);
+    }
+  after_fused_steps(1);
 }
 
 int ContactEffect::steps_to_rebalance() const {

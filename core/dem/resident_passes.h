@@ -43,6 +43,14 @@ inline double spin(double* __restrict w, const double* __restrict t, const doubl
   return s;
 }
 
+// Component j of the force with gravity and held forces: (f + g) + e (g, e: nullptr or 3 n).
+inline double total_force(const double* f, const double* g, const double* e, int j) {
+  double fj = f[j];
+  if (g) fj = fj + g[j];
+  if (e) fj = fj + e[j];
+  return fj;
+}
+
 // Gravity, held forces and the second half kick in one pass: f += g, then f += e (g, e: nullptr,
 // or per component: m g, held forces in slot order), then v += (im dt/2) f; returns the sum of x
 // and the new v.
@@ -53,9 +61,7 @@ inline double force_kick(const double* __restrict x, double* __restrict v, doubl
   double s = 0;
 #pragma omp simd reduction(+ : s)
   for (int j = j0; j < j1; ++j) {
-    double fj = f[j];
-    if (g) fj = fj + g[j];
-    if (e) fj = fj + e[j];
+    const double fj = total_force(f, g, e, j);
     f[j] = fj;
     const double vj = std::fma(imh[j], fj, v[j]);
     v[j] = vj;
@@ -73,9 +79,7 @@ inline double kick_kick_drift(double* __restrict x, double* __restrict v, double
   double s = 0;
 #pragma omp simd reduction(+ : s)
   for (int j = j0; j < j1; ++j) {
-    double fj = f[j];
-    if (g) fj = fj + g[j];
-    if (e) fj = fj + e[j];
+    const double fj = total_force(f, g, e, j);
     f[j] = fj;
     const double vj = std::fma(imh[j], fj, v[j]);
     s += x[j] + vj;

@@ -58,16 +58,21 @@ std::set<std::pair<std::int64_t, std::int64_t>> listed(const NeighborList& nl, c
     }
   return s;
 }
+// dense_scene()'s packing in p and a list over it with the default skin (0.15 d), built once.
+double dense_list(Particles& p, NeighborList& nl) {
+  const Scene s = dense_scene();
+  build_packing(s, p);
+  const double skin = 0.15 * 0.9e-3;
+  nl.configure(s.box_m, skin);
+  nl.build(p, 2);
+  return skin;
+}
 }  // namespace
 
 TEST(Neighbors, ListHoldsEveryPairWithinCutoffAndKeepsHistory) {
-  Scene s = dense_scene();
   Particles p;
-  build_packing(s, p);
-  const double skin = 0.15 * 0.9e-3;
   NeighborList nl;
-  nl.configure(s.box_m, skin);
-  nl.build(p, 2);
+  const double skin = dense_list(p, nl);
   EXPECT_EQ(listed(nl, p), brute(p, skin));
   // Mark each pair's history with its ids (oriented lower id -> higher id).
   auto mark = [&](std::int64_t lo, std::int64_t hi) { return Vec3{double(lo), double(hi), 1.0}; };
@@ -421,13 +426,9 @@ TEST(Neighbors, ShiftedRebuildTestMissesNoContact) {
 // old slots: every pair listed before keeps its value (oriented by the new row), a new pair
 // starts at zero, and a pair whose history was zero stays +0 (as the carry by ids does).
 TEST(Neighbors, HistoryCarriedBySlotsKeepsEveryListedPair) {
-  Scene s = dense_scene();
   Particles p;
-  build_packing(s, p);
-  const double skin = 0.15 * 0.9e-3;
   NeighborList nl;
-  nl.configure(s.box_m, skin);
-  nl.build(p, 2);
+  const double skin = dense_list(p, nl);
   auto mark = [&](std::int64_t lo, std::int64_t hi) { return Vec3{double(lo), double(hi), (lo + hi) % 3 == 0 ? 0.0 : 1.0}; };
   std::set<std::pair<std::int64_t, std::int64_t>> before;
   for (std::size_t a = 0; a < nl.size(); ++a)
