@@ -17,10 +17,7 @@
 
 namespace bedlab::dem {
 
-namespace {
-static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat doubles");
-double* flat(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
-}  // namespace
+using resident::flat;
 
 bool ContactEffect::batch_ready(const Particles& p) const {
   return fused_on_ && resident_ok_ && resident_on_ && fused_.rotation == rotation_ && p.n_local == p.size() &&
@@ -112,12 +109,7 @@ int ContactEffect::batch_region(Particles& p, double dt, long len, long& made, d
 #pragma omp simd reduction(min : lx, ly, lz) reduction(max : hx, hy, hz) reduction(| : moved)
       for (int k = k0; k < k1; ++k) {
         const Vec3 d = xs[k] - x0[k];
-        lx = std::min(lx, d.x);
-        ly = std::min(ly, d.y);
-        lz = std::min(lz, d.z);
-        hx = std::max(hx, d.x);
-        hy = std::max(hy, d.y);
-        hz = std::max(hz, d.z);
+        resident::widen(lx, ly, lz, hx, hy, hz, d);
         moved |= test.stale(d) ? 1 : 0;
       }
       flag_[t * kPad] = moved | extra_flags;

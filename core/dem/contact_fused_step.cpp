@@ -15,19 +15,8 @@
 
 namespace bedlab::dem {
 
-namespace {
-static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat doubles");
-double* flat(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
-// The box of the displacements seen: least (l) and greatest (h) per axis.
-inline void widen(double& lx, double& ly, double& lz, double& hx, double& hy, double& hz, const Vec3& d) {
-  lx = std::min(lx, d.x);
-  ly = std::min(ly, d.y);
-  lz = std::min(lz, d.z);
-  hx = std::max(hx, d.x);
-  hy = std::max(hy, d.y);
-  hz = std::max(hz, d.z);
-}
-}  // namespace
+using resident::flat;
+using resident::widen;
 
 double ContactEffect::fused_step(World& w, bool drift, bool kick, const Vec3* extra) {
   Particles& p = w.particles;

@@ -4,9 +4,26 @@
 // times dt / 2) are expanded to 3 n at each list build. The operations are the
 // per-slot passes' own, in their order, so the bits agree with them.
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "common/vec3.h"
 
 namespace bedlab::dem::resident {
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat doubles");
+inline double* flat(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
+
+// The box of the displacements seen (the rebuild test's shift): least (l) and greatest (h) per axis.
+inline void widen(double& lx, double& ly, double& lz, double& hx, double& hy, double& hz, const Vec3& d) {
+  lx = std::min(lx, d.x);
+  ly = std::min(ly, d.y);
+  lz = std::min(lz, d.z);
+  hx = std::max(hx, d.x);
+  hy = std::max(hy, d.y);
+  hz = std::max(hz, d.z);
+}
 
 // First half kick, v += (im dt/2) f, then the drift, x += step v (step: dt, 0 when frozen: im 0).
 inline void kick_drift(double* __restrict x, double* __restrict v, const double* __restrict f,
@@ -31,17 +48,21 @@ inline double kick(const double* __restrict x, double* __restrict v, const doubl
   return s;
 }
 
-// Half kick of the angular velocity, w += (ii dt/2) t; returns the sum of the new w.
-inline double spin(double* __restrict w, const double* __restrict t, const double* __restrict iih, int j0, int j1) {
+// Half kick of the angular velocity, w += (ii dt/2) t, `times` times (2: one step's second half
+// kick and the next step's first); returns the sum of w after the first.
+template <int times>
+inline double spin_times(double* __restrict w, const double* __restrict t, const double* __restrict iih, int j0, int j1) {
   double s = 0;
 #pragma omp simd reduction(+ : s)
   for (int j = j0; j < j1; ++j) {
-    const double wj = std::fma(iih[j], t[j], w[j]);
-    w[j] = wj;
+    double wj = std::fma(iih[j], t[j], w[j]);
     s += wj;
+    if constexpr (times == 2) wj = std::fma(iih[j], t[j], wj);
+    w[j] = wj;
   }
   return s;
 }
+inline double spin(double* w, const double* t, const double* iih, int j0, int j1) { return spin_times<1>(w, t, iih, j0, j1); }
 
 // Component j of the force with gravity and held forces: (f + g) + e (g, e: nullptr or 3 n).
 inline double total_force(const double* f, const double* g, const double* e, int j) {
@@ -90,17 +111,9 @@ inline double kick_kick_drift(double* __restrict x, double* __restrict v, double
   return s;
 }
 
-// spin twice: one step's second half kick of the angular velocity and the next step's first;
-// returns the first's sum.
-inline double spin_spin(double* __restrict w, const double* __restrict t, const double* __restrict iih, int j0, int j1) {
-  double s = 0;
-#pragma omp simd reduction(+ : s)
-  for (int j = j0; j < j1; ++j) {
-    const double wj = std::fma(iih[j], t[j], w[j]);
-    s += wj;
-    w[j] = std::fma(iih[j], t[j], wj);
-  }
-  return s;
+// spin twice: one step's second half kick of the angular velocity and the next step's first.
+inline double spin_spin(double* w, const double* t, const double* iih, int j0, int j1) {
+  return spin_times<2>(w, t, iih, j0, j1);
 }
 
 inline void copy(double* __restrict a, const double* __restrict b, int j0, int j1) {
