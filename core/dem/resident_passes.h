@@ -73,42 +73,39 @@ inline double total_force(const double* f, const double* g, const double* e, int
 }
 
 // Gravity, held forces and the second half kick in one pass: f += g, then f += e (g, e: nullptr,
-// or per component: m g, held forces in slot order), then v += (im dt/2) f; returns the sum of x
-// and the new v.
-inline double force_kick(const double* __restrict x, double* __restrict v, double* __restrict f,
-                         const double* __restrict g, const double* __restrict e, const double* __restrict imh,
-                         int j0, int j1) {
-  if (!g && !e) return kick(x, v, f, imh, j0, j1);
+// or per component: m g, held forces in slot order), then v += (im dt/2) f; with `drift_next`
+// also the next step's first half kick and drift (kick_drift's operations, in their order: the
+// same bits). Returns the sum of x and v after the second half kick.
+template <bool drift_next>
+inline double force_kick_then(double* __restrict x, double* __restrict v, double* __restrict f,
+                              const double* __restrict g, const double* __restrict e, const double* __restrict imh,
+                              double dt, int j0, int j1) {
+  if constexpr (!drift_next)
+    if (!g && !e) return kick(x, v, f, imh, j0, j1);
   double s = 0;
 #pragma omp simd reduction(+ : s)
   for (int j = j0; j < j1; ++j) {
     const double fj = total_force(f, g, e, j);
     f[j] = fj;
     const double vj = std::fma(imh[j], fj, v[j]);
-    v[j] = vj;
     s += x[j] + vj;
+    if constexpr (drift_next) {
+      const double vk = std::fma(imh[j], fj, vj);
+      v[j] = vk;
+      x[j] = std::fma(imh[j] > 0 ? dt : 0.0, vk, x[j]);
+    } else {
+      v[j] = vj;
+    }
   }
   return s;
 }
-
-// One step's gravity, held forces and second half kick (force_kick) and the next step's first
-// half kick and drift (kick_drift) in one pass, with their operations in their order (the same bits); returns
-// force_kick's sum.
-inline double kick_kick_drift(double* __restrict x, double* __restrict v, double* __restrict f,
-                              const double* __restrict g, const double* __restrict e, const double* __restrict imh,
+inline double force_kick(double* x, double* v, double* f, const double* g, const double* e, const double* imh, int j0,
+                         int j1) {
+  return force_kick_then<false>(x, v, f, g, e, imh, 0.0, j0, j1);
+}
+inline double kick_kick_drift(double* x, double* v, double* f, const double* g, const double* e, const double* imh,
                               double dt, int j0, int j1) {
-  double s = 0;
-#pragma omp simd reduction(+ : s)
-  for (int j = j0; j < j1; ++j) {
-    const double fj = total_force(f, g, e, j);
-    f[j] = fj;
-    const double vj = std::fma(imh[j], fj, v[j]);
-    s += x[j] + vj;
-    const double vk = std::fma(imh[j], fj, vj);
-    v[j] = vk;
-    x[j] = std::fma(imh[j] > 0 ? dt : 0.0, vk, x[j]);
-  }
-  return s;
+  return force_kick_then<true>(x, v, f, g, e, imh, dt, j0, j1);
 }
 
 // spin twice: one step's second half kick of the angular velocity and the next step's first.
