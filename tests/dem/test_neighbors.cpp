@@ -6,6 +6,7 @@
 #include <set>
 
 #include "dem/contact_effect.h"
+#include "dem_scenes.h"
 #include "dem_test_util.h"
 #include "dem/neighbor_list.h"
 #include "dem/packing.h"
@@ -18,26 +19,8 @@ using namespace bedlab;
 using namespace bedlab::dem;
 
 namespace {
-Scene dense_scene() {
-  Scene s;
-  s.box_m = {8e-3, 16e-3, 4e-3};
-  s.particles.count = 350;  // solid fraction 0.26 (random fill jams near 0.3 here)
-  s.packing.kind = "random_fill";
-  s.packing.seed = 11;
-  s.packing.initial_speed_m_per_s = 0.1;
-  return s;
-}
-
-// 2400 particles of dense_scene() in a box 4x its volume (above kMinParallel, so 2 threads are 2
-// threads), with the tangential dashpot, packed as `packing`.
-Scene bed_2400(const char* packing) {
-  Scene s = dense_scene();
-  s.box_m = {16e-3, 32e-3, 8e-3};
-  s.particles.count = 2400;
-  s.packing.kind = packing;
-  s.particles.material.tangential_damping = 0.3;
-  return s;
-}
+using test::bed_2400;
+using test::dense_scene;
 
 std::set<std::pair<std::int64_t, std::int64_t>> brute(const Particles& p, double extra) {
   std::set<std::pair<std::int64_t, std::int64_t>> s;
@@ -458,60 +441,4 @@ TEST(Neighbors, HistoryCarriedBySlotsKeepsEveryListedPair) {
     }
   EXPECT_GT(kept, 100);
   EXPECT_GT(fresh, 20);
-}
-
-namespace {
-// 3000 steps of bed_2400 settling from a lattice (gravity, walls, friction, rotation, the
-// tangential dashpot) on `threads` threads: one step() at a time, or by Simulation::steps in
-// calls of `batch` steps, the particles read between the calls. Returns
-// position, velocity and angular velocity of every particle, and the list builds.
-std::pair<std::vector<Vec3>, long long> batch_run(int threads, long batch, int jitter) {
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(threads);
-  ContactEffect::set_rebalance_every(jitter);
-  Simulation d(bed_2400("lattice"));
-  constexpr long kSteps = 3000;
-  double probe = 0;
-  for (long k = 0; k < kSteps; k += batch) {
-    if (batch == 1) d.step();
-    else d.steps(std::min(batch, kSteps - k));
-    // A read between the calls: of the const particles (written back, the state stays
-    // resident) or of the mutable ones (the next step gathers from them).
-    const Simulation& cd = d;
-    probe += (k / batch) % 3 == 2 ? d.particles().pos[0].y : cd.particles().pos[0].y;
-  }
-  long long builds = 0;
-  for (const auto& e : d.effects())
-    if (auto* c = dynamic_cast<const ContactEffect*>(e.get())) builds = c->neighbors().builds();
-  ContactEffect::set_rebalance_every(0);
-  omp_set_num_threads(saved);
-  EXPECT_EQ(d.step_count(), kSteps);
-  std::vector<Vec3> out;
-  const Particles& p = d.particles();
-  for (const auto* a : {&p.pos, &p.vel, &p.omega}) out.insert(out.end(), a->begin(), a->end());
-  return {out, builds};
-}
-}  // namespace
-
-// Several steps to one parallel region (one step's second half kick joined with the next
-// step's first half kick and drift, list rebuilds inside the calls, the balancer moving the
-// chunks between regions or the test's jitter) give the same bits as one step at a time.
-TEST(Neighbors, SeveralStepsToARegionGiveTheSameBitsAsOneAtATime) {
-  const auto one = batch_run(1, 1, 0);
-  EXPECT_GT(one.second, 5) << "too few list builds to test the rebuild inside a call";
-  struct Case {
-    int threads;
-    long batch;
-    int jitter;
-  };
-  for (const Case c : {Case{1, 3000, 0}, Case{2, 1, 0}, Case{2, 3000, 0}, Case{2, 97, 0}, Case{2, 500, 7}}) {
-    const auto r = batch_run(c.threads, c.batch, c.jitter);
-    EXPECT_EQ(r.second, one.second);
-    ASSERT_EQ(r.first.size(), one.first.size());
-    for (std::size_t i = 0; i < r.first.size(); ++i) {
-      ASSERT_EQ(r.first[i].x, one.first[i].x) << c.threads << " threads, steps of " << c.batch << ", value " << i;
-      ASSERT_EQ(r.first[i].y, one.first[i].y) << c.threads << " threads, steps of " << c.batch << ", value " << i;
-      ASSERT_EQ(r.first[i].z, one.first[i].z) << c.threads << " threads, steps of " << c.batch << ", value " << i;
-    }
-  }
 }
