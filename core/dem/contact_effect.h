@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "dem/chunk_balance.h"
-#include "model/spin_barrier.h"
 #include "dem/contact_law.h"
 #include "dem/contact_simd.h"
 #include "dem/neighbor_list.h"
 #include "model/effect.h"
+#include "model/spin_barrier.h"
 
 namespace bedlab::dem {
 
@@ -161,7 +161,7 @@ class ContactEffect : public Effect {
   // After `steps` fused steps (at most steps_to_rebalance()): the balancer's update, or the
   // test jitter.
   void after_fused_steps(int steps);
-  void after_fused_region();  // a fused_region step's busy times to the balancers, then that
+  void after_fused_region();  // after a fused_region step: its busy times to the balancers, after_fused_steps(1)
   int steps_to_rebalance() const;
   // Thread t's boundary slots: F[b] = (0 - their incoming pair forces in pair order) + F[b].
   void gather_boundary(int t, Vec3* F, Vec3* T);
