@@ -70,7 +70,7 @@ int ContactEffect::batch_region(Particles& p, double dt, long len, long& made, d
                          std::to_string(threads_) + " threads)");
   if (dt != consts_dt_) expand_constants(dt);
   const int* chunk = pchunk_.data();  // (no chunk moves inside: len <= steps_to_rebalance())
-  const Vec3* x0 = x0s_.data();
+  const double* x0 = flat(x0s_);
   const double skin = nl_.skin();
   const bool rot = rotation_;
   const bool grav = fused_.gravity;
@@ -102,19 +102,11 @@ int ContactEffect::batch_region(Particles& p, double dt, long len, long& made, d
     Vec3 c = shift_;  // the rebuild test's common shift, as every thread computes it
     // The rebuild test of the thread's slots (as fused_region's), into flag_ and shift_sum_.
     auto test_slots = [&](int extra_flags) {
-      const RebuildTest test(c, skin);
-      double lx = 1e300, ly = 1e300, lz = 1e300, hx = -1e300, hy = -1e300, hz = -1e300;
-      int moved = 0;
-      const Vec3* xs = xs_.data();
-#pragma omp simd reduction(min : lx, ly, lz) reduction(max : hx, hy, hz) reduction(| : moved)
-      for (int k = k0; k < k1; ++k) {
-        const Vec3 d = xs[k] - x0[k];
-        resident::widen(lx, ly, lz, hx, hy, hz, d);
-        moved |= test.stale(d) ? 1 : 0;
-      }
-      flag_[t * kPad] = moved | extra_flags;
-      double* m = &shift_sum_[t * kPad];
-      m[0] = lx, m[1] = ly, m[2] = lz, m[3] = hx, m[4] = hy, m[5] = hz;
+      double* m = &shift_sum_[t * kPad];  // the box of the displacements: m[0..2] least, m[3..5] greatest
+      m[0] = m[1] = m[2] = 1e300;
+      m[3] = m[4] = m[5] = -1e300;
+      const bool moved = RebuildTest(c, skin).any_stale(X, x0, k0, k1, m, m + 3);
+      flag_[t * kPad] = static_cast<int>(moved) | extra_flags;
     };
     // The first step's first half kick and drift.
     resident::kick_drift(X, V, F, imh, dt, 3 * k0, 3 * k1);

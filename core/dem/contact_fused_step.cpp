@@ -115,6 +115,7 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
   const int* perm = nl_.perm.data();
   const int* chunk = pchunk_.data();  // each thread's slots of the per-particle passes
   const Vec3* x0 = x0s_.data();  // sorted space, as the constants below
+  const double* flat_x0 = flat(x0s_);
   const RebuildTest test(shift_, nl_.skin());  // (neighbor_list.h)
   const double h = 0.5 * dt;
   const bool rot_k = rotation_;          // contact torques
@@ -207,13 +208,9 @@ bool ContactEffect::fused_region(Particles& p, double dt, bool drift, bool check
         if (rot_i) resident::spin(flat(ws_), flat(ts_), iih3_.data(), 3 * k0, 3 * k1);
       }
       if (check) {
-        const Vec3* xs = xs_.data();
-#pragma omp simd reduction(min : lx, ly, lz) reduction(max : hx, hy, hz) reduction(| : moved)
-        for (int k = k0; k < k1; ++k) {
-          const Vec3 d = xs[k] - x0[k];
-          widen(lx, ly, lz, hx, hy, hz, d);
-          moved |= test.stale(d) ? 1 : 0;
-        }
+        double lo[3] = {lx, ly, lz}, hi[3] = {hx, hy, hz};
+        moved = test.any_stale(flat(xs_), flat_x0, k0, k1, lo, hi);
+        lx = lo[0], ly = lo[1], lz = lo[2], hx = hi[0], hy = hi[1], hz = hi[2];
       }
     } else {
       for (int k = k0; k < k1; ++k) {  // first half kick, drift, gather, rebuild test

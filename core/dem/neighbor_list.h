@@ -8,6 +8,8 @@
 // Contact history (the tangential displacement delta_t per pair) survives rebuilds: it is
 // carried over keyed by the pair's global particle ids, so re-sorting never loses it.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -25,9 +27,28 @@ struct RebuildTest {
   Vec3 c;
   double lim2, wall2;
   RebuildTest(const Vec3& shift, double skin) : c(shift), lim2(0.25 * skin * skin), wall2(skin * skin) {}
-  bool stale(const Vec3& d) const {
-    const Vec3 e = d - c;
-    return dot(e, e) > lim2 || dot(d, d) > wall2;
+  // |v|^2 with one rounding order (fma(z, z, fma(y, y, x x))) on every path, vectorised or not.
+  static double norm2(double x, double y, double z) { return std::fma(z, z, std::fma(y, y, x * x)); }
+  // No branch, so that a loop of it vectorises.
+  bool stale(double dx, double dy, double dz) const {
+    return (norm2(dx - c.x, dy - c.y, dz - c.z) > lim2) | (norm2(dx, dy, dz) > wall2);
+  }
+  bool stale(const Vec3& d) const { return stale(d.x, d.y, d.z); }
+  // Over slots [k0, k1) of flat arrays (slot k's component a at 3 k + a): whether any is stale,
+  // with the box of the displacements x - x0 (least and greatest per axis) widened into lo, hi.
+  bool any_stale(const double* __restrict x, const double* __restrict x0, int k0, int k1, double lo[3],
+                 double hi[3]) const {
+    double lx = lo[0], ly = lo[1], lz = lo[2], hx = hi[0], hy = hi[1], hz = hi[2];
+    int moved = 0;
+#pragma omp simd reduction(min : lx, ly, lz) reduction(max : hx, hy, hz) reduction(| : moved)
+    for (int k = k0; k < k1; ++k) {
+      const double dx = x[3 * k] - x0[3 * k], dy = x[3 * k + 1] - x0[3 * k + 1], dz = x[3 * k + 2] - x0[3 * k + 2];
+      lx = std::min(lx, dx), ly = std::min(ly, dy), lz = std::min(lz, dz);
+      hx = std::max(hx, dx), hy = std::max(hy, dy), hz = std::max(hz, dz);
+      moved |= static_cast<int>(stale(dx, dy, dz));
+    }
+    lo[0] = lx, lo[1] = ly, lo[2] = lz, hi[0] = hx, hi[1] = hy, hi[2] = hz;
+    return moved != 0;
   }
 };
 

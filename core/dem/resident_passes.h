@@ -31,7 +31,7 @@ inline void kick_drift(double* __restrict x, double* __restrict v, const double*
   for (int j = j0; j < j1; ++j) {
     const double vj = std::fma(imh[j], f[j], v[j]);
     v[j] = vj;
-    x[j] = std::fma(imh[j] > 0 ? dt : 0.0, vj, x[j]);
+    x[j] = std::fma(dt * static_cast<double>(imh[j] > 0), vj, x[j]);
   }
 }
 
@@ -64,40 +64,44 @@ inline double spin_times(double* __restrict w, const double* __restrict t, const
 }
 inline double spin(double* w, const double* t, const double* iih, int j0, int j1) { return spin_times<1>(w, t, iih, j0, j1); }
 
-// Component j of the force with gravity and held forces: (f + g) + e (g, e: nullptr or 3 n).
-inline double total_force(const double* f, const double* g, const double* e, int j) {
-  double fj = f[j];
-  if (g) fj = fj + g[j];
-  if (e) fj = fj + e[j];
-  return fj;
-}
-
-// Gravity, held forces and the second half kick in one pass: f += g, then f += e (g, e: nullptr,
+// Gravity, held forces and the second half kick in one pass: f += g, then f += e (g, e: absent,
 // or per component: m g, held forces in slot order), then v += (im dt/2) f; with `drift_next`
 // also the next step's first half kick and drift (kick_drift's operations, in their order: the
-// same bits). Returns the sum of x and v after the second half kick.
-template <bool drift_next>
-inline double force_kick_then(double* __restrict x, double* __restrict v, double* __restrict f,
+// same bits). Returns the sum of x and v after the second half kick. One loop per combination,
+// with no branch in it, so that each vectorises; the drift's step is dt times (im > 0), which is
+// dt or 0 as in kick_drift.
+template <bool drift_next, bool with_g, bool with_e>
+inline double force_kick_loop(double* __restrict x, double* __restrict v, double* __restrict f,
                               const double* __restrict g, const double* __restrict e, const double* __restrict imh,
                               double dt, int j0, int j1) {
-  if constexpr (!drift_next)
-    if (!g && !e) return kick(x, v, f, imh, j0, j1);
   double s = 0;
 #pragma omp simd reduction(+ : s)
   for (int j = j0; j < j1; ++j) {
-    const double fj = total_force(f, g, e, j);
+    double fj = f[j];
+    if constexpr (with_g) fj = fj + g[j];
+    if constexpr (with_e) fj = fj + e[j];
     f[j] = fj;
     const double vj = std::fma(imh[j], fj, v[j]);
     s += x[j] + vj;
     if constexpr (drift_next) {
       const double vk = std::fma(imh[j], fj, vj);
       v[j] = vk;
-      x[j] = std::fma(imh[j] > 0 ? dt : 0.0, vk, x[j]);
+      x[j] = std::fma(dt * static_cast<double>(imh[j] > 0), vk, x[j]);
     } else {
       v[j] = vj;
     }
   }
   return s;
+}
+
+template <bool drift_next>
+inline double force_kick_then(double* x, double* v, double* f, const double* g, const double* e, const double* imh,
+                              double dt, int j0, int j1) {
+  if (g && e) return force_kick_loop<drift_next, true, true>(x, v, f, g, e, imh, dt, j0, j1);
+  if (g) return force_kick_loop<drift_next, true, false>(x, v, f, g, e, imh, dt, j0, j1);
+  if (e) return force_kick_loop<drift_next, false, true>(x, v, f, g, e, imh, dt, j0, j1);
+  if constexpr (!drift_next) return kick(x, v, f, imh, j0, j1);
+  return force_kick_loop<drift_next, false, false>(x, v, f, g, e, imh, dt, j0, j1);
 }
 inline double force_kick(double* x, double* v, double* f, const double* g, const double* e, const double* imh, int j0,
                          int j1) {
