@@ -65,6 +65,16 @@ void ContactEffect::passes_changed() {
   bchunk_.assign(threads + 1, 0);
   for (int t = 0; t <= threads; ++t)
     bchunk_[t] = static_cast<int>(std::lower_bound(bslot_.begin(), bslot_.end(), pchunk_[t]) - bslot_.begin());
+  inner_.assign(2 * static_cast<std::size_t>(threads), 0);
+  const int* chunk = nl_.chunk.data();
+  for (int t = 0; t < threads; ++t) {
+    int lo = std::max(chunk[t], pchunk_[t]);
+    const int hi = std::min(chunk[t + 1], pchunk_[t + 1]);
+    const auto above = std::lower_bound(bslot_.begin(), bslot_.end(), hi);  // the last boundary slot below hi
+    if (above != bslot_.begin() && *(above - 1) >= lo) lo = *(above - 1) + 1;
+    inner_[2 * t] = std::min(lo, hi);
+    inner_[2 * t + 1] = hi;
+  }
 }
 
 void ContactEffect::gather_boundary(int t, Vec3* F, Vec3* T) {

@@ -168,6 +168,11 @@ class ContactEffect : public Effect {
   std::vector<int> low_;            // per slot: the lowest other chunk listing a pair to it, or -1
   std::vector<int> bslot_;          // the boundary slots, ascending
   std::vector<int> bchunk_;         // thread t's (pchunk_): bslot_[bchunk_[t] .. bchunk_[t+1])
+  // Thread t's inner slots [inner_[2t], inner_[2t+1]): of both its pass chunk and its kernel
+  // rows, above every boundary slot among those rows. Their forces are complete once its own
+  // kernel is, and no other thread's kernel reads or writes them, so batch_region's pass takes
+  // them before the other kernels are done (passes_changed sets them).
+  std::vector<int> inner_;
   std::vector<int> bin_start_, bin_pair_;  // CSR: each boundary slot's pairs from above low_, ascending
   std::vector<Vec3> pf_, pq_;       // per listed pair: force on a, n x F_t of a boundary slot's pair
                                     // from above its lowest chunk (zero unless touching; reset by the gather)

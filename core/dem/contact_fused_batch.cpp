@@ -134,28 +134,49 @@ int ContactEffect::batch_region(Particles& p, double dt, long len, long& made, d
       if (timed) t_mark = omp_get_wtime();
       (this->*kernel_)(dt, t);
       if (timed) t_kernel += omp_get_wtime() - t_mark;
-      bar_.wait();
-      if (timed) t_mark = omp_get_wtime();
-      gather_boundary(t, fs, rot ? ts : nullptr);
-      if (walls) {
-        const WallEffect::WallInputs in{xs_.data(), vs_.data(), rot ? ws_.data() : nullptr, rs_.data(), ms_.data(),
-                                        ims_.data(), nullptr};
-        walls->fused_kernel(in, dt, t, fs, rot ? ts : nullptr);
-      }
-      double s;
-      if (j + 1 == len) {  // the last step: its second half kick only
-        s = resident::force_kick(X, V, F, G, E, imh, 3 * k0, 3 * k1);
+      const WallEffect::WallInputs in{xs_.data(), vs_.data(), rot ? ws_.data() : nullptr, rs_.data(), ms_.data(),
+                                      ims_.data(), nullptr};
+      if (j + 1 == len) {  // the last step: its second half kick only, once every kernel is done
+        bar_.wait();
+        if (timed) t_mark = omp_get_wtime();
+        gather_boundary(t, fs, rot ? ts : nullptr);
+        if (walls) walls->fused_kernel(in, dt, t, fs, rot ? ts : nullptr);
+        double s = resident::force_kick(X, V, F, G, E, imh, 3 * k0, 3 * k1);
         if (rot) s += resident::spin(W, T, iih, 3 * k0, 3 * k1);
         part_sum_[t * 8] = s;
         ++j;
         if (timed) t_pass += omp_get_wtime() - t_mark;
         break;
       }
-      s = resident::kick_kick_drift(X, V, F, G, E, imh, dt, 3 * k0, 3 * k1);
-      if (rot) s += resident::spin_spin(W, T, iih, 3 * k0, 3 * k1);
+      // Walls, gravity, the second half kick and the next step's first half kick and drift, and
+      // the rebuild test, of slots [a0, a1): each slot's sums in the same order wherever the
+      // ranges lie (the boundary gather, when it has one, first).
+      double s = 0, box[6] = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+      bool moved = false;
+      const RebuildTest test(c, skin);
+      auto pass = [&](int a0, int a1) {
+        if (a1 <= a0) return;
+        if (walls) walls->fused_kernel_slots(in, dt, t, a0, a1, fs, rot ? ts : nullptr);
+        s += resident::kick_kick_drift(X, V, F, G, E, imh, dt, 3 * a0, 3 * a1);
+        if (rot) s += resident::spin_spin(W, T, iih, 3 * a0, 3 * a1);
+        moved |= test.any_stale(X, x0, a0, a1, box, box + 3);
+      };
+      // A fuzzy barrier: the inner slots while the other kernels may still run, then the rest.
+      const unsigned round = bar_.arrive();
+      if (timed) t_mark = omp_get_wtime();
+      const int i0 = inner_[2 * t], i1 = inner_[2 * t + 1];
+      pass(i0, i1);
+      if (timed) t_pass += omp_get_wtime() - t_mark;
+      bar_.wait_for(round);
+      if (timed) t_mark = omp_get_wtime();
+      gather_boundary(t, fs, rot ? ts : nullptr);
+      pass(k0, i0);
+      pass(i1, k1);
       part_sum_[t * 8] = s;
       ++j;
-      test_slots(std::isfinite(s) ? 0 : 2);
+      // (written only now: until every thread is past the kernels' barrier, others may read them)
+      flag_[t * kPad] = static_cast<int>(moved) | (std::isfinite(s) ? 0 : 2);
+      std::copy(box, box + 6, &shift_sum_[t * kPad]);
     }
     if (timed) {
       balance_.add(t, t_kernel);

@@ -126,6 +126,15 @@ void WallEffect::rechunk_sorted(const std::vector<int>& slot_chunk) {
     chunk_[t] = static_cast<int>(std::lower_bound(cand_dst_.begin(), cand_dst_.end(), slot_chunk[t]) - cand_dst_.begin());
 }
 
+void WallEffect::fused_kernel_slots(const WallInputs& sorted, double dt, int t, int s0, int s1, Vec3* F, Vec3* T) {
+  WallInputs in = sorted;
+  in.src = cand_dst_.data();
+  const auto first = cand_dst_.begin() + chunk_[t], last = cand_dst_.begin() + chunk_[t + 1];  // (ascending)
+  const int c0 = static_cast<int>(std::lower_bound(first, last, s0) - cand_dst_.begin());
+  const int c1 = static_cast<int>(std::lower_bound(first, last, s1) - cand_dst_.begin());
+  (this->*kernel_)(in, dt, c0, c1, F, T);
+}
+
 void WallEffect::setup(World& w) {
   if (fused_) return;  // listed with the contacts' neighbour list (ContactEffect::rebuild)
   rebuild(w.particles, kernel_threads(static_cast<long>(w.particles.size())));
@@ -154,17 +163,18 @@ void WallEffect::add_forces(World& w) {
     }
     const WallInputs in{p.pos.data(), p.vel.data(), p.omega.data(), p.radius.data(), p.mass.data(), p.inv_mass.data(),
                         cand_i_.data()};
-    (this->*kernel_)(in, dt, omp_get_thread_num(), p.force.data(), p.torque.data());
+    const int t = omp_get_thread_num();
+    (this->*kernel_)(in, dt, chunk_[t], chunk_[t + 1], p.force.data(), p.torque.data());
   }
 }
 
 template <bool Fric, bool Rot, bool TDash, bool PairMass>
-void WallEffect::kernel(const WallInputs& in, double dt, int t, Vec3* F, Vec3* T) {
+void WallEffect::kernel(const WallInputs& in, double dt, int c0, int c1, Vec3* F, Vec3* T) {
   const ContactParams c = params_;
   const double sm_nom = std::sqrt(c.m_nominal);  // "nominal": m of the nominal sphere
   const Vec3 zero{};
   const int* src = in.src;
-  for (int k = chunk_[t]; k < chunk_[t + 1]; ++k) {
+  for (int k = c0; k < c1; ++k) {
     const int i = src[k];
     const int face = cand_face_[k];
     const int axis = face / 2;

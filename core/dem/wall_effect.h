@@ -37,10 +37,10 @@ class WallEffect : public Effect {
     const double *r, *m, *im;
     const int* src;
   };
-  // Thread's candidates, inside a parallel region: adds candidate c's force to F[dst(c)] and its
+  // Candidates [c0, c1), inside a parallel region: adds candidate c's force to F[dst(c)] and its
   // torque to T[dst(c)] (dst: the particle index, or the sorted slot when listed by list_sorted).
   template <bool Fric, bool Rot, bool TDash, bool PairMass>
-  void kernel(const WallInputs& in, double dt, int thread, Vec3* F, Vec3* T);
+  void kernel(const WallInputs& in, double dt, int c0, int c1, Vec3* F, Vec3* T);
 
   // Fused DEM step (ContactEffect::attach_fused): the candidates are listed with the contacts'
   // neighbour list, in its sorted order, each thread taking those of the slots it owns
@@ -51,16 +51,17 @@ class WallEffect : public Effect {
   // thread again taking those of its slots.
   void rechunk_sorted(const std::vector<int>& slot_chunk);
   void fused_kernel(const WallInputs& sorted, double dt, int thread, Vec3* F_sorted, Vec3* T_sorted) {
-    WallInputs in = sorted;
-    in.src = cand_dst_.data();
-    (this->*kernel_)(in, dt, thread, F_sorted, T_sorted);
+    fused_kernel_slots(sorted, dt, thread, 0, 1 << 30, F_sorted, T_sorted);
   }
+  // The thread's candidates of the slots [s0, s1) only.
+  void fused_kernel_slots(const WallInputs& sorted, double dt, int thread, int s0, int s1, Vec3* F_sorted,
+                          Vec3* T_sorted);
 
  private:
   void rebuild(const Particles& p, int threads);
   void list(const Particles& p, int threads, const int* perm, const int* slot_chunk);
   double gap(const Particles& p, int i, int face) const;  // distance centre - wall
-  using Kernel = void (WallEffect::*)(const WallInputs&, double, int, Vec3*, Vec3*);
+  using Kernel = void (WallEffect::*)(const WallInputs&, double, int, int, Vec3*, Vec3*);
   ContactParams params_;
   double dt_limit_s_;
   bool friction_, rotation_;
