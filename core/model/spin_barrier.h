@@ -1,15 +1,12 @@
 // A barrier for the threads of one OpenMP parallel region that spins on a shared generation
 // count. libgomp's barrier makes a futex system call on every round, slow on a virtualised host,
 // and the DEM step meets two barriers (its gain: docs/performance.md, the DEM levers). A thread
-// that has spun kSpins rounds yields its core between looks for kYields more (an oversubscribed
-// run, more threads than cores, then lends the core to the thread it waits for), and then sleeps
-// on the count (std::atomic::wait). The yields keep a thread that waits out a stall of the other
-// (a virtualised core taken away for a while) from a sleep, whose wake-up is slow on such a
-// host. Every thread of the region must call wait() the same
-// number of times; reset() only outside the region.
+// that has spun kSpins rounds sleeps on the count (std::atomic::wait), so that an oversubscribed
+// run (more threads than cores) does not burn the core the thread it waits for needs. Every
+// thread of the region must pass every round (wait(), or arrive() then wait_for()); reset()
+// only outside the region.
 #pragma once
 #include <atomic>
-#include <thread>
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -19,8 +16,7 @@ namespace bedlab::loops {
 
 class SpinBarrier {
  public:
-  static constexpr int kSpins = 4000;   // pause rounds before yielding (tens of us)
-  static constexpr int kYields = 2000;  // yields before sleeping (about a microsecond each)
+  static constexpr int kSpins = 4000;  // pause rounds before sleeping (tens of us)
   void reset(int threads) {
     threads_ = threads;
     arrived_.store(0, std::memory_order_relaxed);
@@ -43,10 +39,6 @@ class SpinBarrier {
     for (int i = 0; i < kSpins; ++i) {
       if (gen_.load(std::memory_order_acquire) != g) return;
       pause();
-    }
-    for (int i = 0; i < kYields; ++i) {
-      if (gen_.load(std::memory_order_acquire) != g) return;
-      std::this_thread::yield();
     }
     sleepers_.fetch_add(1, std::memory_order_seq_cst);
     while (gen_.load(std::memory_order_seq_cst) == g) gen_.wait(g, std::memory_order_acquire);

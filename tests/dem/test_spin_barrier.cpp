@@ -1,7 +1,7 @@
 // The fused DEM step's barrier (model/spin_barrier.h): no thread passes a round before every
 // thread has arrived at it, whole or in two halves with work between, on as many threads as
-// cores and on more (its yields), and through its sleep when one thread is late for longer
-// than it spins and yields.
+// cores and on more, and through its sleep when one thread is late for longer
+// than it spins.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -18,7 +18,7 @@ namespace {
 // `rounds` rounds on `threads` threads: each thread counts its arrival, then (after the wait)
 // reads every thread's count. Returns the number of reads that saw a thread behind the round.
 // `split`: arrive(), some work of its own, then wait_for(); `late_us`: thread 1 sleeps this long
-// before arriving at round 3 (the others wait out their spins and yields, then sleep).
+// before arriving at round 3 (the others wait out their spins, then sleep).
 long behind_reads(int threads, int rounds, bool split, int late_us) {
   SpinBarrier bar;
   bar.reset(threads);
@@ -55,7 +55,7 @@ TEST(SpinBarrier, NoThreadPassesARoundBeforeAllArrive) {
   }
 }
 
-// A thread 20 ms late: far beyond the spins and yields (about 2.5 ms), so the others sleep and
+// A thread 20 ms late: far beyond the spins (about 0.1 ms), so the others sleep and
 // must be woken by its arrival (a lost wake-up would hang the test until its timeout).
 TEST(SpinBarrier, SleepersAreWokenByALateThread) {
   for (const bool split : {false, true}) EXPECT_EQ(behind_reads(3, 8, split, 20000), 0) << "split " << split;
