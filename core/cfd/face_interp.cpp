@@ -20,13 +20,13 @@ Bracket bracket(double s, int count) {
 }
 }  // namespace
 
-double interpolate_face(const Grid& g, int a, const std::vector<double>& field, const Vec3& x) {
+namespace {
+// Field of the faces normal to a at x, from the sample coordinates of x along each axis: s[b]
+// on the faces' own axis (b == a), s[b] - 1/2 on the others (the faces' centres).
+double interpolate_at(const Grid& g, int a, const std::vector<double>& field, const double s[3]) {
   const auto dims = g.face_dims(a);
   Bracket br[3];
-  for (int b = 0; b < 3; ++b) {
-    double s = x[b] / g.h[b] - (b == a ? 0.0 : 0.5);
-    br[b] = bracket(s, dims[b]);
-  }
+  for (int b = 0; b < 3; ++b) br[b] = bracket(s[b] - (b == a ? 0.0 : 0.5), dims[b]);
   double v = 0;
   for (int kk = 0; kk < 2; ++kk)
     for (int jj = 0; jj < 2; ++jj)
@@ -38,9 +38,16 @@ double interpolate_face(const Grid& g, int a, const std::vector<double>& field, 
       }
   return v;
 }
+}  // namespace
+
+double interpolate_face(const Grid& g, int a, const std::vector<double>& field, const Vec3& x) {
+  const double s[3] = {x[0] / g.h[0], x[1] / g.h[1], x[2] / g.h[2]};
+  return interpolate_at(g, a, field, s);
+}
 
 Vec3 interpolate_faces(const Grid& g, const std::array<std::vector<double>, 3>& field, const Vec3& x) {
-  return {interpolate_face(g, 0, field[0], x), interpolate_face(g, 1, field[1], x), interpolate_face(g, 2, field[2], x)};
+  const double s[3] = {x[0] / g.h[0], x[1] / g.h[1], x[2] / g.h[2]};  // (shared by the three)
+  return {interpolate_at(g, 0, field[0], s), interpolate_at(g, 1, field[1], s), interpolate_at(g, 2, field[2], s)};
 }
 
 double superficial_face_velocity(const GasState& s, int a, int f) {

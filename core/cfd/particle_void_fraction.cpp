@@ -66,22 +66,20 @@ void BoxVoidFraction::setup(const Grid& g, double bin_m) {
   table_.assign(static_cast<std::size_t>(nb_[0] + 1) * (nb_[1] + 1) * (nb_[2] + 1), 0.0);
 }
 
-double BoxVoidFraction::prefix(double x, double y, double z) const {
-  const double c[3] = {x, y, z};
-  int i0[3];
-  double t[3];
-  for (int a = 0; a < 3; ++a) {
-    const double s = std::clamp(c[a] / hb_[a], 0.0, static_cast<double>(nb_[a]));
-    i0[a] = std::min(static_cast<int>(s), nb_[a] - 1);
-    t[a] = s - i0[a];
-  }
+BoxVoidFraction::At BoxVoidFraction::at(int a, double x) const {
+  const double s = std::clamp(x / hb_[a], 0.0, static_cast<double>(nb_[a]));
+  const int i = std::min(static_cast<int>(s), nb_[a] - 1);
+  return {i, s - i};
+}
+
+double BoxVoidFraction::prefix(const At& x, const At& y, const At& z) const {
   const int sx = 1, sy = nb_[0] + 1, sz = (nb_[0] + 1) * (nb_[1] + 1);
-  const double* T = table_.data() + i0[0] * sx + i0[1] * sy + i0[2] * sz;
+  const double* T = table_.data() + x.i * sx + y.i * sy + z.i * sz;
   // The prefix integral of a piecewise-constant density is trilinear inside each bin.
-  const double x00 = T[0] + t[0] * (T[sx] - T[0]), x10 = T[sy] + t[0] * (T[sy + sx] - T[sy]);
-  const double x01 = T[sz] + t[0] * (T[sz + sx] - T[sz]), x11 = T[sz + sy] + t[0] * (T[sz + sy + sx] - T[sz + sy]);
-  const double y0 = x00 + t[1] * (x10 - x00), y1 = x01 + t[1] * (x11 - x01);
-  return y0 + t[2] * (y1 - y0);
+  const double x00 = T[0] + x.t * (T[sx] - T[0]), x10 = T[sy] + x.t * (T[sy + sx] - T[sy]);
+  const double x01 = T[sz] + x.t * (T[sz + sx] - T[sz]), x11 = T[sz + sy] + x.t * (T[sz + sy + sx] - T[sz + sy]);
+  const double y0 = x00 + y.t * (x10 - x00), y1 = x01 + y.t * (x11 - x01);
+  return y0 + z.t * (y1 - y0);
 }
 
 void BoxVoidFraction::compute(const Particles& p, double eps_min, std::vector<double>& eps, bool exclude_self) {
@@ -135,11 +133,13 @@ void BoxVoidFraction::compute(const Particles& p, double eps_min, std::vector<do
   for (std::size_t i = 0; i < np; ++i) {
     const Vec3& x = p.pos[i];
     if (!inside(x)) continue;
-    double lo[3], hi[3], vol = 1;
+    At lo[3], hi[3];  // the box's faces in the table, each found once for its eight corners
+    double vol = 1;
     for (int a = 0; a < 3; ++a) {
       const double L = g_.length(a), e = std::min(g_.h[a], L);
-      lo[a] = std::clamp(x[a] - 0.5 * e, 0.0, L - e);
-      hi[a] = lo[a] + e;
+      const double l = std::clamp(x[a] - 0.5 * e, 0.0, L - e);
+      lo[a] = at(a, l);
+      hi[a] = at(a, l + e);
       vol *= e;
     }
     const double vs = prefix(hi[0], hi[1], hi[2]) - prefix(lo[0], hi[1], hi[2]) - prefix(hi[0], lo[1], hi[2]) -

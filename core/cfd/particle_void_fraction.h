@@ -46,7 +46,13 @@ class BoxVoidFraction {
   void compute(const Particles& p, double eps_min, std::vector<double>& eps, bool exclude_self = false);
 
  private:
-  double prefix(double x, double y, double z) const;  // solid volume in [0,x] x [0,y] x [0,z]
+  // A coordinate along axis a in the table: its bin i and the fraction t across it.
+  struct At {
+    int i;
+    double t;
+  };
+  At at(int a, double x) const;
+  double prefix(const At& x, const At& y, const At& z) const;  // solid volume in [0,x] x [0,y] x [0,z]
   Grid g_;
   std::array<int, 3> nb_{1, 1, 1};
   std::array<double, 3> hb_{1, 1, 1};
