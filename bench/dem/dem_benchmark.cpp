@@ -97,6 +97,11 @@ long long chunk_moves(const Simulation& sim) {  // the threads' row chunks moved
   return c ? c->chunk_moves() : 0;
 }
 
+std::vector<double> thread_busy(const Simulation& sim) {  // (ContactEffect::thread_busy_s)
+  const auto* c = find_effect<dem::ContactEffect>(sim);
+  return c ? c->thread_busy_s() : std::vector<double>{};
+}
+
 long long builds(const Simulation& sim) {
   const auto* c = find_effect<dem::ContactEffect>(sim);
   return c ? c->neighbors().builds() : 0;
@@ -118,6 +123,7 @@ struct ContactTally {
 nlohmann::ordered_json timed(Simulation& sim, long steps, PrescribedGasDrag* drag = nullptr) {
   using clock = std::chrono::steady_clock;
   const long long b0 = builds(sim), m0 = chunk_moves(sim);
+  const std::vector<double> busy0 = thread_busy(sim);
   ContactTally tally;
   constexpr int kSamples = 10;
   double wall = 0;
@@ -138,13 +144,25 @@ nlohmann::ordered_json timed(Simulation& sim, long steps, PrescribedGasDrag* dra
   wall += std::chrono::duration<double>(clock::now() - t0).count();
   const double n = static_cast<double>(sim.particles().size());
   const BedMetrics m = bed_metrics(sim.particles(), sim.scene().box_m);
-  return {{"particle_steps_per_s", n * steps / wall},
-          {"wall_s", wall},
-          {"neighbour_builds", builds(sim) - b0},
-          {"chunk_moves", chunk_moves(sim) - m0},
-          {"pair_contacts_per_particle", 2 * tally.pairs / tally.samples / n},
-          {"wall_contacts", tally.walls / tally.samples},
-          {"bed_height_m", m.bed_height_m}};
+  nlohmann::ordered_json out = {{"particle_steps_per_s", n * steps / wall},
+                                {"wall_s", wall},
+                                {"neighbour_builds", builds(sim) - b0},
+                                {"chunk_moves", chunk_moves(sim) - m0},
+                                {"pair_contacts_per_particle", 2 * tally.pairs / tally.samples / n},
+                                {"wall_contacts", tally.walls / tally.samples},
+                                {"bed_height_m", m.bed_height_m}};
+  // Each thread's busy seconds in the kernels and the passes (2+ threads): the rest of wall_s is
+  // its waits at the barriers, the list builds and the steps' forks and joins.
+  const std::vector<double> busy1 = thread_busy(sim);
+  if (busy1.size() >= 4 && busy1.size() == busy0.size()) {
+    std::vector<double> kern, pass;
+    for (std::size_t t = 0; 2 * t + 1 < busy1.size(); ++t) {
+      kern.push_back(busy1[2 * t] - busy0[2 * t]);
+      pass.push_back(busy1[2 * t + 1] - busy0[2 * t + 1]);
+    }
+    out["thread_busy_s"] = {{"kernels", kern}, {"passes", pass}};
+  }
+  return out;
 }
 }  // namespace
 

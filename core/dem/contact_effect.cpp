@@ -151,6 +151,7 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
   touch_.resize(threads);
   was_touching_.resize(threads);
   res_.resize(threads);
+  if (busy_total_.size() < 2 * static_cast<std::size_t>(threads)) busy_total_.resize(2 * static_cast<std::size_t>(threads), 0.0);
   if (balance_.threads() != threads) balance_.reset(threads);
   if (pbalance_.threads() != threads) pbalance_.reset(threads);
   busy_.assign(static_cast<std::size_t>(threads) * 16, 0.0);

@@ -74,6 +74,10 @@ class ContactEffect : public Effect {
   static void set_balance(bool on) { balance_on_ = on; }
   static void set_rebalance_every(int n) { jitter_every_ = n; }
   long long chunk_moves() const { return chunk_moves_; }
+  // Seconds each thread was busy in the fused steps' kernels (thread_busy_s()[2 t]) and
+  // per-particle passes ([2 t + 1]), summed since construction: the rest of a thread's wall
+  // time there is waiting at the barriers. Kept where the chunks are balanced (2+ threads).
+  const std::vector<double>& thread_busy_s() const { return busy_total_; }
   // Whether the current list's passes over particles (index space) and over its sorted slots
   // are separate (see fused_region); false on one thread.
   bool split_passes() const { return split_passes_; }
@@ -149,6 +153,8 @@ class ContactEffect : public Effect {
   long long chunk_moves_ = 0;
   long long jitter_steps_ = 0;
   std::vector<double> busy_;  // per thread (padded): this step's busy seconds, kernels and passes
+  std::vector<double> busy_total_;  // thread_busy_s()
+  void add_busy(int t, double kernel_s, double pass_s);  // to the balancers and busy_total_
   // The fused step's per-particle passes (kicks, drift, rebuild test, walls, boundary gathers):
   // thread t's slots [pchunk_[t], pchunk_[t+1]). Apart from the kernels' rows, as the two kinds
   // of work are apart between barriers: each is balanced on its own.

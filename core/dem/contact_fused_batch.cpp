@@ -179,8 +179,7 @@ int ContactEffect::batch_region(Particles& p, double dt, long len, long& made, d
       std::copy(box, box + 6, &shift_sum_[t * kPad]);
     }
     if (timed) {
-      balance_.add(t, t_kernel);
-      pbalance_.add(t, t_pass);
+      add_busy(t, t_kernel, t_pass);
     }
 #pragma omp master
     {

@@ -51,10 +51,16 @@ void ContactEffect::after_fused_region() {
   if (threads_ < 2) return;
   if (balance_on_ && jitter_every_ == 0)
     for (int t = 0; t < threads_; ++t) {
-      balance_.add(t, busy_[static_cast<std::size_t>(t) * 16]);
-      pbalance_.add(t, busy_[static_cast<std::size_t>(t) * 16 + 8]);
+      add_busy(t, busy_[static_cast<std::size_t>(t) * 16], busy_[static_cast<std::size_t>(t) * 16 + 8]);
     }
   after_fused_steps(1);
+}
+
+void ContactEffect::add_busy(int t, double kernel_s, double pass_s) {  // (t's own entries: no race)
+  balance_.add(t, kernel_s);
+  pbalance_.add(t, pass_s);
+  busy_total_[2 * static_cast<std::size_t>(t)] += kernel_s;
+  busy_total_[2 * static_cast<std::size_t>(t) + 1] += pass_s;
 }
 
 int ContactEffect::steps_to_rebalance() const {

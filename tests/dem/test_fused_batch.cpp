@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -105,4 +106,32 @@ TEST(FusedBatch, TimeTooFarAwayIsRefusedNamingIt) {
     EXPECT_EQ(e.field(), "t_s");
   }
   EXPECT_EQ(d.step_count(), 0);
+}
+
+// Each thread's busy time in the kernels and the passes (ContactEffect::thread_busy_s, the
+// bench's `thread_busy_s`) is counted on two threads, and no thread is busy for longer than the
+// steps took.
+TEST(FusedBatch, ThreadBusyTimesFitInTheWallTime) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(2);
+  Simulation d(bed_2400("lattice"));
+  d.steps(10);  // (the first list and step)
+  const ContactEffect* c = nullptr;
+  for (const auto& e : d.effects())
+    if (auto* ce = dynamic_cast<const ContactEffect*>(e.get())) c = ce;
+  ASSERT_NE(c, nullptr);
+  const std::vector<double> before = c->thread_busy_s();
+  const auto t0 = std::chrono::steady_clock::now();
+  d.steps(1000);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::vector<double> after = c->thread_busy_s();
+  omp_set_num_threads(saved);
+  ASSERT_EQ(after.size(), 4u);
+  ASSERT_EQ(before.size(), 4u);
+  for (int t = 0; t < 2; ++t) {
+    const double kernels = after[2 * t] - before[2 * t], passes = after[2 * t + 1] - before[2 * t + 1];
+    EXPECT_GT(kernels, 0) << "thread " << t;
+    EXPECT_GT(passes, 0) << "thread " << t;
+    EXPECT_LE(kernels + passes, wall) << "thread " << t;
+  }
 }
