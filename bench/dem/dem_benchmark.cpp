@@ -102,6 +102,11 @@ std::vector<double> thread_busy(const Simulation& sim) {  // (ContactEffect::thr
   return c ? c->thread_busy_s() : std::vector<double>{};
 }
 
+double list_build_s(const Simulation& sim) {
+  const auto* c = find_effect<dem::ContactEffect>(sim);
+  return c ? c->list_build_s() : 0.0;
+}
+
 long long builds(const Simulation& sim) {
   const auto* c = find_effect<dem::ContactEffect>(sim);
   return c ? c->neighbors().builds() : 0;
@@ -124,6 +129,7 @@ nlohmann::ordered_json timed(Simulation& sim, long steps, PrescribedGasDrag* dra
   using clock = std::chrono::steady_clock;
   const long long b0 = builds(sim), m0 = chunk_moves(sim);
   const std::vector<double> busy0 = thread_busy(sim);
+  const double build0 = list_build_s(sim);
   ContactTally tally;
   constexpr int kSamples = 10;
   double wall = 0;
@@ -147,12 +153,13 @@ nlohmann::ordered_json timed(Simulation& sim, long steps, PrescribedGasDrag* dra
   nlohmann::ordered_json out = {{"particle_steps_per_s", n * steps / wall},
                                 {"wall_s", wall},
                                 {"neighbour_builds", builds(sim) - b0},
+                                {"list_build_s", list_build_s(sim) - build0},
                                 {"chunk_moves", chunk_moves(sim) - m0},
                                 {"pair_contacts_per_particle", 2 * tally.pairs / tally.samples / n},
                                 {"wall_contacts", tally.walls / tally.samples},
                                 {"bed_height_m", m.bed_height_m}};
   // Each thread's busy seconds in the kernels and the passes (2+ threads): the rest of wall_s is
-  // its waits at the barriers, the list builds and the steps' forks and joins.
+  // its waits at the barriers, the list builds (list_build_s) and the steps' forks and joins.
   const std::vector<double> busy1 = thread_busy(sim);
   if (busy1.size() >= 4 && busy1.size() == busy0.size()) {
     std::vector<double> kern, pass;

@@ -34,8 +34,10 @@ void ContactEffect::setup(World& w) {
 }
 
 void ContactEffect::rebuild(const Particles& p, int threads) {
+  const double t0 = omp_get_wtime();
   nl_.build(p, threads);
   after_build(p, threads);
+  build_s_ += omp_get_wtime() - t0;
 }
 
 void ContactEffect::rebuild_with(const Particles& p, const std::vector<double>& extra) {

@@ -78,6 +78,8 @@ class ContactEffect : public Effect {
   // per-particle passes ([2 t + 1]), summed since construction: the rest of a thread's wall
   // time there is waiting at the barriers. Kept where the chunks are balanced (2+ threads).
   const std::vector<double>& thread_busy_s() const { return busy_total_; }
+  // Wall seconds of the steps' list builds with their buffers (rebuild()), summed.
+  double list_build_s() const { return build_s_; }
   // Whether the current list's passes over particles (index space) and over its sorted slots
   // are separate (see fused_region); false on one thread.
   bool split_passes() const { return split_passes_; }
@@ -154,6 +156,7 @@ class ContactEffect : public Effect {
   long long jitter_steps_ = 0;
   std::vector<double> busy_;  // per thread (padded): this step's busy seconds, kernels and passes
   std::vector<double> busy_total_;  // thread_busy_s()
+  double build_s_ = 0;              // list_build_s()
   void add_busy(int t, double kernel_s, double pass_s);  // to the balancers and busy_total_
   // The fused step's per-particle passes (kicks, drift, rebuild test, walls, boundary gathers):
   // thread t's slots [pchunk_[t], pchunk_[t+1]). Apart from the kernels' rows, as the two kinds
