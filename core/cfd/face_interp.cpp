@@ -40,11 +40,6 @@ double interpolate_at(const Grid& g, int a, const std::vector<double>& field, co
 }
 }  // namespace
 
-double interpolate_face(const Grid& g, int a, const std::vector<double>& field, const Vec3& x) {
-  const double s[3] = {x[0] / g.h[0], x[1] / g.h[1], x[2] / g.h[2]};
-  return interpolate_at(g, a, field, s);
-}
-
 Vec3 interpolate_faces(const Grid& g, const std::array<std::vector<double>, 3>& field, const Vec3& x) {
   const double s[3] = {x[0] / g.h[0], x[1] / g.h[1], x[2] / g.h[2]};  // (shared by the three)
   return {interpolate_at(g, 0, field[0], s), interpolate_at(g, 1, field[1], s), interpolate_at(g, 2, field[2], s)};

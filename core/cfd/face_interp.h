@@ -11,9 +11,7 @@
 
 namespace bedlab::cfd {
 
-// Value of face field `field` (normal axis a) at point x.
-double interpolate_face(const Grid& g, int a, const std::vector<double>& field, const Vec3& x);
-// All three components.
+// The face fields `field[a]` (normal axis a) at point x, each component from its own faces.
 Vec3 interpolate_faces(const Grid& g, const std::array<std::vector<double>, 3>& field, const Vec3& x);
 
 // Superficial velocity eps_f u_f on every face (inlet U, walls 0): continuous across a jump of

@@ -100,18 +100,21 @@ int ContactEffect::batch_region(Particles& p, double dt, long len, long& made, d
     const int k0 = chunk[t], k1 = chunk[t + 1];
     double t_mark = timed ? omp_get_wtime() : 0, t_pass = 0, t_kernel = 0;
     Vec3 c = shift_;  // the rebuild test's common shift, as every thread computes it
-    // The rebuild test of the thread's slots (as fused_region's), into flag_ and shift_sum_.
-    auto test_slots = [&](int extra_flags) {
-      double* m = &shift_sum_[t * kPad];  // the box of the displacements: m[0..2] least, m[3..5] greatest
-      m[0] = m[1] = m[2] = 1e300;
-      m[3] = m[4] = m[5] = -1e300;
-      const bool moved = RebuildTest(c, skin).any_stale(X, x0, k0, k1, m, m + 3);
-      flag_[t * kPad] = static_cast<int>(moved) | extra_flags;
+    const WallEffect::WallInputs in{xs_.data(), vs_.data(), rot ? ws_.data() : nullptr, rs_.data(), ms_.data(),
+                                    ims_.data(), nullptr};
+    // The thread's rebuild test result (1: stale, 2: not finite) and the box of its displacements
+    // (least per axis, then greatest), for the others to read after the next barrier.
+    auto publish = [&](int flags, const double box[6]) {
+      flag_[t * kPad] = flags;
+      std::copy(box, box + 6, &shift_sum_[t * kPad]);
     };
-    // The first step's first half kick and drift.
+    // The first step's first half kick and drift, and its rebuild test.
     resident::kick_drift(X, V, F, imh, dt, 3 * k0, 3 * k1);
     if (rot) resident::spin(W, T, iih, 3 * k0, 3 * k1);
-    test_slots(0);
+    {
+      double box[6] = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+      publish(static_cast<int>(RebuildTest(c, skin).any_stale(X, x0, k0, k1, box, box + 3)), box);
+    }
     long j = 0;  // steps completed
     for (;;) {
       if (timed) t_pass += omp_get_wtime() - t_mark;
@@ -134,8 +137,6 @@ int ContactEffect::batch_region(Particles& p, double dt, long len, long& made, d
       if (timed) t_mark = omp_get_wtime();
       (this->*kernel_)(dt, t);
       if (timed) t_kernel += omp_get_wtime() - t_mark;
-      const WallEffect::WallInputs in{xs_.data(), vs_.data(), rot ? ws_.data() : nullptr, rs_.data(), ms_.data(),
-                                      ims_.data(), nullptr};
       if (j + 1 == len) {  // the last step: its second half kick only, once every kernel is done
         bar_.wait();
         if (timed) t_mark = omp_get_wtime();
@@ -174,13 +175,10 @@ int ContactEffect::batch_region(Particles& p, double dt, long len, long& made, d
       pass(i1, k1);
       part_sum_[t * 8] = s;
       ++j;
-      // (written only now: until every thread is past the kernels' barrier, others may read them)
-      flag_[t * kPad] = static_cast<int>(moved) | (std::isfinite(s) ? 0 : 2);
-      std::copy(box, box + 6, &shift_sum_[t * kPad]);
+      // (only now: until every thread is past the kernels' barrier, others may read the last ones)
+      publish(static_cast<int>(moved) | (std::isfinite(s) ? 0 : 2), box);
     }
-    if (timed) {
-      add_busy(t, t_kernel, t_pass);
-    }
+    if (timed) add_busy(t, t_kernel, t_pass);
 #pragma omp master
     {
       steps_made = j;
