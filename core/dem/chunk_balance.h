@@ -2,7 +2,7 @@
 //
 // The list build splits the rows by a cost model (NeighborList::build); the host's cores do not
 // run at one speed, and the step waits for the slowest. Each thread's busy time per step (its
-// work between the step's barriers) is summed over kSteps steps; thread t's speed is then its
+// pair kernel and per-particle passes) is summed over kSteps steps; thread t's speed is then its
 // chunk's modelled cost over its busy time, and the boundaries move halfway toward the split
 // that would give each thread cost in proportion to its speed. The shares learnt are kept across
 // list builds. The contact sums do not depend on the chunks (contact_effect.h), so moving them

@@ -155,15 +155,12 @@ void ContactEffect::setup_buffers(const Particles& p, int threads) {
   res_.resize(threads);
   if (busy_total_.size() < 2 * static_cast<std::size_t>(threads)) busy_total_.resize(2 * static_cast<std::size_t>(threads), 0.0);
   if (balance_.threads() != threads) balance_.reset(threads);
-  if (pbalance_.threads() != threads) pbalance_.reset(threads);
   busy_.assign(static_cast<std::size_t>(threads) * 16, 0.0);
   pchunk_ = {0, static_cast<int>(n)};
   if (!fused_on_) pchunk_ = nl_.chunk;  // (step_region's passes and gathers take the row chunks)
   else if (threads > 1) {
     if (balance_on_) balance_.apply(nl_.cost_prefix, nl_.chunk);  // the shares learnt so far
-    ChunkBalance equal;
-    equal.reset(threads);
-    pchunk_ = (balance_on_ ? pbalance_ : equal).split(nl_.pass_cost_prefix);
+    pchunk_ = nl_.chunk;
   }
   index_range_.resize(threads + 1);
   for (int t = 0; t <= threads; ++t) index_range_[t] = static_cast<int>(static_cast<long long>(n) * t / threads);

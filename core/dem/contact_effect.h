@@ -150,17 +150,18 @@ class ContactEffect : public Effect {
   static PassLayout pass_layout_;
   static bool balance_on_;
   static int jitter_every_;
-  ChunkBalance balance_;   // the kernels' row chunks (nl_.chunk)
-  ChunkBalance pbalance_;  // the per-particle passes' slot chunks (pchunk_)
+  ChunkBalance balance_;  // the row chunks (nl_.chunk; the fused step's pchunk_ too)
   long long chunk_moves_ = 0;
   long long jitter_steps_ = 0;
   std::vector<double> busy_;  // per thread (padded): this step's busy seconds, kernels and passes
   std::vector<double> busy_total_;  // thread_busy_s()
   double build_s_ = 0;              // list_build_s()
-  void add_busy(int t, double kernel_s, double pass_s);  // to the balancers and busy_total_
+  void add_busy(int t, double kernel_s, double pass_s);  // to the balancer and busy_total_
   // The fused step's per-particle passes (kicks, drift, rebuild test, walls, boundary gathers):
-  // thread t's slots [pchunk_[t], pchunk_[t+1]). Apart from the kernels' rows, as the two kinds
-  // of work are apart between barriers: each is balanced on its own.
+  // thread t's slots [pchunk_[t], pchunk_[t+1]). The kernels' row chunks, balanced on both
+  // kinds of work together: a slot's data then stays with one core, and the fuzzy barrier
+  // after the kernels lets a thread with the lighter kernel pass its inner slots meanwhile.
+  // (Tests move the two apart: set_rebalance_every.)
   std::vector<int> pchunk_;
   loops::SpinBarrier bar_;  // fused_region's barriers (threads_)
   void passes_changed();  // pchunk_ moved or the boundary slots changed: bchunk_

@@ -57,8 +57,7 @@ void ContactEffect::after_fused_region() {
 }
 
 void ContactEffect::add_busy(int t, double kernel_s, double pass_s) {  // (t's own entries: no race)
-  balance_.add(t, kernel_s);
-  pbalance_.add(t, pass_s);
+  balance_.add(t, kernel_s + pass_s);
   busy_total_[2 * static_cast<std::size_t>(t)] += kernel_s;
   busy_total_[2 * static_cast<std::size_t>(t) + 1] += pass_s;
 }
@@ -66,7 +65,7 @@ void ContactEffect::add_busy(int t, double kernel_s, double pass_s) {  // (t's o
 int ContactEffect::steps_to_rebalance() const {
   if (threads_ < 2) return 1 << 30;
   if (jitter_every_ > 0) return static_cast<int>(jitter_every_ - jitter_steps_ % jitter_every_);
-  if (balance_on_) return std::max(1, std::min(balance_.steps_left(), pbalance_.steps_left()));
+  if (balance_on_) return std::max(1, balance_.steps_left());
   return 1 << 30;
 }
 
@@ -93,8 +92,8 @@ void ContactEffect::after_fused_steps(int steps) {
       moved = moved_p = true;
     }
   } else if (balance_on_) {  // (the threads' busy times were added)
-    moved = balance_.end_steps(steps, nl_.cost_prefix, nl_.chunk);
-    moved_p = pbalance_.end_steps(steps, nl_.pass_cost_prefix, pchunk_);
+    moved = moved_p = balance_.end_steps(steps, nl_.cost_prefix, nl_.chunk);
+    if (moved) pchunk_ = nl_.chunk;
   }
   if (moved || moved_p) ++chunk_moves_;
   if (moved) chunks_changed();  // (passes_changed() too)

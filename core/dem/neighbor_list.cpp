@@ -91,8 +91,9 @@ void NeighborList::build(const Particles& p, int threads, const std::vector<doub
     std::swap(row_start, old_row_start_);
     std::swap(nbr, old_nbr_);
     std::swap(shear, old_shear_);
+    carry_slots_ = true;
     build_from(p, p.pos, threads, {});
-    carry_by_slot();
+    carry_slots_ = false;
     return;
   }
   std::vector<HistoryEntry> old = history_entries();
@@ -187,26 +188,14 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
     return (c[0] * nm + c[1]) * nf + c[2];
   };
 
-  // Stable counting sort by cell (deterministic: ties keep index order).
+  // One parallel region for the whole build (each fork wakes the other threads): the cells,
+  // a stable counting sort by cell (deterministic: ties keep index order), the sorted copies,
+  // the pairs, then the rows in order.
   cell_of_.resize(n);
   cell_start_.assign(nc + 1, 0);
-  int cc[3];
-  for (int i = 0; i < n; ++i) {
-    cell_of_[i] = key_of(X[i], cc);
-    ++cell_start_[cell_of_[i] + 1];
-  }
-  for (int c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
   perm.resize(n);
-  {
-    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (int i = 0; i < n; ++i) perm[fill[cell_of_[i]]++] = i;
-  }
   xs_.resize(n);
   rs_.resize(n);
-  for (int a = 0; a < n; ++a) {
-    xs_[a] = X[perm[a]];
-    rs_[a] = p.radius[perm[a]];
-  }
   const Vec3* xs = xs_.data();
   const double* rs = rs_.data();
   const int n_owned = static_cast<int>(p.n_local);
@@ -220,81 +209,112 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   part_used_.resize(part_.size());
   count_.assign(n + 1, 0);
   touching_.assign(n, 0);
+  faces_near_.assign(n, 0);
+  row_start.resize(n + 1);
   int* count = count_.data();
   int* touching = touching_.data();
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
-  for (int t = 0; t < blocks; ++t) {
-    const int a0 = static_cast<int>(static_cast<long long>(n) * t / blocks);
-    const int a1 = static_cast<int>(static_cast<long long>(n) * (t + 1) / blocks);
-    // Each candidate is written and kept by a count (no branch on the distance test).
-    std::vector<int>& out = part_[t];
-    std::size_t used = 0;
-    if (out.size() < static_cast<std::size_t>(a1 - a0) * 8) out.resize(static_cast<std::size_t>(a1 - a0) * 8);
-    int c[3];
-    for (int a = a0; a < a1; ++a) {
-      key_of(xs[a], c);
-      const bool ghost_a = perm[a] >= n_owned;  // then only owned partners b
-      const Vec3 xa = xs[a];
-      const double ra = rs[a];
-      int lo[9], hi[9], m = 0;  // the stencil's slot ranges: 3 x 3 rows of 3 fast-axis cells
-      std::size_t room = 0;
-      for (int cs = std::max(0, c[0] - 1); cs <= std::min(ns - 1, c[0] + 1); ++cs)
-        for (int cm = std::max(0, c[1] - 1); cm <= std::min(nm - 1, c[1] + 1); ++cm) {
-          const int row = (cs * nm + cm) * nf;
-          lo[m] = std::max(a + 1, cell_start_[row + std::max(0, c[2] - 1)]);
-          hi[m] = cell_start_[row + std::min(nf - 1, c[2] + 1) + 1];
-          room += static_cast<std::size_t>(std::max(0, hi[m] - lo[m]));
-          ++m;
-        }
-      if (used + room > out.size()) out.resize(std::max(2 * out.size(), used + room));
-      int* o = out.data() + used;
-      int cnt = 0, tch = 0;
-      for (int r = 0; r < m; ++r)
-        for (int b = lo[r]; b < hi[r]; ++b) {
-          const Vec3 d = xa - xs[b];
-          const double touch = ra + rs[b];
-          const double cut = touch + skin_;
-          const double r2 = dot(d, d);
-          const bool in = (r2 < cut * cut) & !(ghost_a && perm[b] >= n_owned);
-          o[cnt] = b;
-          cnt += in;
-          tch += in & (r2 < touch * touch);
-        }
-      touching[a] = tch;
-      count[a + 1] = cnt;
-      used += static_cast<std::size_t>(cnt);
+  const bool carry = !old_perm_.empty() && old_perm_.size() == static_cast<std::size_t>(n) && carry_slots_;
+  if (carry) old_slot_.resize(n);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      int cc[3];
+      cell_of_[i] = key_of(X[i], cc);
     }
-    part_used_[t] = used;
+#pragma omp single
+    {
+      for (int i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
+      for (int c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
+      std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+      for (int i = 0; i < n; ++i) perm[fill[cell_of_[i]]++] = i;
+    }
+#pragma omp for schedule(static)
+    for (int a = 0; a < n; ++a) {
+      xs_[a] = X[perm[a]];
+      rs_[a] = p.radius[perm[a]];
+      if (carry) old_slot_[old_perm_[a]] = a;
+    }
+#pragma omp for schedule(dynamic, 1)
+    for (int t = 0; t < blocks; ++t) {
+      const int a0 = static_cast<int>(static_cast<long long>(n) * t / blocks);
+      const int a1 = static_cast<int>(static_cast<long long>(n) * (t + 1) / blocks);
+      // Each candidate is written and kept by a count (no branch on the distance test).
+      std::vector<int>& out = part_[t];
+      std::size_t used = 0;
+      if (out.size() < static_cast<std::size_t>(a1 - a0) * 8) out.resize(static_cast<std::size_t>(a1 - a0) * 8);
+      int c[3];
+      for (int a = a0; a < a1; ++a) {
+        key_of(xs[a], c);
+        const bool ghost_a = perm[a] >= n_owned;  // then only owned partners b
+        const Vec3 xa = xs[a];
+        const double ra = rs[a];
+        int lo[9], hi[9], m = 0;  // the stencil's slot ranges: 3 x 3 rows of 3 fast-axis cells
+        std::size_t room = 0;
+        for (int cs = std::max(0, c[0] - 1); cs <= std::min(ns - 1, c[0] + 1); ++cs)
+          for (int cm = std::max(0, c[1] - 1); cm <= std::min(nm - 1, c[1] + 1); ++cm) {
+            const int row = (cs * nm + cm) * nf;
+            lo[m] = std::max(a + 1, cell_start_[row + std::max(0, c[2] - 1)]);
+            hi[m] = cell_start_[row + std::min(nf - 1, c[2] + 1) + 1];
+            room += static_cast<std::size_t>(std::max(0, hi[m] - lo[m]));
+            ++m;
+          }
+        if (used + room > out.size()) out.resize(std::max(2 * out.size(), used + room));
+        int* o = out.data() + used;
+        int cnt = 0, tch = 0;
+        for (int r = 0; r < m; ++r)
+          for (int b = lo[r]; b < hi[r]; ++b) {
+            const Vec3 d = xa - xs[b];
+            const double touch = ra + rs[b];
+            const double cut = touch + skin_;
+            const double r2 = dot(d, d);
+            const bool in = (r2 < cut * cut) & !(ghost_a && perm[b] >= n_owned);
+            o[cnt] = b;
+            cnt += in;
+            tch += in & (r2 < touch * touch);
+          }
+        touching[a] = tch;
+        count[a + 1] = cnt;
+        used += static_cast<std::size_t>(cnt);
+        if (walls_in_cost_ && threads > 1) {  // (the passes' cost below)
+          const double reach = ra + 0.5 * skin_;
+          int faces = 0;
+          for (int e = 0; e < 3; ++e) faces += (xa[e] < reach) + (xa[e] > box_[e] - reach);
+          faces_near_[a] = faces;
+        }
+      }
+      part_used_[t] = used;
+    }
+#pragma omp single
+    {
+      row_start[0] = 0;
+      for (int a = 0; a < n; ++a) row_start[a + 1] = row_start[a] + count[a + 1];
+      nbr.resize(static_cast<std::size_t>(row_start[n]));
+      shear.resize(nbr.size());
+    }
+#pragma omp for schedule(static)
+    for (int t = 0; t < blocks; ++t) {  // the blocks' rows in order, their history cleared
+      const int a0 = static_cast<int>(static_cast<long long>(n) * t / blocks);
+      const int a1 = static_cast<int>(static_cast<long long>(n) * (t + 1) / blocks);
+      std::copy(part_[t].begin(), part_[t].begin() + static_cast<std::ptrdiff_t>(part_used_[t]),
+                nbr.begin() + row_start[a0]);
+      std::fill(shear.begin() + row_start[a0], shear.begin() + row_start[a1], Vec3{});
+      if (carry)
+        for (int a = a0; a < a1; ++a) carry_row(a);
+    }
   }
-  row_start.resize(n + 1);
-  row_start[0] = 0;
-  for (int a = 0; a < n; ++a) row_start[a + 1] = row_start[a] + count[a + 1];
-  nbr.clear();
-  nbr.reserve(row_start[n]);
-  for (int t = 0; t < blocks; ++t)
-    nbr.insert(nbr.end(), part_[t].begin(), part_[t].begin() + static_cast<std::ptrdiff_t>(part_used_[t]));
-  shear.assign(nbr.size(), Vec3{});
 
-  // Row chunks for the threads' pair kernels, balanced by their cost as measured on a settling
-  // and a settled bed: a listed pair 1, a touching one 3 more, a row 0.25. The per-particle
-  // passes (kicks, drift, rebuild test, walls) take their own slot chunks (ContactEffect), by
-  // pass_cost_prefix: a slot 1, with walls 2 more for each box face within half a skin.
+  // Row chunks for the threads, balanced by a step's cost of each slot as measured on a
+  // settling and a settled bed: its row in the pair kernel (a listed pair 1, a touching one 3
+  // more, the row 0.25) and its per-particle passes (kicks, drift, rebuild test: 1; walls: 2
+  // more for each box face within half a skin). The fused step's passes take the same chunks.
   chunk.assign(threads + 1, n);
   chunk[0] = 0;
   if (threads > 1) {
     std::vector<double>& cum = cost_prefix;
-    std::vector<double>& pass = pass_cost_prefix;
     cum.assign(n + 1, 0.0);
-    pass.assign(n + 1, 0.0);
-    for (int a = 0; a < n; ++a) {
-      double faces = 0;
-      if (walls_in_cost_) {
-        const double reach = rs[a] + 0.5 * skin_;
-        for (int c = 0; c < 3; ++c) faces += (xs[a][c] < reach) + (xs[a][c] > box_[c] - reach);
-      }
-      cum[a + 1] = cum[a] + (row_start[a + 1] - row_start[a]) + 3.0 * touching[a] + 0.25;
-      pass[a + 1] = pass[a] + 1.0 + 2.0 * faces;
-    }
+    for (int a = 0; a < n; ++a)
+      cum[a + 1] = cum[a] + (row_start[a + 1] - row_start[a]) + 3.0 * touching[a] + 1.25 + 2.0 * faces_near_[a];
     for (int t = 1, a = 0; t < threads; ++t) {
       const double target = cum[n] * t / threads;
       while (a < n && cum[a] < target) ++a;
@@ -302,7 +322,6 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
     }
   } else {
     cost_prefix.clear();
-    pass_cost_prefix.clear();
   }
 
   sorted_ids_.resize(n);
@@ -312,28 +331,21 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   ++builds_;
 }
 
-void NeighborList::carry_by_slot() {
+void NeighborList::carry_row(int a) {
   // As carry_history, with the particles' old slots for their ids: a pair's record is in the old
   // row of its lower old slot, oriented from that slot's particle.
-  const int n = static_cast<int>(perm.size());
-  old_slot_.resize(n);
-  for (int k = 0; k < n; ++k) old_slot_[old_perm_[k]] = k;
   const int* os = old_slot_.data();
   const int* ostart = old_row_start_.data();
   const int* onbr = old_nbr_.data();
-  const Vec3* oshear = old_shear_.data();
-#pragma omp parallel for schedule(static) if (parallel(n))
-  for (int a = 0; a < n; ++a) {
-    const int oa = os[perm[a]];
-    for (int k = row_start[a]; k < row_start[a + 1]; ++k) {
-      const int ob = os[perm[nbr[k]]];
-      const int lo = std::min(oa, ob), hi = std::max(oa, ob);
-      const int* q = std::lower_bound(onbr + ostart[lo], onbr + ostart[lo + 1], hi);
-      if (q == onbr + ostart[lo + 1] || *q != hi) continue;
-      const Vec3& s = oshear[q - onbr];
-      if (s.x == 0 && s.y == 0 && s.z == 0) continue;  // (as history_entries: no record)
-      shear[k] = oa < ob ? s : -s;
-    }
+  const int oa = os[perm[a]];
+  for (int k = row_start[a]; k < row_start[a + 1]; ++k) {
+    const int ob = os[perm[nbr[k]]];
+    const int lo = std::min(oa, ob), hi = std::max(oa, ob);
+    const int* q = std::lower_bound(onbr + ostart[lo], onbr + ostart[lo + 1], hi);
+    if (q == onbr + ostart[lo + 1] || *q != hi) continue;
+    const Vec3& s = old_shear_[q - onbr];
+    if (s.x == 0 && s.y == 0 && s.z == 0) continue;  // (as history_entries: no record)
+    shear[k] = oa < ob ? s : -s;
   }
 }
 

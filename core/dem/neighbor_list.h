@@ -96,7 +96,6 @@ class NeighborList {
   // Several threads: the rows' balancing cost summed up to each row (n + 1 values, see build),
   // from which the contacts move the chunks by the threads' measured speed (chunk_balance.h).
   std::vector<double> cost_prefix;
-  std::vector<double> pass_cost_prefix;  // the same for the per-particle passes' slot chunks
 
  private:
   struct HistoryEntry {
@@ -111,8 +110,10 @@ class NeighborList {
   void carry_history(std::vector<HistoryEntry> old, const std::vector<std::int64_t>& ids);
   // The particle array holds the particles of the last build at the same indices.
   bool same_particles(const Particles& p) const;
-  // carry_history's result, by the particles' slots in the list before (old_*, swapped out by build).
-  void carry_by_slot();
+  // carry_history's result for row a, by the particles' slots in the list before (old_*,
+  // swapped out by build; old_slot_: old slot of each particle index).
+  void carry_row(int a);
+  bool carry_slots_ = false;  // build_from carries the history by slot (carry_row)
   std::vector<int> old_perm_, old_row_start_, old_nbr_, old_slot_;
   std::vector<Vec3> old_shear_;
   Vec3 box_;
@@ -121,7 +122,7 @@ class NeighborList {
   bool walls_in_cost_ = false;
   std::vector<Vec3> pos_at_build_;  // index space
   std::vector<std::int64_t> sorted_ids_;  // particle ids of the sorted slots at the last build
-  std::vector<int> cell_start_, cell_of_, count_, touching_;
+  std::vector<int> cell_start_, cell_of_, count_, touching_, faces_near_;
   std::vector<Vec3> xs_;                 // build scratch: sorted positions and radii
   std::vector<double> rs_;
   std::vector<std::vector<int>> part_;   // build scratch: partners found in each block of rows
