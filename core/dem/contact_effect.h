@@ -87,7 +87,7 @@ class ContactEffect : public Effect {
   // Fused DEM step: the engine steps gravity, contacts, walls and velocity Verlet's kicks and
   // drift in one parallel region per step (two on a step that rebuilds the list). Every
   // per-particle pass runs in the list's sorted order and thread t always takes the slots of
-  // its pass chunk (pchunk_, near its row chunk), so a particle's data mostly stays with one
+  // its pass chunk (pchunk_: its row chunk), so a particle's data mostly stays with one
   // thread (core) from one rebuild to the next. add_forces() is then not used.
   void attach_fused(const FusedDem& f);
   bool fused() const { return fused_on_; }
