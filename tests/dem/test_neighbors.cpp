@@ -110,10 +110,14 @@ std::vector<Vec3> run_with_threads(int threads, int steps) {
 
 // Repeatable on two threads, and the same bits on one: the contact sums do not depend on the
 // threads' chunks (contact_effect.h), which move with the threads' measured speed.
-TEST(Neighbors, SameBitsOnOneAndTwoThreads) {
+// Three threads (more than this machine's cores, as a user may ask): the middle chunk has a
+// boundary on both sides.
+TEST(Neighbors, SameBitsOnOneTwoAndThreeThreads) {
   const auto a = run_with_threads(2, 1000), b = run_with_threads(2, 1000), c = run_with_threads(1, 1000);
+  const auto d = run_with_threads(3, 1000);
   ASSERT_EQ(a.size(), b.size());
   ASSERT_EQ(a.size(), c.size());
+  ASSERT_EQ(a.size(), d.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a[i].x, b[i].x);
     ASSERT_EQ(a[i].y, b[i].y);
@@ -121,6 +125,9 @@ TEST(Neighbors, SameBitsOnOneAndTwoThreads) {
     ASSERT_EQ(a[i].x, c[i].x) << i;
     ASSERT_EQ(a[i].y, c[i].y) << i;
     ASSERT_EQ(a[i].z, c[i].z) << i;
+    ASSERT_EQ(d[i].x, c[i].x) << "3 threads, value " << i;
+    ASSERT_EQ(d[i].y, c[i].y) << "3 threads, value " << i;
+    ASSERT_EQ(d[i].z, c[i].z) << "3 threads, value " << i;
   }
 }
 
