@@ -91,9 +91,7 @@ void NeighborList::build(const Particles& p, int threads, const std::vector<doub
     std::swap(row_start, old_row_start_);
     std::swap(nbr, old_nbr_);
     std::swap(shear, old_shear_);
-    carry_slots_ = true;
-    build_from(p, p.pos, threads, {});
-    carry_slots_ = false;
+    build_from(p, p.pos, threads, {}, true);
     return;
   }
   std::vector<HistoryEntry> old = history_entries();
@@ -134,7 +132,8 @@ void NeighborList::restore(const Particles& p, const std::vector<Vec3>& build_po
   build_from(p, build_pos, threads, parse_records(r));
 }
 
-void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, int threads, std::vector<HistoryEntry> old) {
+void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, int threads, std::vector<HistoryEntry> old,
+                              bool carry) {
   const int n = static_cast<int>(p.size());
   threads = std::max(1, threads);
 
@@ -213,7 +212,6 @@ void NeighborList::build_from(const Particles& p, const std::vector<Vec3>& X, in
   row_start.resize(n + 1);
   int* count = count_.data();
   int* touching = touching_.data();
-  const bool carry = !old_perm_.empty() && old_perm_.size() == static_cast<std::size_t>(n) && carry_slots_;
   if (carry) old_slot_.resize(n);
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {

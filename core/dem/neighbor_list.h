@@ -106,14 +106,16 @@ class NeighborList {
   std::vector<HistoryEntry> history_entries() const;
   // Records -> entries (sorted by (lo, hi), validated; see restore).
   static std::vector<HistoryEntry> parse_records(const std::vector<double>& r);
-  void build_from(const Particles& p, const std::vector<Vec3>& X, int threads, std::vector<HistoryEntry> old);
+  // carry: the history by the particles' old slots (carry_row; the same particle array as the
+  // list swapped into old_*), else from `old` by id (carry_history).
+  void build_from(const Particles& p, const std::vector<Vec3>& X, int threads, std::vector<HistoryEntry> old,
+                  bool carry = false);
   void carry_history(std::vector<HistoryEntry> old, const std::vector<std::int64_t>& ids);
   // The particle array holds the particles of the last build at the same indices.
   bool same_particles(const Particles& p) const;
   // carry_history's result for row a, by the particles' slots in the list before (old_*,
   // swapped out by build; old_slot_: old slot of each particle index).
   void carry_row(int a);
-  bool carry_slots_ = false;  // build_from carries the history by slot (carry_row)
   std::vector<int> old_perm_, old_row_start_, old_nbr_, old_slot_;
   std::vector<Vec3> old_shear_;
   Vec3 box_;
